@@ -1,0 +1,1 @@
+//! The towed body's equilibrium (physics.md Sec. 4).

@@ -1,0 +1,19 @@
+//! towsim: a ship-towed sonar system (faired cable, towed body, tether, array, drogue), after
+//! Calkins (1999), "A metamodel-based towed system simulation", shipped as an FMI 2.0
+//! Co-Simulation FMU.
+//!
+//! The physics core (`units`, `system`, `rk4`, `line`, `body`, `ship`, `steady`) knows nothing
+//! of FMI; the `fmi` module is the thin layer that exports it.
+
+pub mod body;
+pub mod error;
+pub mod line;
+pub mod rk4;
+pub mod ship;
+pub mod steady;
+pub mod system;
+pub mod units;
+
+pub use error::SolveError;
+pub use steady::{Condition, SolverOptions, SteadySolution, SteadySolver, WarmStart};
+pub use system::TowedSystem;
