@@ -7,6 +7,7 @@
 
 pub mod body;
 pub mod error;
+pub mod fmi;
 pub mod line;
 pub mod rk4;
 pub mod ship;
