@@ -10,6 +10,7 @@ pub mod error;
 pub mod fmi;
 pub mod line;
 pub mod rk4;
+pub mod roots;
 pub mod ship;
 pub mod steady;
 pub mod system;

@@ -1,1 +1,225 @@
-fn main() {}
+//! `towsim`: the towed-system solver from the command line, without an FMI tool.
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use towsim::units::{self, FOOT, KNOT, POUND_FORCE, Quantity};
+use towsim::{Condition, SteadySolution, SteadySolver, TowedSystem};
+
+#[derive(Parser)]
+#[command(
+    name = "towsim",
+    version,
+    about = "Ship-towed sonar system simulation (Calkins 1999)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Solve one steady condition (straight tow or steady turn) with the accurate solver.
+    Solve {
+        /// Ship speed, e.g. 15kn or 7.7m/s.
+        #[arg(long, default_value = "15kn")]
+        speed: String,
+        /// Yaw rate, positive = starboard, e.g. 1.0deg/s or 0.017rad/s.
+        #[arg(long, default_value = "0deg/s", allow_hyphen_values = true)]
+        turn_rate: String,
+        /// Cable payed out from the drum, e.g. 520ft or 158m.
+        #[arg(long, default_value = "520ft")]
+        cable_payed_out: String,
+        /// Towed-system file (TOML); default: the built-in system of the paper.
+        #[arg(long)]
+        system: Option<PathBuf>,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Print the built-in default system as a system file.
+    DefaultSystem,
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("towsim: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Solve {
+            speed,
+            turn_rate,
+            cable_payed_out,
+            system,
+            json,
+        } => {
+            let system = match system {
+                Some(path) => TowedSystem::from_file(&path).map_err(|e| e.to_string())?,
+                None => TowedSystem::default_system(),
+            };
+            let condition = Condition {
+                ship_speed: units::parse_quantity(&speed, Quantity::Speed)
+                    .map_err(|e| format!("--speed: {e}"))?,
+                turn_rate: units::parse_quantity(&turn_rate, Quantity::AngularRate)
+                    .map_err(|e| format!("--turn-rate: {e}"))?,
+                cable_payed_out: units::parse_quantity(&cable_payed_out, Quantity::Length)
+                    .map_err(|e| format!("--cable-payed-out: {e}"))?,
+            };
+            let solver = SteadySolver::new(system);
+            let solution = solver.solve_cold(&condition).map_err(|e| e.to_string())?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&solution_json(&solution))
+                        .expect("JSON of numbers")
+                );
+            } else {
+                print!("{}", solution_table(&solution));
+            }
+            Ok(())
+        }
+        Command::DefaultSystem => {
+            print!("{}", TowedSystem::default_system().to_toml_string());
+            Ok(())
+        }
+    }
+}
+
+/// The solution as JSON, SI units with the unit in each key.
+fn solution_json(s: &SteadySolution) -> serde_json::Value {
+    let junctions: Vec<_> = s
+        .junctions
+        .iter()
+        .map(|j| serde_json::json!({ "name": j.name, "tension_N": j.tension }))
+        .collect();
+    serde_json::json!({
+        "condition": {
+            "ship_speed_m_per_s": s.condition.ship_speed,
+            "turn_rate_rad_per_s": s.condition.turn_rate,
+            "cable_payed_out_m": s.condition.cable_payed_out,
+        },
+        "heading_difference_rad": s.heading_difference,
+        "heading_difference_deg": s.heading_difference.to_degrees(),
+        "drift_angle_rad": s.drift_angle,
+        "towpoint_lag_rad": s.towpoint_lag,
+        "body_lag_rad": s.body_lag,
+        "body_yaw_rad": s.body_yaw,
+        "body_roll_rad": s.body_roll,
+        "body_pitch_rad": s.body_pitch,
+        "body_depth_m": s.body_depth,
+        "body_trail_m": s.body_trail,
+        "body_cross_trail_m": s.body_cross_trail,
+        "body_speed_m_per_s": s.body_speed,
+        "body_turn_radius_m": s.body_turn_radius,
+        "ship_turn_radius_m": s.ship_turn_radius,
+        "towpoint_tension_N": s.towpoint_tension,
+        "body_tension_N": s.body_tension,
+        "junctions": junctions,
+        "iterations": s.iterations,
+    })
+}
+
+/// The solution as a table in the units a marine engineer reads.
+fn solution_table(s: &SteadySolution) -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
+    let c = &s.condition;
+    let mut row = |name: &str, value: String| {
+        let _ = writeln!(out, "{name:<34} {value}");
+    };
+    row("ship speed", format!("{:.3} kn", c.ship_speed / KNOT));
+    row(
+        "turn rate",
+        format!("{:.4} deg/s", c.turn_rate.to_degrees()),
+    );
+    row(
+        "cable payed out",
+        format!("{:.2} ft", c.cable_payed_out / FOOT),
+    );
+    row(
+        "heading difference DH",
+        format!("{:.4} deg", s.heading_difference.to_degrees()),
+    );
+    row(
+        "  drift angle beta",
+        format!("{:.4} deg", s.drift_angle.to_degrees()),
+    );
+    row(
+        "  tow-point lag alpha",
+        format!("{:.4} deg", s.towpoint_lag.to_degrees()),
+    );
+    row(
+        "  body lag eta",
+        format!("{:.4} deg", s.body_lag.to_degrees()),
+    );
+    row(
+        "  body yaw psi_b",
+        format!("{:.4} deg", s.body_yaw.to_degrees()),
+    );
+    row(
+        "body depth",
+        format!("{:.2} ft ({:.3} m)", s.body_depth / FOOT, s.body_depth),
+    );
+    row("body roll", format!("{:.3} deg", s.body_roll.to_degrees()));
+    row(
+        "body pitch",
+        format!("{:.3} deg", s.body_pitch.to_degrees()),
+    );
+    row(
+        "body trail",
+        format!("{:.2} ft ({:.3} m)", s.body_trail / FOOT, s.body_trail),
+    );
+    row(
+        "body cross-trail",
+        format!(
+            "{:.2} ft ({:.3} m)",
+            s.body_cross_trail / FOOT,
+            s.body_cross_trail
+        ),
+    );
+    row("body speed", format!("{:.3} kn", s.body_speed / KNOT));
+    match (s.body_turn_radius, s.ship_turn_radius) {
+        (Some(body), Some(ship)) => {
+            row(
+                "ship turn radius",
+                format!("{:.1} ft ({:.2} m)", ship / FOOT, ship),
+            );
+            row(
+                "body turn radius",
+                format!("{:.1} ft ({:.2} m)", body / FOOT, body),
+            );
+        }
+        _ => row("turn radius", "straight tow".into()),
+    }
+    row(
+        "tension at tow point",
+        format!(
+            "{:.0} lbf ({:.0} N)",
+            s.towpoint_tension / POUND_FORCE,
+            s.towpoint_tension
+        ),
+    );
+    row(
+        "tension at body",
+        format!(
+            "{:.0} lbf ({:.0} N)",
+            s.body_tension / POUND_FORCE,
+            s.body_tension
+        ),
+    );
+    for j in &s.junctions {
+        row(
+            &format!("tension at {}", j.name),
+            format!("{:.0} lbf ({:.0} N)", j.tension / POUND_FORCE, j.tension),
+        );
+    }
+    row("turn-radius iterations", format!("{}", s.iterations));
+    out
+}

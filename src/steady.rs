@@ -1,8 +1,13 @@
 //! The accurate steady-state solver (the paper's MASTER, physics.md Secs. 3-5): straight tow and
 //! steady turns, the body's equilibrium, the turn-radius matching, and the heading difference.
 
+use crate::body::{self, Attitude, BodySurroundings};
 use crate::error::SolveError;
-use crate::system::TowedSystem;
+use crate::line::{self, Frame, LineEquations, LineFailure, LinePoint};
+use crate::roots::{self, RootError};
+use crate::ship;
+use crate::system::{LineProperties, TowedSystem};
+use nalgebra::{Rotation3, Vector3};
 
 /// The operating condition of one steady solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -105,8 +110,10 @@ pub struct SteadySolution {
 /// What a solve leaves for the next one nearby: the matched radii and the body's attitude.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WarmStart {
-    /// Body radius minus tow-point radius of the last turn [m] (NaN: none yet).
+    /// Body radius minus tow-point radius of the last turn [m] (NaN: no turn yet).
     pub radius_offset: f64,
+    /// Tow-point radius of the last turn [m] (NaN: no turn yet).
+    pub towpoint_radius: f64,
     /// Body roll, pitch, yaw of the last solve [rad].
     pub attitude: [f64; 3],
     /// Drogue-tail radius minus body radius of the last turn [m].
@@ -115,22 +122,26 @@ pub struct WarmStart {
     pub tail_polar_angle: f64,
     /// Sign of the last turn (+1, -1; 0 for straight tow).
     pub turn_sign: f64,
+    /// Horizontal distance from the body to the ship's tow point in the last solve [m].
+    pub horizontal_scope: f64,
 }
 
 impl WarmStart {
     /// Number of reals in [`WarmStart::to_array`].
-    pub const LEN: usize = 7;
+    pub const LEN: usize = 9;
 
     /// The warm start as reals, for an FMU state.
     pub fn to_array(&self) -> [f64; Self::LEN] {
         [
             self.radius_offset,
+            self.towpoint_radius,
             self.attitude[0],
             self.attitude[1],
             self.attitude[2],
             self.tail_radius_offset,
             self.tail_polar_angle,
             self.turn_sign,
+            self.horizontal_scope,
         ]
     }
 
@@ -139,10 +150,12 @@ impl WarmStart {
         let v: [f64; Self::LEN] = values.try_into().ok()?;
         Some(WarmStart {
             radius_offset: v[0],
-            attitude: [v[1], v[2], v[3]],
-            tail_radius_offset: v[4],
-            tail_polar_angle: v[5],
-            turn_sign: v[6],
+            towpoint_radius: v[1],
+            attitude: [v[2], v[3], v[4]],
+            tail_radius_offset: v[5],
+            tail_polar_angle: v[6],
+            turn_sign: v[7],
+            horizontal_scope: v[8],
         })
     }
 }
@@ -204,9 +217,622 @@ impl SteadySolver {
 
     fn solve_from(
         &self,
-        _condition: &Condition,
-        _warm: Option<WarmStart>,
+        condition: &Condition,
+        warm: Option<WarmStart>,
     ) -> Result<(SteadySolution, WarmStart), SolveError> {
-        todo!("steady solver")
+        let scope = self.check(condition)?;
+        let model = Model::new(&self.system, &self.options, scope);
+        if condition.turn_rate == 0.0 {
+            let guess = warm
+                .map(|w| Attitude {
+                    roll: 0.0,
+                    pitch: w.attitude[1],
+                    yaw: 0.0,
+                })
+                .unwrap_or_default();
+            let straight = model.straight(condition, guess)?;
+            let warm_out = WarmStart {
+                radius_offset: warm.map_or(f64::NAN, |w| w.radius_offset),
+                towpoint_radius: warm.map_or(f64::NAN, |w| w.towpoint_radius),
+                attitude: [0.0, straight.attitude.pitch, 0.0],
+                tail_radius_offset: warm.map_or(f64::NAN, |w| w.tail_radius_offset),
+                tail_polar_angle: warm.map_or(f64::NAN, |w| w.tail_polar_angle),
+                turn_sign: 0.0,
+                horizontal_scope: straight
+                    .solution
+                    .body_trail
+                    .hypot(straight.solution.body_cross_trail),
+            };
+            return Ok((straight.solution, warm_out));
+        }
+        let warm = match warm {
+            Some(w) if w.horizontal_scope.is_finite() => w,
+            // Cold: the straight-tow solution gives the first guesses.
+            _ => {
+                let straight = model.straight(condition, Attitude::default())?;
+                WarmStart {
+                    radius_offset: f64::NAN,
+                    towpoint_radius: f64::NAN,
+                    attitude: [0.0, straight.attitude.pitch, 0.0],
+                    tail_radius_offset: f64::NAN,
+                    tail_polar_angle: f64::NAN,
+                    turn_sign: 0.0,
+                    horizontal_scope: straight.solution.body_trail,
+                }
+            }
+        };
+        model.turn(condition, &warm)
+    }
+
+    /// Checks a condition; returns the immersed scope [m].
+    fn check(&self, c: &Condition) -> Result<f64, SolveError> {
+        let finite = |name: &'static str, v: f64| {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(SolveError::InvalidCondition {
+                    name,
+                    value: v,
+                    allowed: "a finite number".into(),
+                })
+            }
+        };
+        finite("ship speed [m/s]", c.ship_speed)?;
+        finite("turn rate [rad/s]", c.turn_rate)?;
+        finite("cable payed out [m]", c.cable_payed_out)?;
+        if c.ship_speed < 0.0 {
+            return Err(SolveError::InvalidCondition {
+                name: "ship speed [m/s]",
+                value: c.ship_speed,
+                allowed: "[0, inf)".into(),
+            });
+        }
+        if c.ship_speed < self.options.minimum_speed {
+            return Err(SolveError::SpeedTooLow {
+                speed: c.ship_speed,
+                minimum: self.options.minimum_speed,
+            });
+        }
+        if c.turn_rate.abs() > MAX_TURN_RATE {
+            return Err(SolveError::InvalidCondition {
+                name: "turn rate [rad/s]",
+                value: c.turn_rate,
+                allowed: format!("[-{MAX_TURN_RATE}, {MAX_TURN_RATE}] (10 deg/s)"),
+            });
+        }
+        let drum = self.system.ship.drum_to_water;
+        let scope = c.cable_payed_out - drum;
+        let max = self.system.max_cable_payed_out();
+        if scope <= 0.0 || c.cable_payed_out > max * (1.0 + 1e-12) {
+            return Err(SolveError::InvalidCondition {
+                name: "cable payed out [m]",
+                value: c.cable_payed_out,
+                allowed: format!(
+                    "({drum}, {max}] (drum-to-water length, cable on the drum + drum-to-water)"
+                ),
+            });
+        }
+        Ok(scope.min(self.system.cable.length()))
+    }
+}
+
+/// Fastest turn accepted [rad/s] (10 deg/s, far beyond any frigate).
+pub const MAX_TURN_RATE: f64 = 10.0 * std::f64::consts::PI / 180.0;
+
+/// Most passes of the body/tail coupling before `NonConvergence`.
+const MAX_COUPLING_PASSES: usize = 40;
+
+/// Tail position change that ends the body/tail coupling [m].
+const COUPLING_TOLERANCE: f64 = 1e-9;
+
+/// Tail-radius matching tolerance [m].
+const TAIL_TOLERANCE: f64 = 1e-9;
+
+/// A system set up for one scope: the lines' properties and step counts.
+struct Model<'a> {
+    system: &'a TowedSystem,
+    options: &'a SolverOptions,
+    cable: LineProperties,
+    cable_steps: usize,
+    /// Trailing lines from the tail forward (drogue, array, tether) with their step counts.
+    aft: Vec<(LineProperties, usize)>,
+}
+
+/// A straight-tow result with the body attitude.
+struct Straight {
+    solution: SteadySolution,
+    attitude: Attitude,
+}
+
+/// What one turn-radius trial produced.
+#[derive(Clone)]
+struct TurnTrial {
+    body_radius: f64,
+    origin: Vector3<f64>,
+    top: LinePoint,
+    bottom_tension: f64,
+    attitude: Attitude,
+    junctions: Vec<Junction>,
+    tail_radius_offset: f64,
+    tail_polar_angle: f64,
+    residual: f64,
+}
+
+fn line_error(name: &str, failure: LineFailure) -> SolveError {
+    match failure {
+        LineFailure::Slack { s, tension } => SolveError::NoSteadyConfiguration {
+            reason: format!("the {name} would go slack {s:.2} m from its lower end"),
+            residual: tension,
+        },
+        LineFailure::NotFinite { s } => SolveError::NoSteadyConfiguration {
+            reason: format!("the {name} equations broke down {s:.2} m from its lower end"),
+            residual: f64::NAN,
+        },
+    }
+}
+
+impl<'a> Model<'a> {
+    fn new(system: &'a TowedSystem, options: &'a SolverOptions, scope: f64) -> Model<'a> {
+        let mut cable = system.cable_properties();
+        cable.length = scope;
+        let cable_steps = line::step_count(scope, options.max_step);
+        let aft = system
+            .trailing_properties()
+            .into_iter()
+            .rev()
+            .map(|l| {
+                let n = line::step_count(l.length, options.max_step);
+                (l, n)
+            })
+            .collect();
+        Model {
+            system,
+            options,
+            cable,
+            cable_steps,
+            aft,
+        }
+    }
+
+    fn surroundings(&self, frame: Frame) -> BodySurroundings {
+        BodySurroundings {
+            frame,
+            density: self.system.water.density,
+            gravity: self.system.water.gravity,
+        }
+    }
+
+    /// Integrates the trailing lines from the free tail at local `start`; returns the top of the
+    /// foremost one (at the body) and the junction tensions from the body aft.
+    fn aft_chain(
+        &self,
+        frame: Frame,
+        start: Vector3<f64>,
+    ) -> Result<(LinePoint, Vec<Junction>), SolveError> {
+        let density = self.system.water.density;
+        let mut point = LinePoint {
+            tension: 0.0,
+            tangent: Vector3::x(),
+            position: start,
+        };
+        let mut junctions = Vec::with_capacity(self.aft.len());
+        for (i, (line, steps)) in self.aft.iter().enumerate() {
+            let eq = LineEquations {
+                line,
+                density,
+                frame,
+            };
+            if i == 0 {
+                point.tangent = eq.balanced_free_end_direction(&start);
+            }
+            point =
+                line::integrate(&eq, point, *steps, None).map_err(|f| line_error(&line.name, f))?;
+            let forward = self.aft.get(i + 1).map_or("body", |(l, _)| l.name.as_str());
+            junctions.push(Junction {
+                name: format!("{forward}/{}", line.name),
+                tension: point.tension,
+            });
+        }
+        junctions.reverse();
+        Ok((point, junctions))
+    }
+
+    /// Integrates the faired cable up from the body, whose cable pull is `pull` [N].
+    fn cable_top(&self, frame: Frame, pull: &Vector3<f64>) -> Result<LinePoint, SolveError> {
+        let tension = pull.norm();
+        if tension == 0.0 {
+            return Err(SolveError::NoSteadyConfiguration {
+                reason: "the body puts no load on the cable".into(),
+                residual: 0.0,
+            });
+        }
+        let eq = LineEquations {
+            line: &self.cable,
+            density: self.system.water.density,
+            frame,
+        };
+        let start = LinePoint {
+            tension,
+            tangent: pull / tension,
+            position: Vector3::zeros(),
+        };
+        line::integrate(&eq, start, self.cable_steps, None)
+            .map_err(|f| line_error(&self.cable.name, f))
+    }
+
+    fn straight(&self, c: &Condition, guess: Attitude) -> Result<Straight, SolveError> {
+        let frame = Frame::Straight {
+            speed: c.ship_speed,
+        };
+        let (tail_force, junctions) = if self.aft.is_empty() {
+            (Vector3::zeros(), Vec::new())
+        } else {
+            let (top, junctions) = self.aft_chain(frame, Vector3::zeros())?;
+            (-top.tension_vector(), junctions)
+        };
+        let eq = body::solve(
+            &self.system.body,
+            &self.surroundings(frame),
+            &tail_force,
+            guess,
+        )?;
+        let top = self.cable_top(frame, &eq.cable_pull)?;
+        let a = eq.attitude;
+        let solution = SteadySolution {
+            condition: *c,
+            heading_difference: -a.yaw,
+            drift_angle: 0.0,
+            towpoint_lag: 0.0,
+            body_lag: 0.0,
+            body_yaw: a.yaw,
+            body_roll: a.roll,
+            body_pitch: a.pitch,
+            body_depth: -top.position.z,
+            body_trail: top.position.x,
+            body_cross_trail: -top.position.y,
+            body_speed: c.ship_speed,
+            body_turn_radius: None,
+            ship_turn_radius: None,
+            towpoint_tension: top.tension,
+            body_tension: eq.cable_pull.norm(),
+            junctions,
+            iterations: 0,
+        };
+        Ok(Straight {
+            solution,
+            attitude: a,
+        })
+    }
+
+    /// One trial of the body radius `radius_offset` = Rd - Rtp [m]: the body, the trailing
+    /// lines matched to the body's tail, and the faired cable; the residual is the cable top's
+    /// radius minus the tow point's [m].
+    fn turn_trial(
+        &self,
+        c: &Condition,
+        towpoint_radius: f64,
+        radius_offset: f64,
+        guess: &mut TurnGuess,
+    ) -> Result<TurnTrial, SolveError> {
+        let sign = c.turn_rate.signum();
+        let body_radius = towpoint_radius + radius_offset;
+        if body_radius <= 0.0 {
+            return Err(SolveError::NoSteadyConfiguration {
+                reason: "the body would have to be at the turn centre".into(),
+                residual: radius_offset,
+            });
+        }
+        // Body at (0, -sign Rd): it moves along +x, the centre on the inside.
+        let origin = Vector3::new(0.0, -sign * body_radius, 0.0);
+        let frame = Frame::Turn {
+            yaw_rate: c.turn_rate,
+            origin,
+        };
+        let around = self.surroundings(frame);
+        let mut attitude = guess.attitude;
+        let mut pull = Vector3::zeros();
+        let mut junctions = Vec::new();
+        let mut converged = false;
+        let mut change = f64::INFINITY;
+        for _ in 0..MAX_COUPLING_PASSES {
+            let tail = body::tail_point(&self.system.body, &attitude);
+            let tail_force = if self.aft.is_empty() {
+                Vector3::zeros()
+            } else {
+                let (force, j) = self.matched_aft_chain(frame, body_radius, sign, &tail, guess)?;
+                junctions = j;
+                force
+            };
+            let eq = body::solve(&self.system.body, &around, &tail_force, attitude)?;
+            attitude = eq.attitude;
+            pull = eq.cable_pull;
+            change = (body::tail_point(&self.system.body, &attitude) - tail).norm();
+            if change < COUPLING_TOLERANCE {
+                converged = true;
+                break;
+            }
+        }
+        if !converged {
+            return Err(SolveError::NonConvergence {
+                what: "body/trailing-line coupling",
+                iterations: MAX_COUPLING_PASSES,
+                residual: change,
+            });
+        }
+        guess.attitude = attitude;
+        let top = self.cable_top(frame, &pull)?;
+        let p = top.position;
+        // |O + p|^2 - Rtp^2 without cancellation at large radii.
+        let difference = radius_offset * (2.0 * towpoint_radius + radius_offset)
+            + 2.0 * (origin.x * p.x + origin.y * p.y)
+            + p.x * p.x
+            + p.y * p.y;
+        let top_radius = (origin.x + p.x).hypot(origin.y + p.y);
+        Ok(TurnTrial {
+            body_radius,
+            origin,
+            top,
+            bottom_tension: pull.norm(),
+            attitude,
+            junctions,
+            tail_radius_offset: guess.tail_radius_offset,
+            tail_polar_angle: guess.tail_polar_angle,
+            residual: difference / (top_radius + towpoint_radius),
+        })
+    }
+
+    /// The trailing lines matched so that the top of the foremost reaches the body's tail at
+    /// local `tail` [m]; returns the tether's pull on the body [N] and the junction tensions.
+    fn matched_aft_chain(
+        &self,
+        frame: Frame,
+        body_radius: f64,
+        sign: f64,
+        tail: &Vector3<f64>,
+        guess: &mut TurnGuess,
+    ) -> Result<(Vector3<f64>, Vec<Junction>), SolveError> {
+        // Local unit vectors at the body: outward-from-centre is -c_hat; motion is +x.
+        let c_hat = Vector3::new(0.0, -sign, 0.0);
+        let origin = c_hat * body_radius;
+        let motion = Vector3::x();
+        let gamma = guess.tail_polar_angle;
+        let start_for = |epsilon: f64| {
+            let half = (0.5 * gamma).sin();
+            c_hat * (epsilon * gamma.cos() - 2.0 * body_radius * half * half)
+                + motion * ((body_radius + epsilon) * gamma.sin())
+        };
+        let radius_difference = |p: &Vector3<f64>| {
+            // |O + p| - |O + tail| (horizontal) without cancellation.
+            let d = 2.0 * (origin.x * (p.x - tail.x) + origin.y * (p.y - tail.y))
+                + p.x * p.x
+                + p.y * p.y
+                - tail.x * tail.x
+                - tail.y * tail.y;
+            let sum = (origin.x + p.x).hypot(origin.y + p.y)
+                + (origin.x + tail.x).hypot(origin.y + tail.y);
+            d / sum
+        };
+        let mut last: Option<(f64, LinePoint, Vec<Junction>)> = None;
+        let root = roots::find_root(
+            |epsilon| {
+                let (top, junctions) = self.aft_chain(frame, start_for(epsilon))?;
+                let r = radius_difference(&top.position);
+                last = Some((epsilon, top, junctions));
+                Ok(r)
+            },
+            guess.tail_radius_offset,
+            1.0,
+            -body_radius,
+            body_radius,
+            TAIL_TOLERANCE,
+            60,
+        )
+        .map_err(|e| root_error(e, "trailing-line radius matching"))?;
+        let (top, junctions) = match last {
+            Some((epsilon, top, junctions)) if epsilon == root.x => (top, junctions),
+            _ => self.aft_chain(frame, start_for(root.x))?,
+        };
+        guess.tail_radius_offset = root.x;
+        // Rotate the chain about the turn axis so that its top lands on the tail.
+        let a = top.position;
+        let cross =
+            origin.x * (tail.y - a.y) - origin.y * (tail.x - a.x) + (a.x * tail.y - a.y * tail.x);
+        let dot = body_radius * body_radius
+            + origin.x * (a.x + tail.x)
+            + origin.y * (a.y + tail.y)
+            + a.x * tail.x
+            + a.y * tail.y;
+        let zeta = cross.atan2(dot);
+        guess.tail_polar_angle = gamma + sign * zeta;
+        let pull_on_chain =
+            Rotation3::from_axis_angle(&Vector3::z_axis(), zeta) * top.tension_vector();
+        Ok((-pull_on_chain, junctions))
+    }
+
+    fn turn(
+        &self,
+        c: &Condition,
+        warm: &WarmStart,
+    ) -> Result<(SteadySolution, WarmStart), SolveError> {
+        let sign = c.turn_rate.signum();
+        let geometry = ship::turn_geometry(&self.system.ship, c.ship_speed, c.turn_rate);
+        let rtp = geometry.towpoint_radius;
+        let scope_h = warm.horizontal_scope;
+        // Tractrix estimate: the body runs inside on sqrt(Rtp^2 - L^2).
+        let tractrix_offset = |radius: f64, length: f64| {
+            if length < radius {
+                -length * length / (radius + (radius * radius - length * length).sqrt())
+            } else {
+                -0.5 * radius
+            }
+        };
+        let mirror = if warm.turn_sign != 0.0 && warm.turn_sign != sign {
+            -1.0
+        } else {
+            1.0
+        };
+        let radius_offset = if warm.radius_offset.is_finite() && warm.towpoint_radius.is_finite() {
+            // The offset scales as 1/R.
+            warm.radius_offset * warm.towpoint_radius / rtp
+        } else {
+            tractrix_offset(rtp, scope_h)
+        };
+        let body_radius_guess = rtp + radius_offset;
+        let aft_length: f64 = self.aft.iter().map(|(l, _)| l.length).sum();
+        let (tail_offset, tail_angle) = if warm.tail_radius_offset.is_finite()
+            && warm.tail_polar_angle.is_finite()
+            && warm.towpoint_radius.is_finite()
+        {
+            let old_body = warm.towpoint_radius + warm.radius_offset;
+            let scale = old_body / body_radius_guess;
+            (
+                warm.tail_radius_offset * scale,
+                warm.tail_polar_angle * scale,
+            )
+        } else {
+            let offset = tractrix_offset(body_radius_guess, aft_length);
+            (offset, -(aft_length / body_radius_guess).min(1.0).asin())
+        };
+        let mut guess = TurnGuess {
+            attitude: Attitude {
+                roll: mirror * warm.attitude[0],
+                pitch: warm.attitude[1],
+                yaw: mirror * warm.attitude[2],
+            },
+            tail_radius_offset: tail_offset,
+            tail_polar_angle: tail_angle,
+        };
+        let tolerance = self.options.radius_tolerance;
+        let mut trials: Vec<TurnTrial> = Vec::new();
+        let (root, evaluations) = match self.options.radius_method {
+            RadiusMethod::Bracketed => {
+                let r = roots::find_root(
+                    |offset| {
+                        let trial = self.turn_trial(c, rtp, offset, &mut guess)?;
+                        let residual = trial.residual;
+                        if trials.len() > 2 {
+                            trials.remove(0);
+                        }
+                        trials.push(trial);
+                        Ok(residual)
+                    },
+                    radius_offset,
+                    1.0,
+                    -rtp * (1.0 - 1e-9),
+                    rtp,
+                    tolerance,
+                    self.options.max_iterations,
+                )
+                .map_err(|e| root_error(e, "turn-radius matching"))?;
+                (r.x, r.evaluations)
+            }
+            RadiusMethod::PaperFixedPoint => {
+                let mut offset = radius_offset;
+                let mut n = 0;
+                loop {
+                    n += 1;
+                    let trial = self.turn_trial(c, rtp, offset, &mut guess)?;
+                    let residual = trial.residual;
+                    // Rd(n+1) = Rtp Rd(n) / Rt(n), with Rt = Rtp + residual.
+                    let next = rtp * (offset - residual) / (rtp + residual);
+                    trials.clear();
+                    trials.push(trial);
+                    if (next - offset).abs() < tolerance {
+                        break;
+                    }
+                    if n >= self.options.max_iterations {
+                        return Err(SolveError::NonConvergence {
+                            what: "turn-radius fixed-point iteration",
+                            iterations: n,
+                            residual,
+                        });
+                    }
+                    offset = next;
+                }
+                (offset, n)
+            }
+        };
+        let trial = match trials.iter().rev().find(|t| t.body_radius == rtp + root) {
+            Some(t) => t.clone(),
+            None => self.turn_trial(c, rtp, root, &mut guess)?,
+        };
+        Ok(self.turn_solution(c, &geometry, trial, evaluations))
+    }
+
+    fn turn_solution(
+        &self,
+        c: &Condition,
+        geometry: &ship::TurnGeometry,
+        trial: TurnTrial,
+        iterations: usize,
+    ) -> (SteadySolution, WarmStart) {
+        let sign = c.turn_rate.signum();
+        let (o, p) = (trial.origin, trial.top.position);
+        // Signed polar angle from the body to the cable top (positive = about +z).
+        let body_lag = (o.x * p.y - o.y * p.x)
+            .atan2(trial.body_radius * trial.body_radius + o.x * p.x + o.y * p.y);
+        let heading = body_lag + geometry.towpoint_lag + geometry.drift_angle;
+        let (sin_h, cos_h) = heading.sin_cos();
+        let trail = p.x * cos_h + p.y * sin_h;
+        let cross_trail = -(-p.x * sin_h + p.y * cos_h);
+        let a = trial.attitude;
+        let solution = SteadySolution {
+            condition: *c,
+            heading_difference: geometry.drift_angle + geometry.towpoint_lag + body_lag - a.yaw,
+            drift_angle: geometry.drift_angle,
+            towpoint_lag: geometry.towpoint_lag,
+            body_lag,
+            body_yaw: a.yaw,
+            body_roll: a.roll,
+            body_pitch: a.pitch,
+            body_depth: -p.z,
+            body_trail: trail,
+            body_cross_trail: cross_trail,
+            body_speed: c.turn_rate.abs() * trial.body_radius,
+            body_turn_radius: Some(trial.body_radius),
+            ship_turn_radius: Some(geometry.ship_radius),
+            towpoint_tension: trial.top.tension,
+            body_tension: trial.bottom_tension,
+            junctions: trial.junctions,
+            iterations,
+        };
+        let warm = WarmStart {
+            radius_offset: trial.body_radius - geometry.towpoint_radius,
+            towpoint_radius: geometry.towpoint_radius,
+            attitude: [a.roll, a.pitch, a.yaw],
+            tail_radius_offset: trial.tail_radius_offset,
+            tail_polar_angle: trial.tail_polar_angle,
+            turn_sign: sign,
+            horizontal_scope: p.x.hypot(p.y),
+        };
+        (solution, warm)
+    }
+}
+
+/// The guesses a turn carries from trial to trial.
+struct TurnGuess {
+    attitude: Attitude,
+    tail_radius_offset: f64,
+    tail_polar_angle: f64,
+}
+
+fn root_error(e: RootError<SolveError>, what: &'static str) -> SolveError {
+    match e {
+        RootError::Function(e) => e,
+        RootError::NoBracket { residual, .. } => SolveError::NoSteadyConfiguration {
+            reason: format!(
+                "{what} found no radius at which the lines meet (scope too long for the turn?)"
+            ),
+            residual,
+        },
+        RootError::NoConvergence {
+            residual,
+            evaluations,
+            ..
+        } => SolveError::NonConvergence {
+            what,
+            iterations: evaluations,
+            residual,
+        },
     }
 }
