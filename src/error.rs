@@ -34,7 +34,7 @@ pub enum SolveError {
     NoSteadyConfiguration {
         /// Why.
         reason: String,
-        /// The smallest matching residual found [m].
+        /// The smallest matching residual found [m]; NaN where no radius residual applies.
         residual: f64,
     },
 }

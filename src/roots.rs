@@ -34,9 +34,10 @@ pub struct Root {
 /// Finds a root of `f` near `x0` and brackets it before Brent's method polishes it.
 ///
 /// The first trial is the Newton step with `slope_guess` (an estimate of f'); later trials are
-/// secant steps stretched by half again, so that they overshoot the root and close a bracket
-/// quickly; a trial that makes |f| grow turns the search round. All trials stay inside
-/// `[lower, upper]`. Brent's method then finds the root to `tolerance` in x.
+/// secant steps, and once two trials straddle the root Brent's method takes over; a trial that
+/// makes |f| grow turns the search round. All trials stay inside
+/// `[lower, upper]`. Brent's method then finds the root to `tolerance` in x. A secant step
+/// shorter than the tolerance ends the search at once (a warm start near the root).
 pub fn find_root<E>(
     mut f: impl FnMut(f64) -> Result<f64, E>,
     x0: f64,
@@ -61,6 +62,9 @@ pub fn find_root<E>(
     }
     let (mut best, mut best_residual) = (a, fa.abs());
     let first_step = -fa / slope_guess;
+    if first_step.abs() <= 0.5 * tolerance {
+        return Ok(Root { x: a, residual: fa, evaluations });
+    }
     let mut b = (a + first_step).clamp(lower, upper);
     loop {
         if evaluations >= max_evaluations || b == a {
@@ -108,11 +112,15 @@ pub fn find_root<E>(
             };
         }
         let next = if fb.abs() < fa.abs() {
-            // Progress: a stretched secant step, to overshoot the root.
             let secant = -fb * (b - a) / (fb - fa);
+            if secant.abs() <= 0.5 * tolerance {
+                // The secant iteration has converged without needing a bracket.
+                return Ok(Root { x: b, residual: fb, evaluations });
+            }
+            // Progress: a secant step (superlinear near the root; an overshoot closes a bracket).
             a = b;
             fa = fb;
-            b + 1.5 * secant
+            b + secant
         } else {
             // Going the wrong way (or stalled): look beyond the anchor on the other side.
             a - 2.0 * (b - a)

@@ -361,8 +361,8 @@ struct TurnTrial {
 fn line_error(name: &str, failure: LineFailure) -> SolveError {
     match failure {
         LineFailure::Slack { s, tension } => SolveError::NoSteadyConfiguration {
-            reason: format!("the {name} would go slack {s:.2} m from its lower end"),
-            residual: tension,
+            reason: format!("the {name} would go slack {s:.2} m from its lower end (tension {tension:.1} N)"),
+            residual: f64::NAN,
         },
         LineFailure::NotFinite { s } => SolveError::NoSteadyConfiguration {
             reason: format!("the {name} equations broke down {s:.2} m from its lower end"),

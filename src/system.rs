@@ -789,11 +789,12 @@ impl WingedBody {
             centre_of_gravity: [-0.25, 0.0, 0.45],
             // Representative: the buoyant sonar dome sits above the ballast.
             centre_of_buoyancy: [-0.25, 0.0, 0.30],
-            // Representative: fins and wing put the centre of pressure 0.8 m aft of the tow point,
-            // which makes the body weathervane into its flow.
-            hydrodynamic_centre: [-0.8, 0.0, 0.35],
-            // Representative: tether shackle at the tail, 2.0 m aft.
-            tail_attachment: [-2.0, 0.0, 0.30],
+            // Representative: tail fins and wing put the centre of pressure 1.2 m aft of the tow
+            // point, which makes the body weathervane into its flow.
+            hydrodynamic_centre: [-1.2, 0.0, 0.35],
+            // Representative: tether shackle 1.0 m aft of the tow point, under the fins, so
+            // that the tether's sideways pull in a turn yaws the body by well under 1 deg.
+            tail_attachment: [-1.0, 0.0, 0.30],
             // Representative: planform reference area and body length.
             reference_area: 1.0,
             reference_length: 4.0,
@@ -803,8 +804,8 @@ impl WingedBody {
             // (low aspect ratio).
             lift_coefficient: -0.30,
             lift_slope: 2.5,
-            // Representative: fins give side force -1.5 per rad of sideslip.
-            side_force_slope: -1.5,
+            // Representative: tail fins of about 0.5 m^2 each side give -3 per rad of sideslip.
+            side_force_slope: -3.0,
             // Representative: no camber moment; the body's own moment slope is destabilising
             // (Munk moment), the fins at the hydrodynamic centre more than make up for it.
             pitch_moment_coefficient: 0.0,
