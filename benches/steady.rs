@@ -16,7 +16,9 @@ fn condition(turn_rate_deg_per_s: f64) -> Condition {
 
 fn steady(c: &mut Criterion) {
     let solver = SteadySolver::new(TowedSystem::default_system());
-    c.bench_function("straight tow", |b| b.iter(|| solver.solve_cold(black_box(&condition(0.0))).unwrap()));
+    c.bench_function("straight tow", |b| {
+        b.iter(|| solver.solve_cold(black_box(&condition(0.0))).unwrap())
+    });
     c.bench_function("steady turn 1 deg/s, cold", |b| {
         b.iter(|| solver.solve_cold(black_box(&condition(1.0))).unwrap())
     });

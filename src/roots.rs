@@ -29,6 +29,8 @@ pub struct Root {
     pub residual: f64,
     /// Function evaluations used (bracketing included).
     pub evaluations: usize,
+    /// The last secant slope seen (or the caller's guess): a slope guess for a nearby problem.
+    pub slope: f64,
 }
 
 /// Finds a root of `f` near `x0` and brackets it before Brent's method polishes it.
@@ -58,12 +60,18 @@ pub fn find_root<E>(
             x: a,
             residual: 0.0,
             evaluations,
+            slope: slope_guess,
         });
     }
     let (mut best, mut best_residual) = (a, fa.abs());
     let first_step = -fa / slope_guess;
     if first_step.abs() <= 0.5 * tolerance {
-        return Ok(Root { x: a, residual: fa, evaluations });
+        return Ok(Root {
+            x: a,
+            residual: fa,
+            evaluations,
+            slope: slope_guess,
+        });
     }
     let mut b = (a + first_step).clamp(lower, upper);
     loop {
@@ -79,11 +87,17 @@ pub fn find_root<E>(
             best = b;
             best_residual = fb.abs();
         }
+        let slope = if b != a {
+            (fb - fa) / (b - a)
+        } else {
+            slope_guess
+        };
         if fb == 0.0 {
             return Ok(Root {
                 x: b,
                 residual: 0.0,
                 evaluations,
+                slope,
             });
         }
         if fa.signum() != fb.signum() {
@@ -96,10 +110,11 @@ pub fn find_root<E>(
                 tolerance,
                 max_evaluations,
             ) {
-                Ok((x, residual)) => Ok(Root {
+                Ok((x, residual, slope)) => Ok(Root {
                     x,
                     residual,
                     evaluations,
+                    slope,
                 }),
                 Err(RootError::NoConvergence { x, residual, .. }) => {
                     Err(RootError::NoConvergence {
@@ -112,10 +127,15 @@ pub fn find_root<E>(
             };
         }
         let next = if fb.abs() < fa.abs() {
-            let secant = -fb * (b - a) / (fb - fa);
+            let secant = -fb / slope;
             if secant.abs() <= 0.5 * tolerance {
                 // The secant iteration has converged without needing a bracket.
-                return Ok(Root { x: b, residual: fb, evaluations });
+                return Ok(Root {
+                    x: b,
+                    residual: fb,
+                    evaluations,
+                    slope,
+                });
             }
             // Progress: a secant step (superlinear near the root; an overshoot closes a bracket).
             a = b;
@@ -129,7 +149,8 @@ pub fn find_root<E>(
     }
 }
 
-/// Brent's method on a bracket `[a, b]` with `f(a) f(b) < 0`; returns the root and f there.
+/// Brent's method on a bracket `[a, b]` with `f(a) f(b) < 0`; returns the root, f there and the
+/// secant slope of the last two points.
 fn brent<E>(
     f: &mut impl FnMut(f64) -> Result<f64, RootError<E>>,
     mut a: f64,
@@ -138,7 +159,7 @@ fn brent<E>(
     mut fb: f64,
     tolerance: f64,
     max_evaluations: usize,
-) -> Result<(f64, f64), RootError<E>> {
+) -> Result<(f64, f64, f64), RootError<E>> {
     if fa.abs() < fb.abs() {
         std::mem::swap(&mut a, &mut b);
         std::mem::swap(&mut fa, &mut fb);
@@ -164,7 +185,7 @@ fn brent<E>(
         let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * tolerance;
         let m = 0.5 * (c - b);
         if m.abs() <= tol || fb == 0.0 {
-            return Ok((b, fb));
+            return Ok((b, fb, (fb - fc) / (b - c)));
         }
         if e.abs() >= tol && fa.abs() > fb.abs() {
             let s = fb / fa;
@@ -186,6 +207,10 @@ fn brent<E>(
             if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
                 e = d;
                 d = p / q;
+                if d.abs() <= 0.5 * tolerance {
+                    // The interpolation step is below the tolerance: b is the root to within it.
+                    return Ok((b, fb, (fb - fa) / (b - a)));
+                }
             } else {
                 d = m;
                 e = m;

@@ -47,7 +47,7 @@ pub struct SolverOptions {
 impl Default for SolverOptions {
     fn default() -> Self {
         SolverOptions {
-            max_step: 2.0,
+            max_step: 4.0,
             radius_tolerance: 1e-6,
             max_iterations: 60,
             radius_method: RadiusMethod::Bracketed,
@@ -124,11 +124,13 @@ pub struct WarmStart {
     pub turn_sign: f64,
     /// Horizontal distance from the body to the ship's tow point in the last solve [m].
     pub horizontal_scope: f64,
+    /// d(cable-top radius)/d(body radius) of the last turn's matching [-] (NaN: unknown).
+    pub radius_slope: f64,
 }
 
 impl WarmStart {
     /// Number of reals in [`WarmStart::to_array`].
-    pub const LEN: usize = 9;
+    pub const LEN: usize = 10;
 
     /// The warm start as reals, for an FMU state.
     pub fn to_array(&self) -> [f64; Self::LEN] {
@@ -142,6 +144,7 @@ impl WarmStart {
             self.tail_polar_angle,
             self.turn_sign,
             self.horizontal_scope,
+            self.radius_slope,
         ]
     }
 
@@ -156,6 +159,7 @@ impl WarmStart {
             tail_polar_angle: v[6],
             turn_sign: v[7],
             horizontal_scope: v[8],
+            radius_slope: v[9],
         })
     }
 }
@@ -242,6 +246,7 @@ impl SteadySolver {
                     .solution
                     .body_trail
                     .hypot(straight.solution.body_cross_trail),
+                radius_slope: warm.map_or(f64::NAN, |w| w.radius_slope),
             };
             return Ok((straight.solution, warm_out));
         }
@@ -258,6 +263,7 @@ impl SteadySolver {
                     tail_polar_angle: f64::NAN,
                     turn_sign: 0.0,
                     horizontal_scope: straight.solution.body_trail,
+                    radius_slope: f64::NAN,
                 }
             }
         };
@@ -323,10 +329,10 @@ pub const MAX_TURN_RATE: f64 = 10.0 * std::f64::consts::PI / 180.0;
 const MAX_COUPLING_PASSES: usize = 40;
 
 /// Tail position change that ends the body/tail coupling [m].
-const COUPLING_TOLERANCE: f64 = 1e-9;
+const COUPLING_TOLERANCE: f64 = 1e-7;
 
 /// Tail-radius matching tolerance [m].
-const TAIL_TOLERANCE: f64 = 1e-9;
+const TAIL_TOLERANCE: f64 = 1e-8;
 
 /// A system set up for one scope: the lines' properties and step counts.
 struct Model<'a> {
@@ -361,7 +367,9 @@ struct TurnTrial {
 fn line_error(name: &str, failure: LineFailure) -> SolveError {
     match failure {
         LineFailure::Slack { s, tension } => SolveError::NoSteadyConfiguration {
-            reason: format!("the {name} would go slack {s:.2} m from its lower end (tension {tension:.1} N)"),
+            reason: format!(
+                "the {name} would go slack {s:.2} m from its lower end (tension {tension:.1} N)"
+            ),
             residual: f64::NAN,
         },
         LineFailure::NotFinite { s } => SolveError::NoSteadyConfiguration {
@@ -621,7 +629,7 @@ impl<'a> Model<'a> {
                 Ok(r)
             },
             guess.tail_radius_offset,
-            1.0,
+            guess.tail_slope,
             -body_radius,
             body_radius,
             TAIL_TOLERANCE,
@@ -633,6 +641,9 @@ impl<'a> Model<'a> {
             _ => self.aft_chain(frame, start_for(root.x))?,
         };
         guess.tail_radius_offset = root.x;
+        if root.slope.is_finite() && root.slope > 0.0 {
+            guess.tail_slope = root.slope;
+        }
         // Rotate the chain about the turn axis so that its top lands on the tail.
         let a = top.position;
         let cross =
@@ -701,9 +712,11 @@ impl<'a> Model<'a> {
             },
             tail_radius_offset: tail_offset,
             tail_polar_angle: tail_angle,
+            tail_slope: 1.0,
         };
         let tolerance = self.options.radius_tolerance;
         let mut trials: Vec<TurnTrial> = Vec::new();
+        let mut radius_slope = f64::NAN;
         let (root, evaluations) = match self.options.radius_method {
             RadiusMethod::Bracketed => {
                 let r = roots::find_root(
@@ -717,13 +730,18 @@ impl<'a> Model<'a> {
                         Ok(residual)
                     },
                     radius_offset,
-                    1.0,
+                    if warm.radius_slope.is_finite() && warm.radius_slope > 0.0 {
+                        warm.radius_slope
+                    } else {
+                        1.0
+                    },
                     -rtp * (1.0 - 1e-9),
                     rtp,
                     tolerance,
                     self.options.max_iterations,
                 )
                 .map_err(|e| root_error(e, "turn-radius matching"))?;
+                radius_slope = r.slope;
                 (r.x, r.evaluations)
             }
             RadiusMethod::PaperFixedPoint => {
@@ -756,7 +774,9 @@ impl<'a> Model<'a> {
             Some(t) => t.clone(),
             None => self.turn_trial(c, rtp, root, &mut guess)?,
         };
-        Ok(self.turn_solution(c, &geometry, trial, evaluations))
+        let (solution, mut warm_out) = self.turn_solution(c, &geometry, trial, evaluations);
+        warm_out.radius_slope = radius_slope;
+        Ok((solution, warm_out))
     }
 
     fn turn_solution(
@@ -804,6 +824,7 @@ impl<'a> Model<'a> {
             tail_polar_angle: trial.tail_polar_angle,
             turn_sign: sign,
             horizontal_scope: p.x.hypot(p.y),
+            radius_slope: f64::NAN,
         };
         (solution, warm)
     }
@@ -814,6 +835,8 @@ struct TurnGuess {
     attitude: Attitude,
     tail_radius_offset: f64,
     tail_polar_angle: f64,
+    /// d(top radius)/d(tail radius) of the trailing lines, from the last match.
+    tail_slope: f64,
 }
 
 fn root_error(e: RootError<SolveError>, what: &'static str) -> SolveError {

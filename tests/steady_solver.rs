@@ -11,7 +11,11 @@ fn deg_per_s(x: f64) -> f64 {
 
 /// The paper's trial condition: 15 kn, 520 ft payed out (paper Tables 5, 7).
 fn trial(turn_rate_deg_per_s: f64) -> Condition {
-    Condition { ship_speed: 15.0 * KNOT, turn_rate: deg_per_s(turn_rate_deg_per_s), cable_payed_out: 520.0 * FOOT }
+    Condition {
+        ship_speed: 15.0 * KNOT,
+        turn_rate: deg_per_s(turn_rate_deg_per_s),
+        cable_payed_out: 520.0 * FOOT,
+    }
 }
 
 fn default_solver() -> SteadySolver {
@@ -19,15 +23,25 @@ fn default_solver() -> SteadySolver {
 }
 
 fn solve(condition: &Condition) -> SteadySolution {
-    default_solver().solve_cold(condition).unwrap_or_else(|e| panic!("{condition:?}: {e}"))
+    default_solver()
+        .solve_cold(condition)
+        .unwrap_or_else(|e| panic!("{condition:?}: {e}"))
 }
 
 /// A weightless, dragless link of `length` [m] towing a point body that has drag only.
 fn tractrix_system(length: f64) -> TowedSystem {
     TowedSystem {
         description: "tractrix oracle".into(),
-        water: Water { density: 1025.0, gravity: 9.80665 },
-        ship: Ship { length: 100.0, towpoint_aft_of_cg: Some(0.0), drift_model: DriftModel::None, drum_to_water: 0.0 },
+        water: Water {
+            density: 1025.0,
+            gravity: 9.80665,
+        },
+        ship: Ship {
+            length: 100.0,
+            towpoint_aft_of_cg: Some(0.0),
+            drift_model: DriftModel::None,
+            drum_to_water: 0.0,
+        },
         cable: LineSpec::General {
             name: "link".into(),
             length,
@@ -40,7 +54,12 @@ fn tractrix_system(length: f64) -> TowedSystem {
             normal_added_mass: 0.0,
             axial_stiffness: None,
         },
-        body: BodySpec::Point(PointBody { mass: 0.0, displaced_volume: 0.0, drag_area: 0.5, added_mass_coefficient: 0.0 }),
+        body: BodySpec::Point(PointBody {
+            mass: 0.0,
+            displaced_volume: 0.0,
+            drag_area: 0.5,
+            added_mass_coefficient: 0.0,
+        }),
         trailing: vec![],
     }
 }
@@ -51,13 +70,27 @@ fn tractrix_body_runs_inside_on_the_chord_radius_and_lags_by_asin() {
     let (length, speed, radius) = (100.0, 5.0, 400.0);
     let solver = SteadySolver::new(tractrix_system(length));
     for sign in [1.0, -1.0] {
-        let c = Condition { ship_speed: speed, turn_rate: sign * speed / radius, cable_payed_out: length };
+        let c = Condition {
+            ship_speed: speed,
+            turn_rate: sign * speed / radius,
+            cable_payed_out: length,
+        };
         let s = solver.solve_cold(&c).unwrap();
         let body_radius = s.body_turn_radius.unwrap();
         let expected = (radius * radius - length * length).sqrt();
-        assert!((body_radius - expected).abs() < 1e-5, "radius {body_radius} vs {expected}");
-        assert!((s.body_lag - sign * (length / radius).asin()).abs() < 1e-8, "lag {}", s.body_lag);
-        assert!((s.heading_difference - s.body_lag).abs() < 1e-12, "point body, no drift: DH = eta");
+        assert!(
+            (body_radius - expected).abs() < 1e-5,
+            "radius {body_radius} vs {expected}"
+        );
+        assert!(
+            (s.body_lag - sign * (length / radius).asin()).abs() < 1e-8,
+            "lag {}",
+            s.body_lag
+        );
+        assert!(
+            (s.heading_difference - s.body_lag).abs() < 1e-12,
+            "point body, no drift: DH = eta"
+        );
         assert!(s.body_depth.abs() < 1e-9);
     }
 }
@@ -75,17 +108,26 @@ fn port_and_starboard_turns_mirror() {
             (stbd.body_lag, port.body_lag),
         ];
         for (a, b) in odd {
-            assert!((a + b).abs() <= 1e-9 * a.abs().max(1.0), "odd: {a} vs {b} at {rate} deg/s");
+            assert!(
+                (a + b).abs() <= 1e-9 * a.abs().max(1.0),
+                "odd: {a} vs {b} at {rate} deg/s"
+            );
         }
         let even = [
             (stbd.body_depth, port.body_depth),
             (stbd.towpoint_tension, port.towpoint_tension),
             (stbd.body_trail, port.body_trail),
             (stbd.body_pitch, port.body_pitch),
-            (stbd.body_turn_radius.unwrap(), port.body_turn_radius.unwrap()),
+            (
+                stbd.body_turn_radius.unwrap(),
+                port.body_turn_radius.unwrap(),
+            ),
         ];
         for (a, b) in even {
-            assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "even: {a} vs {b} at {rate} deg/s");
+            assert!(
+                (a - b).abs() <= 1e-9 * a.abs().max(1.0),
+                "even: {a} vs {b} at {rate} deg/s"
+            );
         }
     }
 }
@@ -98,15 +140,25 @@ fn slow_turns_tend_continuously_to_straight_tow() {
     for rate in [1e-2, 1e-3, 1e-4, 1e-6] {
         let s = solve(&trial(rate));
         let scale = rate / 1e-2;
-        assert!((s.body_depth - straight.body_depth).abs() < 0.01 * scale + 1e-6, "depth at {rate}");
-        assert!((s.body_trail - straight.body_trail).abs() < 0.05 * scale + 1e-6, "trail at {rate}");
+        assert!(
+            (s.body_depth - straight.body_depth).abs() < 0.01 * scale + 1e-6,
+            "depth at {rate}"
+        );
+        assert!(
+            (s.body_trail - straight.body_trail).abs() < 0.05 * scale + 1e-6,
+            "trail at {rate}"
+        );
         assert!((s.towpoint_tension - straight.towpoint_tension).abs() < 5.0 * scale + 1e-3);
         assert!(s.heading_difference > 0.0 && s.heading_difference < previous_dh);
         previous_dh = s.heading_difference;
     }
     // DH vanishes with the rate. (Not quite linearly: the neutral array and drogue resist
     // sideways only through quadratic cross-flow drag, so their deflection grows as sqrt(r).)
-    assert!(previous_dh.to_degrees() < 1e-3, "DH {} deg at 1e-6 deg/s", previous_dh.to_degrees());
+    assert!(
+        previous_dh.to_degrees() < 1e-3,
+        "DH {} deg at 1e-6 deg/s",
+        previous_dh.to_degrees()
+    );
     assert!(straight.heading_difference.abs() < 1e-12 && straight.body_cross_trail.abs() < 1e-9);
 }
 
@@ -117,11 +169,24 @@ fn halving_the_step_changes_dh_by_under_a_thousandth_of_a_degree_and_depth_by_un
     let coarse = SteadySolver::with_options(TowedSystem::default_system(), default);
     let fine = SteadySolver::with_options(
         TowedSystem::default_system(),
-        SolverOptions { max_step: default.max_step / 2.0, ..default },
+        SolverOptions {
+            max_step: default.max_step / 2.0,
+            ..default
+        },
     );
-    for c in [trial(0.0), trial(0.5), trial(1.2), Condition { ship_speed: 7.5 * KNOT, ..trial(1.0) }] {
+    for c in [
+        trial(0.0),
+        trial(0.5),
+        trial(1.2),
+        Condition {
+            ship_speed: 7.5 * KNOT,
+            ..trial(1.0)
+        },
+    ] {
         let (a, b) = (coarse.solve_cold(&c).unwrap(), fine.solve_cold(&c).unwrap());
-        let dh = (a.heading_difference - b.heading_difference).to_degrees().abs();
+        let dh = (a.heading_difference - b.heading_difference)
+            .to_degrees()
+            .abs();
         let depth = (a.body_depth - b.body_depth).abs();
         assert!(dh < 1e-3, "DH changes by {dh} deg at {c:?}");
         assert!(depth < 1e-3, "depth changes by {depth} m at {c:?}");
@@ -134,10 +199,16 @@ fn papers_fixed_point_radius_iteration_reaches_the_root_finders_answer() {
     let bracketed = default_solver();
     let paper = SteadySolver::with_options(
         TowedSystem::default_system(),
-        SolverOptions { radius_method: RadiusMethod::PaperFixedPoint, ..SolverOptions::default() },
+        SolverOptions {
+            radius_method: RadiusMethod::PaperFixedPoint,
+            ..SolverOptions::default()
+        },
     );
     for rate in [0.25, 1.0, -0.75] {
-        let (a, b) = (bracketed.solve_cold(&trial(rate)).unwrap(), paper.solve_cold(&trial(rate)).unwrap());
+        let (a, b) = (
+            bracketed.solve_cold(&trial(rate)).unwrap(),
+            paper.solve_cold(&trial(rate)).unwrap(),
+        );
         assert!((a.body_turn_radius.unwrap() - b.body_turn_radius.unwrap()).abs() < 1e-5);
         assert!((a.heading_difference - b.heading_difference).abs() < 1e-8);
     }
@@ -149,12 +220,19 @@ fn heading_difference_grows_with_turn_rate_and_falls_with_speed() {
     let mut previous = 0.0;
     for rate in [0.1, 0.25, 0.5, 0.75, 1.0, 1.2] {
         let dh = solve(&trial(rate)).heading_difference;
-        assert!(dh > previous, "DH {dh} at {rate} deg/s not above {previous}");
+        assert!(
+            dh > previous,
+            "DH {dh} at {rate} deg/s not above {previous}"
+        );
         previous = dh;
     }
     let mut previous = f64::INFINITY;
     for knots in [7.5, 10.0, 15.0, 20.0, 30.0] {
-        let dh = solve(&Condition { ship_speed: knots * KNOT, ..trial(0.5) }).heading_difference;
+        let dh = solve(&Condition {
+            ship_speed: knots * KNOT,
+            ..trial(0.5)
+        })
+        .heading_difference;
         assert!(dh < previous, "DH {dh} at {knots} kn not below {previous}");
         previous = dh;
     }
@@ -167,9 +245,20 @@ fn body_runs_inside_the_tow_points_path_in_a_turn() {
     for rate in [0.25, 0.5, 1.0, 1.2] {
         let s = solve(&trial(rate));
         let body_radius = s.body_turn_radius.unwrap();
-        let geometry = towsim::ship::turn_geometry(&TowedSystem::default_system().ship, 15.0 * KNOT, deg_per_s(rate));
-        assert!(body_radius < geometry.towpoint_radius, "body radius {body_radius} at {rate} deg/s");
-        assert!(s.body_cross_trail > 0.0, "cross-trail {} to starboard in a starboard turn", s.body_cross_trail);
+        let geometry = towsim::ship::turn_geometry(
+            &TowedSystem::default_system().ship,
+            15.0 * KNOT,
+            deg_per_s(rate),
+        );
+        assert!(
+            body_radius < geometry.towpoint_radius,
+            "body radius {body_radius} at {rate} deg/s"
+        );
+        assert!(
+            s.body_cross_trail > 0.0,
+            "cross-trail {} to starboard in a starboard turn",
+            s.body_cross_trail
+        );
         assert!(s.body_speed > 0.9 * 15.0 * KNOT);
         assert!(s.body_depth > 50.0 && s.body_depth < 520.0 * FOOT);
     }
@@ -181,7 +270,12 @@ fn warm_start_from_a_nearby_condition_needs_fewer_trials_than_cold() {
     let first = solver.solve(&trial(0.9)).unwrap();
     let warm = solver.solve(&trial(0.95)).unwrap();
     let cold = solver.solve_cold(&trial(0.95)).unwrap();
-    assert!(warm.iterations < cold.iterations || warm.iterations <= 3, "warm {} cold {}", warm.iterations, cold.iterations);
+    assert!(
+        warm.iterations < cold.iterations || warm.iterations <= 3,
+        "warm {} cold {}",
+        warm.iterations,
+        cold.iterations
+    );
     assert!((warm.heading_difference - cold.heading_difference).abs() < 1e-7);
     assert!(first.heading_difference < warm.heading_difference);
 }
@@ -189,15 +283,49 @@ fn warm_start_from_a_nearby_condition_needs_fewer_trials_than_cold() {
 #[test]
 fn bad_conditions_give_named_errors() {
     let solver = default_solver();
-    let err = solver.solve_cold(&Condition { ship_speed: -1.0, ..trial(0.0) }).unwrap_err();
-    assert!(matches!(err, SolveError::InvalidCondition { value, .. } if value == -1.0), "{err}");
-    let err = solver.solve_cold(&Condition { ship_speed: 0.2, ..trial(0.0) }).unwrap_err();
-    assert!(matches!(err, SolveError::SpeedTooLow { speed, .. } if speed == 0.2), "{err}");
-    let err = solver.solve_cold(&Condition { turn_rate: f64::NAN, ..trial(0.0) }).unwrap_err();
+    let err = solver
+        .solve_cold(&Condition {
+            ship_speed: -1.0,
+            ..trial(0.0)
+        })
+        .unwrap_err();
+    assert!(
+        matches!(err, SolveError::InvalidCondition { value, .. } if value == -1.0),
+        "{err}"
+    );
+    let err = solver
+        .solve_cold(&Condition {
+            ship_speed: 0.2,
+            ..trial(0.0)
+        })
+        .unwrap_err();
+    assert!(
+        matches!(err, SolveError::SpeedTooLow { speed, .. } if speed == 0.2),
+        "{err}"
+    );
+    let err = solver
+        .solve_cold(&Condition {
+            turn_rate: f64::NAN,
+            ..trial(0.0)
+        })
+        .unwrap_err();
     assert!(err.to_string().contains("turn rate"), "{err}");
-    let err = solver.solve_cold(&Condition { cable_payed_out: 700.0 * FOOT, ..trial(0.0) }).unwrap_err();
-    assert!(err.to_string().contains("cable payed out") && err.to_string().contains("213.36"), "{err}");
-    let err = solver.solve_cold(&Condition { cable_payed_out: 5.0 * FOOT, ..trial(0.0) }).unwrap_err();
+    let err = solver
+        .solve_cold(&Condition {
+            cable_payed_out: 700.0 * FOOT,
+            ..trial(0.0)
+        })
+        .unwrap_err();
+    assert!(
+        err.to_string().contains("cable payed out") && err.to_string().contains("213.36"),
+        "{err}"
+    );
+    let err = solver
+        .solve_cold(&Condition {
+            cable_payed_out: 5.0 * FOOT,
+            ..trial(0.0)
+        })
+        .unwrap_err();
     assert!(matches!(err, SolveError::InvalidCondition { .. }), "{err}");
 }
 
@@ -205,12 +333,26 @@ fn bad_conditions_give_named_errors() {
 fn scope_too_long_for_the_turn_is_no_steady_configuration() {
     // A 600 ft scope behind a ship turning on a 44 m radius has no steady configuration.
     let err = default_solver()
-        .solve_cold(&Condition { ship_speed: 15.0 * KNOT, turn_rate: deg_per_s(10.0), cable_payed_out: 610.0 * FOOT })
+        .solve_cold(&Condition {
+            ship_speed: 15.0 * KNOT,
+            turn_rate: deg_per_s(10.0),
+            cable_payed_out: 610.0 * FOOT,
+        })
         .unwrap_err();
-    assert!(matches!(err, SolveError::NoSteadyConfiguration { .. }), "{err}");
+    assert!(
+        matches!(err, SolveError::NoSteadyConfiguration { .. }),
+        "{err}"
+    );
     let tractrix = SteadySolver::new(tractrix_system(100.0));
     let err = tractrix
-        .solve_cold(&Condition { ship_speed: 5.0, turn_rate: 5.0 / 80.0, cable_payed_out: 100.0 })
+        .solve_cold(&Condition {
+            ship_speed: 5.0,
+            turn_rate: 5.0 / 80.0,
+            cable_payed_out: 100.0,
+        })
         .unwrap_err();
-    assert!(matches!(err, SolveError::NoSteadyConfiguration { .. }), "{err}");
+    assert!(
+        matches!(err, SolveError::NoSteadyConfiguration { .. }),
+        "{err}"
+    );
 }
