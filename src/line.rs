@@ -628,6 +628,26 @@ mod tests {
     }
 
     #[test]
+    fn elastic_line_stretches_by_the_integral_of_tension_over_stiffness() {
+        // physics.md Sec. 3: dp/ds0 = (1 + T/EA) t. A line started at the critical angle stays
+        // straight with T = T0 + k s, so its length is L + (T0 L + k L^2 / 2) / EA.
+        let (density, speed, cn, ct, d) = (1025.0, 4.0, 1.5, 0.01, 0.1);
+        let r = 0.5 * density * d * cn * speed * speed;
+        let ft = 0.5 * density * std::f64::consts::PI * d * ct * speed * speed;
+        let w = 0.5 * r;
+        let phi_c = critical_angle(w / r);
+        let mut line = bare_line(300.0, w, cn, ct);
+        let ea = 2.0e6;
+        line.axial_stiffness = Some(ea);
+        let eq = LineEquations { line: &line, density, frame: Frame::Straight { speed } };
+        let start = LinePoint { tension: 500.0, tangent: rising(phi_c), position: Vector3::zeros() };
+        let top = integrate(&eq, start, 60, None).unwrap();
+        let k = w * phi_c.sin() + ft * phi_c.cos().powi(2);
+        let stretched = 300.0 + (500.0 * 300.0 + 0.5 * k * 300.0 * 300.0) / ea;
+        assert!((top.position.norm() - stretched).abs() < 1e-9, "{} vs {stretched}", top.position.norm());
+    }
+
+    #[test]
     fn free_end_direction_balances_the_load() {
         let line = bare_line(10.0, 3.0, 1.5, 0.02);
         let eq = LineEquations {
