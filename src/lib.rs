@@ -9,6 +9,7 @@ pub mod body;
 pub mod error;
 pub mod fmi;
 pub mod line;
+pub mod metamodel;
 pub mod rk4;
 pub mod roots;
 pub mod ship;

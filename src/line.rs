@@ -639,12 +639,24 @@ mod tests {
         let mut line = bare_line(300.0, w, cn, ct);
         let ea = 2.0e6;
         line.axial_stiffness = Some(ea);
-        let eq = LineEquations { line: &line, density, frame: Frame::Straight { speed } };
-        let start = LinePoint { tension: 500.0, tangent: rising(phi_c), position: Vector3::zeros() };
+        let eq = LineEquations {
+            line: &line,
+            density,
+            frame: Frame::Straight { speed },
+        };
+        let start = LinePoint {
+            tension: 500.0,
+            tangent: rising(phi_c),
+            position: Vector3::zeros(),
+        };
         let top = integrate(&eq, start, 60, None).unwrap();
         let k = w * phi_c.sin() + ft * phi_c.cos().powi(2);
         let stretched = 300.0 + (500.0 * 300.0 + 0.5 * k * 300.0 * 300.0) / ea;
-        assert!((top.position.norm() - stretched).abs() < 1e-9, "{} vs {stretched}", top.position.norm());
+        assert!(
+            (top.position.norm() - stretched).abs() < 1e-9,
+            "{} vs {stretched}",
+            top.position.norm()
+        );
     }
 
     #[test]

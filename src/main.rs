@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use towsim::metamodel::{self, Matrix, Metamodel};
 use towsim::units::{self, FOOT, KNOT, POUND_FORCE, Quantity};
 use towsim::{Condition, SteadySolution, SteadySolver, TowedSystem};
 
@@ -39,6 +40,24 @@ enum Command {
     },
     /// Print the built-in default system as a system file.
     DefaultSystem,
+    /// Fit the QUICKTOW metamodel to the accurate solver and write it as JSON.
+    Fit {
+        /// Towed-system file (TOML); default: the built-in system.
+        #[arg(long)]
+        system: Option<PathBuf>,
+        /// Fit matrix: the paper's Table 3, or a denser one over the same envelope.
+        #[arg(long, value_enum, default_value = "paper")]
+        matrix: MatrixChoice,
+        /// Output file.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum MatrixChoice {
+    Paper,
+    Dense,
 }
 
 fn main() -> ExitCode {
@@ -87,6 +106,44 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::DefaultSystem => {
             print!("{}", TowedSystem::default_system().to_toml_string());
+            Ok(())
+        }
+        Command::Fit {
+            system,
+            matrix,
+            output,
+        } => {
+            let system = match system {
+                Some(path) => TowedSystem::from_file(&path).map_err(|e| e.to_string())?,
+                None => TowedSystem::default_system(),
+            };
+            let matrix = match matrix {
+                MatrixChoice::Paper => Matrix::paper(),
+                MatrixChoice::Dense => Matrix::dense(),
+            };
+            let start = std::time::Instant::now();
+            let metamodel = Metamodel::fit(&system, &matrix, |conditions| {
+                use indicatif::ParallelProgressIterator;
+                use rayon::prelude::*;
+                conditions
+                    .par_iter()
+                    .progress_count(conditions.len() as u64)
+                    .map(|&c| metamodel::sample_one(&system, c))
+                    .collect()
+            })
+            .map_err(|e| e.to_string())?;
+            std::fs::write(&output, metamodel.to_json())
+                .map_err(|e| format!("cannot write {}: {e}", output.display()))?;
+            eprintln!(
+                "fitted in {:.2} s; accuracy against the solver (max / RMS):",
+                start.elapsed().as_secs_f64()
+            );
+            for a in &metamodel.accuracy {
+                eprintln!(
+                    "  {:<48} fit grid {:>9.4} / {:>9.4}   validation {:>9.4} / {:>9.4}",
+                    a.model, a.fit_grid.max, a.fit_grid.rms, a.validation.max, a.validation.rms
+                );
+            }
             Ok(())
         }
     }

@@ -4,7 +4,11 @@ use std::process::{Command, ExitCode};
 
 fn cargo(args: &[&str]) -> bool {
     println!("xtask: cargo {}", args.join(" "));
-    Command::new(env!("CARGO")).args(args).status().map(|s| s.success()).unwrap_or(false)
+    Command::new(env!("CARGO"))
+        .args(args)
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false)
 }
 
 fn main() -> ExitCode {
@@ -12,8 +16,19 @@ fn main() -> ExitCode {
     let ok = match task.as_str() {
         // Until the FMU exists: the accurate solver at the paper's trial condition.
         "demo" => cargo(&[
-            "run", "--release", "--quiet", "--bin", "towsim", "--", "solve", "--speed", "15kn", "--turn-rate",
-            "1.0deg/s", "--cable-payed-out", "520ft",
+            "run",
+            "--release",
+            "--quiet",
+            "--bin",
+            "towsim",
+            "--",
+            "solve",
+            "--speed",
+            "15kn",
+            "--turn-rate",
+            "1.0deg/s",
+            "--cable-payed-out",
+            "520ft",
         ]),
         "test" => cargo(&["test", "--workspace", "--release"]),
         _ => {
@@ -21,5 +36,9 @@ fn main() -> ExitCode {
             false
         }
     };
-    if ok { ExitCode::SUCCESS } else { ExitCode::FAILURE }
+    if ok {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }
 }

@@ -1,0 +1,606 @@
+//! The QUICKTOW metamodel (physics.md Sec. 6): the accurate solver run over a matrix of
+//! conditions, DH fitted in the paper's algebraic form, and every output tabulated for
+//! tensor-product cubic interpolation.
+//!
+//! Paper form of DH [deg], with U in kn, r the turn-rate magnitude in deg/s and S the scope in ft:
+//!
+//! ```text
+//! DH = A + B log10(U),  A = A0 + A1 r + A2 r^2,  B = B0 + B1 r + B2 r^2,
+//! each of A0..B2 a polynomial of degree 2 or 4 in S
+//! ```
+//!
+//! odd in r and tapering linearly to zero below the smallest fitted turn rate.
+
+use crate::error::SolveError;
+use crate::steady::{Condition, SteadySolution, SteadySolver};
+use crate::system::TowedSystem;
+use crate::units::{FOOT, KNOT};
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+
+/// Version of the metamodel file format.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// The conditions the solver is run at: ship speed [kn], turn rate [deg/s] and cable payed out
+/// [ft] (the units of the paper's Table 3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Matrix {
+    /// Ship speeds [kn].
+    pub speeds_kn: Vec<f64>,
+    /// Turn-rate magnitudes [deg/s].
+    pub turn_rates_deg_per_s: Vec<f64>,
+    /// Cable payed out [ft].
+    pub cable_payed_out_ft: Vec<f64>,
+}
+
+impl Matrix {
+    /// The paper's Table 3: 7.5 to 30 kn, 0.1 to 1.0 deg/s, 100 to 600 ft payed out.
+    pub fn paper() -> Matrix {
+        Matrix {
+            speeds_kn: vec![7.5, 10.0, 15.0, 20.0, 25.0, 30.0],
+            turn_rates_deg_per_s: vec![0.1, 0.25, 0.5, 0.75, 1.0],
+            cable_payed_out_ft: vec![100.0, 200.0, 300.0, 400.0, 500.0, 600.0],
+        }
+    }
+
+    /// A denser matrix over the same envelope.
+    pub fn dense() -> Matrix {
+        let span = |lo: f64, hi: f64, n: usize| {
+            (0..n)
+                .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+                .collect()
+        };
+        Matrix {
+            speeds_kn: span(7.5, 30.0, 10),
+            turn_rates_deg_per_s: span(0.1, 1.0, 10),
+            cable_payed_out_ft: span(100.0, 600.0, 11),
+        }
+    }
+
+    /// Off-grid validation conditions: the midpoints between this matrix's points.
+    pub fn midpoints(&self) -> Matrix {
+        let mid = |v: &[f64]| v.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+        Matrix {
+            speeds_kn: mid(&self.speeds_kn),
+            turn_rates_deg_per_s: mid(&self.turn_rates_deg_per_s),
+            cable_payed_out_ft: mid(&self.cable_payed_out_ft),
+        }
+    }
+
+    /// Every condition, speed fastest-varying, then turn rate, then cable payed out.
+    pub fn conditions(&self) -> Vec<(f64, f64, f64)> {
+        let mut out = Vec::new();
+        for &l in &self.cable_payed_out_ft {
+            for &r in &self.turn_rates_deg_per_s {
+                for &u in &self.speeds_kn {
+                    out.push((u, r, l));
+                }
+            }
+        }
+        out
+    }
+}
+
+/// The outputs the metamodel predicts, in the order of [`Sample::values`].
+pub const OUTPUTS: [&str; 9] = [
+    "heading_difference_deg",
+    "body_depth_m",
+    "body_trail_m",
+    "body_cross_trail_m",
+    "body_roll_deg",
+    "body_pitch_deg",
+    "body_yaw_deg",
+    "body_speed_m_per_s",
+    "towpoint_tension_n",
+];
+
+/// Which outputs are odd in the turn rate (the rest are even).
+pub const ODD_OUTPUTS: [bool; 9] = [true, false, false, true, true, false, true, false, false];
+
+/// The solver's outputs at one condition, in the units of [`OUTPUTS`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Sample {
+    /// Ship speed [kn].
+    pub speed_kn: f64,
+    /// Turn rate [deg/s] (non-negative: starboard).
+    pub turn_rate_deg_per_s: f64,
+    /// Cable payed out [ft].
+    pub cable_payed_out_ft: f64,
+    /// Outputs in the order of [`OUTPUTS`].
+    pub values: [f64; 9],
+}
+
+fn sample_values(s: &SteadySolution) -> [f64; 9] {
+    [
+        s.heading_difference.to_degrees(),
+        s.body_depth,
+        s.body_trail,
+        s.body_cross_trail,
+        s.body_roll.to_degrees(),
+        s.body_pitch.to_degrees(),
+        s.body_yaw.to_degrees(),
+        s.body_speed,
+        s.towpoint_tension,
+    ]
+}
+
+/// Solves one condition (speed [kn], turn rate [deg/s], cable payed out [ft]).
+pub fn sample_one(system: &TowedSystem, (u, r, l): (f64, f64, f64)) -> Result<Sample, SolveError> {
+    let solver = SteadySolver::new(system.clone());
+    let c = Condition {
+        ship_speed: u * KNOT,
+        turn_rate: r.to_radians(),
+        cable_payed_out: l * FOOT,
+    };
+    let solution = solver.solve_cold(&c)?;
+    Ok(Sample {
+        speed_kn: u,
+        turn_rate_deg_per_s: r,
+        cable_payed_out_ft: l,
+        values: sample_values(&solution),
+    })
+}
+
+/// Least-squares fit of `y` on the columns of `design`.
+fn least_squares(design: &DMatrix<f64>, y: &DVector<f64>) -> DVector<f64> {
+    design
+        .clone()
+        .svd(true, true)
+        .solve(y, 1e-14)
+        .expect("SVD with both factors computed")
+}
+
+/// Polynomial coefficients (ascending powers of x) fitted to points.
+fn polyfit(x: &[f64], y: &[f64], degree: usize) -> Vec<f64> {
+    let design = DMatrix::from_fn(x.len(), degree + 1, |i, j| x[i].powi(j as i32));
+    least_squares(&design, &DVector::from_column_slice(y))
+        .iter()
+        .copied()
+        .collect()
+}
+
+fn polyval(coefficients: &[f64], x: f64) -> f64 {
+    coefficients.iter().rev().fold(0.0, |acc, c| acc * x + c)
+}
+
+/// Scope variable of the paper fit: S in hundreds of feet, for conditioning.
+fn scope_variable(cable_payed_out_ft: f64, drum_to_water_ft: f64) -> f64 {
+    (cable_payed_out_ft - drum_to_water_ft) / 100.0
+}
+
+/// DH in the paper's form, fitted for one degree in scope.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PaperFit {
+    /// Degree of the polynomials in scope (2 or 4).
+    pub degree: usize,
+    /// Drum-to-water length [ft]: scope = cable payed out - this (paper Eq. 34).
+    pub drum_to_water_ft: f64,
+    /// Smallest fitted turn rate [deg/s]; below it DH tapers linearly to zero.
+    pub smallest_turn_rate_deg_per_s: f64,
+    /// Coefficients of A0, A1, A2, B0, B1, B2 as polynomials in S/100 ft, ascending powers.
+    pub coefficients: Vec<Vec<f64>>,
+}
+
+impl PaperFit {
+    /// Fits DH [deg] from the solver's samples on a full matrix.
+    pub fn fit(
+        matrix: &Matrix,
+        samples: &[Sample],
+        degree: usize,
+        drum_to_water_ft: f64,
+    ) -> PaperFit {
+        let (nu, nr) = (matrix.speeds_kn.len(), matrix.turn_rates_deg_per_s.len());
+        let log_u: Vec<f64> = matrix.speeds_kn.iter().map(|u| u.log10()).collect();
+        let mut per_scope = vec![Vec::new(); 6];
+        for (il, _) in matrix.cable_payed_out_ft.iter().enumerate() {
+            let mut a = Vec::new();
+            let mut b = Vec::new();
+            for ir in 0..nr {
+                let dh: Vec<f64> = (0..nu)
+                    .map(|iu| samples[(il * nr + ir) * nu + iu].values[0])
+                    .collect();
+                let line = polyfit(&log_u, &dh, 1);
+                a.push(line[0]);
+                b.push(line[1]);
+            }
+            let (qa, qb) = (
+                polyfit(&matrix.turn_rates_deg_per_s, &a, 2),
+                polyfit(&matrix.turn_rates_deg_per_s, &b, 2),
+            );
+            for k in 0..3 {
+                per_scope[k].push(qa[k]);
+                per_scope[3 + k].push(qb[k]);
+            }
+        }
+        let scopes: Vec<f64> = matrix
+            .cable_payed_out_ft
+            .iter()
+            .map(|&l| scope_variable(l, drum_to_water_ft))
+            .collect();
+        let degree = degree.min(scopes.len() - 1);
+        PaperFit {
+            degree,
+            drum_to_water_ft,
+            smallest_turn_rate_deg_per_s: matrix
+                .turn_rates_deg_per_s
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min),
+            coefficients: per_scope
+                .iter()
+                .map(|c| polyfit(&scopes, c, degree))
+                .collect(),
+        }
+    }
+
+    /// DH [deg] at speed [kn], turn rate [deg/s] (signed) and cable payed out [ft].
+    pub fn heading_difference_deg(
+        &self,
+        speed_kn: f64,
+        turn_rate_deg_per_s: f64,
+        cable_payed_out_ft: f64,
+    ) -> f64 {
+        let s = scope_variable(cable_payed_out_ft, self.drum_to_water_ft);
+        let c: Vec<f64> = self.coefficients.iter().map(|p| polyval(p, s)).collect();
+        let at = |r: f64| {
+            let a = c[0] + c[1] * r + c[2] * r * r;
+            let b = c[3] + c[4] * r + c[5] * r * r;
+            a + b * speed_kn.log10()
+        };
+        let (magnitude, rmin) = (turn_rate_deg_per_s.abs(), self.smallest_turn_rate_deg_per_s);
+        let dh = if magnitude >= rmin {
+            at(magnitude)
+        } else {
+            at(rmin) * magnitude / rmin
+        };
+        dh.copysign(turn_rate_deg_per_s)
+    }
+}
+
+/// Every output tabulated on a grid that includes straight tow, for tensor-product cubic
+/// interpolation; odd outputs are mirrored for port turns.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Tables {
+    /// Grid: speeds [kn], turn rates [deg/s] starting at 0, cable payed out [ft].
+    pub grid: Matrix,
+    /// Values per output (order of [`OUTPUTS`]), speed fastest-varying.
+    pub values: Vec<Vec<f64>>,
+}
+
+/// Weights of the cubic Lagrange interpolation through the four grid points nearest `x`
+/// (clamped into the grid); returns the first index and the weights.
+fn cubic_weights(grid: &[f64], x: f64) -> (usize, [f64; 4], usize) {
+    let n = grid.len();
+    if n < 4 {
+        // Linear for short axes.
+        let i = grid.partition_point(|&g| g <= x).clamp(1, n.max(2) - 1) - 1;
+        if n == 1 {
+            return (0, [1.0, 0.0, 0.0, 0.0], 1);
+        }
+        let t = ((x - grid[i]) / (grid[i + 1] - grid[i])).clamp(0.0, 1.0);
+        return (i, [1.0 - t, t, 0.0, 0.0], 2);
+    }
+    let x = x.clamp(grid[0], grid[n - 1]);
+    let i = grid.partition_point(|&g| g <= x).clamp(1, n - 1) - 1;
+    let first = i.saturating_sub(1).min(n - 4);
+    let mut w = [0.0; 4];
+    for (k, wk) in w.iter_mut().enumerate() {
+        let mut prod = 1.0;
+        for m in 0..4 {
+            if m != k {
+                prod *= (x - grid[first + m]) / (grid[first + k] - grid[first + m]);
+            }
+        }
+        *wk = prod;
+    }
+    (first, w, 4)
+}
+
+impl Tables {
+    /// Interpolated output `index` (of [`OUTPUTS`]) at speed [kn], turn rate [deg/s] (signed),
+    /// cable payed out [ft]; inputs are clamped into the grid.
+    pub fn value(
+        &self,
+        index: usize,
+        speed_kn: f64,
+        turn_rate_deg_per_s: f64,
+        cable_payed_out_ft: f64,
+    ) -> f64 {
+        let g = &self.grid;
+        let (iu, wu, nu) = cubic_weights(&g.speeds_kn, speed_kn);
+        let (ir, wr, nr) = cubic_weights(&g.turn_rates_deg_per_s, turn_rate_deg_per_s.abs());
+        let (il, wl, nl) = cubic_weights(&g.cable_payed_out_ft, cable_payed_out_ft);
+        let (su, sr) = (g.speeds_kn.len(), g.turn_rates_deg_per_s.len());
+        let v = &self.values[index];
+        let mut sum = 0.0;
+        for a in 0..nl {
+            for b in 0..nr {
+                for c in 0..nu {
+                    sum += wl[a] * wr[b] * wu[c] * v[((il + a) * sr + ir + b) * su + iu + c];
+                }
+            }
+        }
+        if ODD_OUTPUTS[index] && turn_rate_deg_per_s < 0.0 {
+            -sum
+        } else {
+            sum
+        }
+    }
+}
+
+/// Maximum and RMS error of a model against the solver on a set of conditions.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ErrorSummary {
+    /// Largest absolute error, in the output's unit.
+    pub max: f64,
+    /// Root-mean-square error, in the output's unit.
+    pub rms: f64,
+}
+
+fn summary(errors: impl Iterator<Item = f64>) -> ErrorSummary {
+    let (mut max, mut sum, mut n) = (0.0f64, 0.0, 0usize);
+    for e in errors {
+        max = max.max(e.abs());
+        sum += e * e;
+        n += 1;
+    }
+    ErrorSummary {
+        max,
+        rms: if n > 0 { (sum / n as f64).sqrt() } else { 0.0 },
+    }
+}
+
+/// A model's accuracy on the fit grid and on the off-grid validation grid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Accuracy {
+    /// What is measured, e.g. `heading_difference_deg (paper form, degree 4)`.
+    pub model: String,
+    /// Against the solver on the fit matrix.
+    pub fit_grid: ErrorSummary,
+    /// Against the solver on the validation grid.
+    pub validation: ErrorSummary,
+}
+
+/// Where a metamodel comes from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Provenance {
+    /// FNV-1a hash of the system description's TOML, hex.
+    pub system_hash: String,
+    /// towsim version that fitted it.
+    pub tool_version: String,
+    /// The fit matrix.
+    pub matrix: Matrix,
+    /// The validation matrix.
+    pub validation_matrix: Matrix,
+}
+
+/// A fitted metamodel, as stored in a metamodel file (JSON).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Metamodel {
+    /// File format name, `towsim-metamodel`.
+    pub format: String,
+    /// File format version.
+    pub version: u32,
+    /// Where it comes from.
+    pub provenance: Provenance,
+    /// DH in the paper's form with quadratics in scope.
+    pub heading_difference_degree2: PaperFit,
+    /// DH in the paper's form with quartics in scope.
+    pub heading_difference_degree4: PaperFit,
+    /// Every output tabulated (the more accurate option, and the only one for outputs
+    /// other than DH).
+    pub tables: Tables,
+    /// Accuracy of each model against the solver.
+    pub accuracy: Vec<Accuracy>,
+}
+
+/// FNV-1a 64-bit hash of a text, hex.
+pub fn system_hash(system: &TowedSystem) -> String {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for byte in system.to_toml_string().bytes() {
+        hash ^= byte as u64;
+        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{hash:016x}")
+}
+
+/// Why a fit failed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitError {
+    /// The condition (speed kn, turn rate deg/s, cable payed out ft) the solver failed at.
+    pub condition: (f64, f64, f64),
+    /// The solver's error.
+    pub error: SolveError,
+}
+
+impl std::fmt::Display for FitError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (u, r, l) = self.condition;
+        write!(
+            f,
+            "the solver failed at {u} kn, {r} deg/s, {l} ft payed out: {}",
+            self.error
+        )
+    }
+}
+
+impl std::error::Error for FitError {}
+
+impl Metamodel {
+    /// Fits a metamodel of `system` over `matrix`. `solve_all` runs the solver over a list of
+    /// conditions (in parallel, with progress, as the caller likes) and returns the samples in
+    /// the same order.
+    pub fn fit(
+        system: &TowedSystem,
+        matrix: &Matrix,
+        solve_all: impl Fn(&[(f64, f64, f64)]) -> Vec<Result<Sample, SolveError>>,
+    ) -> Result<Metamodel, FitError> {
+        let run = |conditions: Vec<(f64, f64, f64)>| -> Result<Vec<Sample>, FitError> {
+            solve_all(&conditions)
+                .into_iter()
+                .zip(&conditions)
+                .map(|(r, c)| {
+                    r.map_err(|error| FitError {
+                        condition: *c,
+                        error,
+                    })
+                })
+                .collect()
+        };
+        let fit_samples = run(matrix.conditions())?;
+        let mut table_grid = matrix.clone();
+        table_grid.turn_rates_deg_per_s.insert(0, 0.0);
+        let straight: Vec<(f64, f64, f64)> = table_grid
+            .conditions()
+            .into_iter()
+            .filter(|c| c.1 == 0.0)
+            .collect();
+        let straight_samples = run(straight)?;
+        let validation_matrix = matrix.midpoints();
+        let validation_samples = run(validation_matrix.conditions())?;
+
+        let drum_ft = system.ship.drum_to_water / FOOT;
+        let degree2 = PaperFit::fit(matrix, &fit_samples, 2, drum_ft);
+        let degree4 = PaperFit::fit(matrix, &fit_samples, 4, drum_ft);
+
+        // Tables: straight tow and the fit samples, speed fastest, then rate, then length.
+        let (nu, nr) = (matrix.speeds_kn.len(), matrix.turn_rates_deg_per_s.len());
+        let mut values = vec![Vec::with_capacity(table_grid.conditions().len()); OUTPUTS.len()];
+        for il in 0..matrix.cable_payed_out_ft.len() {
+            for ir in 0..=nr {
+                for iu in 0..nu {
+                    let s = if ir == 0 {
+                        &straight_samples[il * nu + iu]
+                    } else {
+                        &fit_samples[(il * nr + ir - 1) * nu + iu]
+                    };
+                    for (k, v) in values.iter_mut().enumerate() {
+                        v.push(s.values[k]);
+                    }
+                }
+            }
+        }
+        let tables = Tables {
+            grid: table_grid,
+            values,
+        };
+
+        let mut accuracy = Vec::new();
+        let dh_models: [(&str, &dyn Fn(&Sample) -> f64); 3] = [
+            ("paper form, degree 2", &|s: &Sample| {
+                degree2.heading_difference_deg(
+                    s.speed_kn,
+                    s.turn_rate_deg_per_s,
+                    s.cable_payed_out_ft,
+                )
+            }),
+            ("paper form, degree 4", &|s: &Sample| {
+                degree4.heading_difference_deg(
+                    s.speed_kn,
+                    s.turn_rate_deg_per_s,
+                    s.cable_payed_out_ft,
+                )
+            }),
+            ("cubic table", &|s: &Sample| {
+                tables.value(0, s.speed_kn, s.turn_rate_deg_per_s, s.cable_payed_out_ft)
+            }),
+        ];
+        for (name, model) in dh_models {
+            accuracy.push(Accuracy {
+                model: format!("{} ({name})", OUTPUTS[0]),
+                fit_grid: summary(fit_samples.iter().map(|s| model(s) - s.values[0])),
+                validation: summary(validation_samples.iter().map(|s| model(s) - s.values[0])),
+            });
+        }
+        for (k, name) in OUTPUTS.iter().enumerate().skip(1) {
+            let model = |s: &Sample| {
+                tables.value(k, s.speed_kn, s.turn_rate_deg_per_s, s.cable_payed_out_ft)
+            };
+            accuracy.push(Accuracy {
+                model: format!("{name} (cubic table)"),
+                fit_grid: summary(fit_samples.iter().map(|s| model(s) - s.values[k])),
+                validation: summary(validation_samples.iter().map(|s| model(s) - s.values[k])),
+            });
+        }
+        Ok(Metamodel {
+            format: "towsim-metamodel".into(),
+            version: FORMAT_VERSION,
+            provenance: Provenance {
+                system_hash: system_hash(system),
+                tool_version: env!("CARGO_PKG_VERSION").into(),
+                matrix: matrix.clone(),
+                validation_matrix,
+            },
+            heading_difference_degree2: degree2,
+            heading_difference_degree4: degree4,
+            tables,
+            accuracy,
+        })
+    }
+
+    /// The metamodel as JSON text.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a metamodel always serialises")
+    }
+
+    /// Reads a metamodel from JSON text; `file` names it in errors.
+    pub fn from_json(text: &str, file: &str) -> Result<Metamodel, String> {
+        let m: Metamodel = serde_json::from_str(text)
+            .map_err(|e| format!("invalid metamodel file {file}:{}: {e}", e.line()))?;
+        if m.format != "towsim-metamodel" || m.version != FORMAT_VERSION {
+            return Err(format!(
+                "invalid metamodel file {file}: format {} version {} (expected towsim-metamodel version {FORMAT_VERSION})",
+                m.format, m.version
+            ));
+        }
+        Ok(m)
+    }
+
+    /// Checks that the metamodel was fitted for `system`.
+    pub fn check_system(&self, system: &TowedSystem, file: &str) -> Result<(), String> {
+        let hash = system_hash(system);
+        if hash == self.provenance.system_hash {
+            Ok(())
+        } else {
+            Err(format!(
+                "metamodel file {file} was fitted for another system (system hash {}, this system {hash})",
+                self.provenance.system_hash
+            ))
+        }
+    }
+}
+
+/// Solves every condition one after another (the caller may parallelise instead).
+pub fn solve_sequentially(
+    system: &TowedSystem,
+    conditions: &[(f64, f64, f64)],
+) -> Vec<Result<Sample, SolveError>> {
+    conditions.iter().map(|&c| sample_one(system, c)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cubic_weights_reproduce_a_cubic_on_a_non_uniform_grid() {
+        let grid = [0.0, 0.1, 0.25, 0.5, 0.75, 1.0];
+        let f = |x: f64| 1.0 - 2.0 * x + 3.0 * x * x - 0.5 * x * x * x;
+        for x in [0.0, 0.05, 0.3, 0.61, 0.99, 1.0] {
+            let (i, w, n) = cubic_weights(&grid, x);
+            let v: f64 = (0..n).map(|k| w[k] * f(grid[i + k])).sum();
+            assert!((v - f(x)).abs() < 1e-12, "{x}: {v} vs {}", f(x));
+        }
+    }
+
+    #[test]
+    fn polyfit_recovers_a_quartic() {
+        let x: Vec<f64> = (0..8).map(|i| i as f64 * 0.7).collect();
+        let p = [0.3, -1.0, 0.2, 0.05, -0.01];
+        let y: Vec<f64> = x.iter().map(|&v| polyval(&p, v)).collect();
+        let q = polyfit(&x, &y, 4);
+        for (a, b) in p.iter().zip(&q) {
+            assert!((a - b).abs() < 1e-9);
+        }
+    }
+}
