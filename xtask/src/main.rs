@@ -1,1 +1,153 @@
-fn main() {}
+//! Project automation, run as `cargo xtask <command>` (alias in `.cargo/config.toml`).
+//!
+//! - `fmu`: builds the release library and packages `target/fmu/TowedSystem.fmu`.
+//! - `demo`: packages the FMU and flies the demo maneuver through it (`target/demo/`).
+//! - `test`: every Rust test in the workspace, then the Python (fmpy) tests against the FMU.
+//! - `icon`: re-renders the committed `fmu-build/model.png`.
+//!
+//! xtask itself depends on nothing that needs system packages, so it builds on a fresh machine;
+//! it installs what the loader crate `tests/fmu-tests` needs (libclang for bindgen, a TTF font
+//! for plotting) before building that crate.
+
+mod apt;
+mod command;
+mod fmu;
+mod variables;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+
+use command::{cargo, run};
+
+/// Debian packages the loader crate needs: libclang for `fmi-sys`'s bindgen, DejaVu Sans for
+/// the plots' text.
+const LOADER_PACKAGES: &[&str] = &["libclang-dev", "fonts-dejavu-core"];
+
+const USAGE: &str = "usage: cargo xtask <command>
+
+commands:
+  fmu                   build target/fmu/TowedSystem.fmu (release library)
+  demo [--update-docs]  build the FMU and fly the demo maneuver (target/demo/demo.csv, demo.png);
+                        --update-docs also copies the plot to fmu-build/documentation/demo.png
+  test                  all Rust tests of the workspace, then the Python tests against the FMU
+  icon                  re-render fmu-build/model.png";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("fmu") => fmu::build(&workspace_root()).map(|_| ()),
+        Some("demo") => demo(&args[1..]),
+        Some("test") => test(),
+        Some("icon") => icon(),
+        Some("-h" | "--help" | "help") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        _ => {
+            eprintln!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("xtask: error: {error:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The workspace root: xtask's manifest sits one level below it.
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives inside the workspace")
+        .to_path_buf()
+}
+
+fn demo(args: &[String]) -> Result<()> {
+    let update_docs = match args {
+        [] => false,
+        [flag] if flag == "--update-docs" => true,
+        _ => bail!("unexpected arguments {args:?}\n{USAGE}"),
+    };
+    let root = workspace_root();
+    apt::ensure_installed(LOADER_PACKAGES)?;
+    fmu::build(&root)?;
+    let out_dir = root.join("target/demo");
+    run(cargo(&root)
+        .args(["run", "--package", "fmu-tests", "--bin", "demo", "--"])
+        .arg(fmu::fmu_path(&root))
+        .arg(&out_dir))?;
+    if update_docs {
+        let committed = root.join("fmu-build/documentation/demo.png");
+        std::fs::copy(out_dir.join("demo.png"), &committed)
+            .with_context(|| format!("copying the plot to {}", committed.display()))?;
+        println!(
+            "xtask: updated {}; run `cargo xtask fmu` to package it",
+            committed.display()
+        );
+    }
+    Ok(())
+}
+
+fn icon() -> Result<()> {
+    let root = workspace_root();
+    apt::ensure_installed(LOADER_PACKAGES)?;
+    run(cargo(&root)
+        .args(["run", "--package", "fmu-tests", "--bin", "icon", "--"])
+        .arg(root.join("fmu-build/model.png")))
+}
+
+/// The full test run `.ci/run` calls: release FMU first (the loader tests and the Python tests
+/// load it), then every Rust test in debug, then pytest in a venv with pinned versions.
+fn test() -> Result<()> {
+    let started = Instant::now();
+    let root = workspace_root();
+    apt::ensure_installed(LOADER_PACKAGES)?;
+    fmu::build(&root)?;
+    run(cargo(&root).args(["test", "--workspace"]))?;
+    let python = python_venv(&root)?;
+    run(std::process::Command::new(&python)
+        .current_dir(&root)
+        .args(["-m", "pytest", "tests/python"]))?;
+    println!(
+        "xtask: all tests passed in {:.0} s",
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// Creates `.venv` if needed and installs the pinned requirements; returns its interpreter.
+fn python_venv(root: &Path) -> Result<PathBuf> {
+    let venv = root.join(".venv");
+    let python = venv.join("bin/python");
+    if !python.exists() {
+        let created = run(std::process::Command::new("python3")
+            .current_dir(root)
+            .args(["-m", "venv"])
+            .arg(&venv));
+        if created.is_err() {
+            // Debian's own python3 keeps `ensurepip` in a separate package.
+            apt::ensure_installed(&["python3-venv"])?;
+            let _ = std::fs::remove_dir_all(&venv);
+            run(std::process::Command::new("python3")
+                .current_dir(root)
+                .args(["-m", "venv"])
+                .arg(&venv))?;
+        }
+    }
+    run(std::process::Command::new(&python).current_dir(root).args([
+        "-m",
+        "pip",
+        "install",
+        "--quiet",
+        "--disable-pip-version-check",
+        "-r",
+        "tests/python/requirements.txt",
+    ]))?;
+    Ok(python)
+}
