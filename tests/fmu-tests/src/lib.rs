@@ -335,3 +335,68 @@ pub fn register_plot_font() -> anyhow::Result<()> {
         .clone()
         .map_err(anyhow::Error::msg)
 }
+
+/// A maneuver as legs of constant yaw rate, starting on heading 0 at t = 0.
+#[derive(Debug, Clone)]
+pub struct Maneuver {
+    /// (duration [s], yaw rate [rad/s]) of each leg, in order.
+    pub legs: Vec<(f64, f64)>,
+    /// Heading at t = 0 [rad].
+    pub initial_heading: f64,
+}
+
+impl Maneuver {
+    /// The demo's course change and back (README): 60 s straight, a starboard turn at 1 deg/s
+    /// through 90 deg, 120 s straight, a port turn at 1 deg/s back through 90 deg, 120 s
+    /// straight.
+    pub fn demo() -> Maneuver {
+        let rate = rad(1.0);
+        Maneuver {
+            legs: vec![
+                (60.0, 0.0),
+                (90.0, rate),
+                (120.0, 0.0),
+                (90.0, -rate),
+                (120.0, 0.0),
+            ],
+            initial_heading: 0.0,
+        }
+    }
+
+    /// Total duration [s].
+    pub fn duration(&self) -> f64 {
+        self.legs.iter().map(|(duration, _)| duration).sum()
+    }
+
+    /// Yaw rate at `time` [rad/s] (a leg's own rate from its start; the last leg's after the end).
+    pub fn yaw_rate(&self, time: f64) -> f64 {
+        let mut start = 0.0;
+        for &(duration, rate) in &self.legs {
+            if time < start + duration {
+                return rate;
+            }
+            start += duration;
+        }
+        self.legs.last().map_or(0.0, |&(_, rate)| rate)
+    }
+
+    /// Heading at `time`, unwrapped (continuous) [rad]: the integral of the yaw rate.
+    pub fn heading(&self, time: f64) -> f64 {
+        let mut heading = self.initial_heading;
+        let mut start = 0.0;
+        for &(duration, rate) in &self.legs {
+            let in_leg = (time - start).clamp(0.0, duration);
+            heading += rate * in_leg;
+            start += duration;
+        }
+        if time > start {
+            heading += self.legs.last().map_or(0.0, |&(_, rate)| rate) * (time - start);
+        }
+        heading
+    }
+}
+
+/// Start time of leg `index` of `maneuver` [s].
+pub fn leg_start(maneuver: &Maneuver, index: usize) -> f64 {
+    maneuver.legs[..index].iter().map(|(duration, _)| duration).sum()
+}
