@@ -109,6 +109,12 @@ impl Slave<'_> {
         self.time
     }
 
+    /// Sets the communication time this wrapper continues from, after `fmi2SetFMUstate`
+    /// restored a state saved at `time`.
+    pub fn rewind(&mut self, time: f64) {
+        self.time = time;
+    }
+
     /// `fmi2SetReal` of one variable.
     pub fn set_real(&mut self, name: &str, value: f64) -> FmiResult {
         let reference = self.fmu.value_reference(name);
@@ -154,6 +160,17 @@ impl Slave<'_> {
             .expect("set turnRateSource");
         self.set_boolean("turnFilter", turn_filter)
             .expect("set turnFilter");
+    }
+
+    /// Sets the trial operating point (15 kn, 520 ft) and initializes an accurate-mode run
+    /// with the turn rate from `turn_rate_source` and the filter on or off.
+    pub fn start_accurate_trial(&mut self, turn_rate_source: i32, turn_filter: bool) {
+        self.set_accurate_mode(turn_rate_source, turn_filter);
+        self.set_real("ship.speed", TRIAL_SPEED)
+            .expect("set ship.speed");
+        self.set_real("cablePayedOut", TRIAL_CABLE_PAYED_OUT)
+            .expect("set cablePayedOut");
+        self.initialize();
     }
 
     /// `fmi2SetupExperiment` at t = 0, `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode`.
@@ -398,5 +415,8 @@ impl Maneuver {
 
 /// Start time of leg `index` of `maneuver` [s].
 pub fn leg_start(maneuver: &Maneuver, index: usize) -> f64 {
-    maneuver.legs[..index].iter().map(|(duration, _)| duration).sum()
+    maneuver.legs[..index]
+        .iter()
+        .map(|(duration, _)| duration)
+        .sum()
 }

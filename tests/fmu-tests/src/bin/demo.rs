@@ -43,18 +43,26 @@ fn main() -> Result<()> {
     let run_time = started.elapsed();
 
     let csv_path = out_dir.join("demo.csv");
-    std::fs::write(&csv_path, csv(&samples)).with_context(|| format!("writing {}", csv_path.display()))?;
+    std::fs::write(&csv_path, csv(&samples))
+        .with_context(|| format!("writing {}", csv_path.display()))?;
     let png_path = out_dir.join("demo.png");
     plot(&samples, &png_path)?;
     summary(&samples, &maneuver, run_time.as_secs_f64());
-    println!("demo: wrote {} and {}", csv_path.display(), png_path.display());
+    println!(
+        "demo: wrote {} and {}",
+        csv_path.display(),
+        png_path.display()
+    );
     Ok(())
 }
 
 fn fly(fmu: &Fmu, maneuver: &Maneuver) -> Result<Vec<Sample>> {
     let mut slave = fmu.instantiate("demo");
     slave.set_accurate_mode(TURN_RATE_FROM_HEADING, true);
-    slave.set_real("ship.speed", TRIAL_SPEED).ok().context("set ship.speed")?;
+    slave
+        .set_real("ship.speed", TRIAL_SPEED)
+        .ok()
+        .context("set ship.speed")?;
     slave
         .set_real("cablePayedOut", TRIAL_CABLE_PAYED_OUT)
         .ok()
@@ -140,7 +148,11 @@ fn csv(samples: &[Sample]) -> String {
 }
 
 fn summary(samples: &[Sample], maneuver: &Maneuver, run_time: f64) {
-    let window = |from: f64, to: f64| samples.iter().filter(move |s| s.time > from && s.time <= to);
+    let window = |from: f64, to: f64| {
+        samples
+            .iter()
+            .filter(move |s| s.time > from && s.time <= to)
+    };
     let starboard_end = leg_start(maneuver, 3);
     let starboard = window(leg_start(maneuver, 1), starboard_end)
         .map(|s| s.heading_difference)
@@ -148,14 +160,26 @@ fn summary(samples: &[Sample], maneuver: &Maneuver, run_time: f64) {
     let port = window(leg_start(maneuver, 3), maneuver.duration())
         .map(|s| s.heading_difference)
         .fold(f64::INFINITY, f64::min);
-    let depth_min = samples.iter().map(|s| s.body_depth).fold(f64::INFINITY, f64::min);
-    let depth_max = samples.iter().map(|s| s.body_depth).fold(f64::NEG_INFINITY, f64::max);
+    let depth_min = samples
+        .iter()
+        .map(|s| s.body_depth)
+        .fold(f64::INFINITY, f64::min);
+    let depth_max = samples
+        .iter()
+        .map(|s| s.body_depth)
+        .fold(f64::NEG_INFINITY, f64::max);
     println!(
         "demo: 15 kn, 520 ft payed out, accurate mode, {} steps of {STEP} s",
         samples.len() - 1
     );
-    println!("demo: starboard turn: max heading difference {:+.2} deg", deg(starboard));
-    println!("demo: port turn:      min heading difference {:+.2} deg", deg(port));
+    println!(
+        "demo: starboard turn: max heading difference {:+.2} deg",
+        deg(starboard)
+    );
+    println!(
+        "demo: port turn:      min heading difference {:+.2} deg",
+        deg(port)
+    );
     println!(
         "demo: body depth {:.1} to {:.1} m ({:.0} to {:.0} ft)",
         depth_min,
@@ -179,13 +203,30 @@ fn plot(samples: &[Sample], path: &Path) -> Result<()> {
     let time_end = samples.last().map_or(1.0, |s| s.time);
     let degrees: Vec<[f64; 3]> = samples
         .iter()
-        .map(|s| [deg(s.ship_heading), deg(s.body_heading), deg(s.heading_difference)])
+        .map(|s| {
+            [
+                deg(s.ship_heading),
+                deg(s.body_heading),
+                deg(s.heading_difference),
+            ]
+        })
         .collect();
-    let low = degrees.iter().flatten().copied().fold(f64::INFINITY, f64::min);
-    let high = degrees.iter().flatten().copied().fold(f64::NEG_INFINITY, f64::max);
+    let low = degrees
+        .iter()
+        .flatten()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    let high = degrees
+        .iter()
+        .flatten()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
     let margin = 0.05 * (high - low).max(1.0);
     let mut headings = ChartBuilder::on(&left)
-        .caption("Headings (accurate mode, 15 kn, 520 ft)", ("sans-serif", 24))
+        .caption(
+            "Headings (accurate mode, 15 kn, 520 ft)",
+            ("sans-serif", 24),
+        )
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(60)
@@ -204,7 +245,10 @@ fn plot(samples: &[Sample], path: &Path) -> Result<()> {
     for (label, color, column) in series {
         headings
             .draw_series(LineSeries::new(
-                samples.iter().zip(&degrees).map(|(s, d)| (s.time, d[column])),
+                samples
+                    .iter()
+                    .zip(&degrees)
+                    .map(|(s, d)| (s.time, d[column])),
                 color.stroke_width(2),
             ))?
             .label(label)

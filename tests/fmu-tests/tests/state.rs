@@ -1,0 +1,141 @@
+//! FMU state: get/set, serialize/deserialize and reset (fmu-interface.md, Behaviour: "restoring
+//! a state and stepping again gives bit-identical outputs"; "fmi2Reset returns to the
+//! just-instantiated state with the start values").
+//!
+//! Run `cargo xtask fmu` first (`cargo xtask test` does).
+
+use fmi::traits::FmiStatus;
+use fmu_tests::{Fmu, Maneuver, STEP, Slave, TURN_RATE_FROM_HEADING, rad};
+
+/// Steps `slave` `steps` times feeding the maneuver's heading at each step's start; returns
+/// the bit patterns of every real output and the status after each step.
+fn fly(slave: &mut Slave, maneuver: &Maneuver, steps: usize) -> Vec<([u64; 12], i32)> {
+    (0..steps)
+        .map(|_| {
+            let time = slave.time();
+            slave
+                .set_real("ship.heading", maneuver.heading(time))
+                .expect("set ship.heading");
+            slave.step(STEP);
+            let outputs = slave.outputs();
+            (outputs.reals().map(f64::to_bits), outputs.status)
+        })
+        .collect()
+}
+
+/// 20 s straight, then a starboard turn at 1 deg/s: a state saved 10 s into the turn holds a
+/// filter on the move, a heading history and a warm start, all of which shape what follows.
+fn turn() -> Maneuver {
+    Maneuver {
+        legs: vec![(20.0, 0.0), (200.0, rad(1.0))],
+        initial_heading: 0.0,
+    }
+}
+
+const SAVE_AFTER_STEPS: usize = 150;
+const CONTINUE_STEPS: usize = 100;
+
+#[test]
+fn restored_state_continues_bit_identically() {
+    let fmu = Fmu::load_packaged();
+    let maneuver = turn();
+    let mut slave = fmu.instantiate("get-set-state");
+    slave.start_accurate_trial(TURN_RATE_FROM_HEADING, true);
+    fly(&mut slave, &maneuver, SAVE_AFTER_STEPS);
+    let saved_at = slave.time();
+    let state = slave.instance.get_fmu_state().expect("fmi2GetFMUstate");
+    let first = fly(&mut slave, &maneuver, CONTINUE_STEPS);
+    slave
+        .instance
+        .set_fmu_state(&state)
+        .ok()
+        .expect("fmi2SetFMUstate");
+    slave.rewind(saved_at);
+    let again = fly(&mut slave, &maneuver, CONTINUE_STEPS);
+    assert_eq!(first, again);
+}
+
+#[test]
+fn deserialized_state_continues_bit_identically_in_another_instance() {
+    let fmu = Fmu::load_packaged();
+    let maneuver = turn();
+    let mut original = fmu.instantiate("serialize-from");
+    original.start_accurate_trial(TURN_RATE_FROM_HEADING, true);
+    fly(&mut original, &maneuver, SAVE_AFTER_STEPS);
+    let saved_at = original.time();
+    let state = original.instance.get_fmu_state().expect("fmi2GetFMUstate");
+    let bytes = original
+        .instance
+        .serialize_fmu_state(&state)
+        .expect("fmi2SerializeFMUstate");
+    assert!(!bytes.is_empty());
+    let expected = fly(&mut original, &maneuver, CONTINUE_STEPS);
+
+    // A different instance, initialized straight at other inputs: everything that matters
+    // must come from the serialized state.
+    let mut restored = fmu.instantiate("serialize-into");
+    restored.start_accurate_trial(TURN_RATE_FROM_HEADING, true);
+    restored
+        .set_real("ship.heading", rad(123.0))
+        .expect("set ship.heading");
+    restored.step(STEP);
+    let state = restored
+        .instance
+        .deserialize_fmu_state(&bytes)
+        .expect("fmi2DeSerializeFMUstate");
+    restored
+        .instance
+        .set_fmu_state(&state)
+        .ok()
+        .expect("fmi2SetFMUstate");
+    restored.rewind(saved_at);
+    assert_eq!(fly(&mut restored, &maneuver, CONTINUE_STEPS), expected);
+}
+
+#[test]
+fn reset_returns_to_the_start_values() {
+    let fmu = Fmu::load_packaged();
+    let maneuver = turn();
+    let mut fresh = fmu.instantiate("fresh");
+    fresh.start_accurate_trial(TURN_RATE_FROM_HEADING, true);
+    let start_values = [
+        "ship.speed",
+        "cablePayedOut",
+        "staticOffset",
+        "ship.heading",
+    ]
+    .map(|name| (name, fresh.real(name).to_bits()));
+    let expected = fly(&mut fresh, &maneuver, SAVE_AFTER_STEPS);
+
+    let mut reused = fmu.instantiate("reset");
+    reused
+        .set_real("staticOffset", 0.0)
+        .expect("set staticOffset");
+    reused.start_accurate_trial(TURN_RATE_FROM_HEADING, false);
+    reused.set_real("ship.speed", 5.0).expect("set ship.speed");
+    reused
+        .set_real("cablePayedOut", 100.0)
+        .expect("set cablePayedOut");
+    fly(&mut reused, &maneuver, 50);
+    fmi::traits::FmiInstance::reset(&mut reused.instance).expect("fmi2Reset");
+    for (name, bits) in start_values {
+        if name != "ship.speed" && name != "cablePayedOut" {
+            assert_eq!(reused.real(name).to_bits(), bits, "{name} after fmi2Reset");
+        }
+    }
+    reused.start_accurate_trial(TURN_RATE_FROM_HEADING, true);
+    reused.rewind(0.0);
+    assert_eq!(fly(&mut reused, &maneuver, SAVE_AFTER_STEPS), expected);
+}
+
+#[test]
+fn reset_restores_the_start_values_of_inputs() {
+    let fmu = Fmu::load_packaged();
+    let start = fmu.instantiate("start-values").real("ship.speed");
+    let mut slave = fmu.instantiate("reset-inputs");
+    slave.set_real("ship.speed", 5.0).expect("set ship.speed");
+    fmi::traits::FmiInstance::reset(&mut slave.instance).expect("fmi2Reset");
+    // fmu-interface.md, Inputs: ship.speed starts at 15 kn.
+    assert_eq!(start, 15.0 * towsim::units::KNOT);
+    assert_eq!(slave.real("ship.speed"), start);
+}
