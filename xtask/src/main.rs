@@ -110,9 +110,12 @@ fn test() -> Result<()> {
     apt::ensure_installed(LOADER_PACKAGES)?;
     fmu::build(&root)?;
     run(cargo(&root).args(["test", "--workspace"]))?;
+    // The Python tests compare the FMU with the steady solver called through this binary.
+    run(cargo(&root).args(["build", "--package", "towsim", "--bin", "towsim"]))?;
     let python = python_venv(&root)?;
     run(std::process::Command::new(&python)
         .current_dir(&root)
+        .env("TOWSIM_CLI", root.join("target/debug/towsim"))
         .args(["-m", "pytest", "tests/python"]))?;
     println!(
         "xtask: all tests passed in {:.0} s",

@@ -1,0 +1,164 @@
+"""Trial scenarios through fmpy's simulate_fmu in accurate mode, against the steady physics
+(`towsim solve`, the same solver called directly).
+
+fmpy sets the inputs at the start of each step: the output at t + h reflects the input at t
+(fmu-interface.md, Behaviour)."""
+
+import math
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from conftest import (
+    FOOT,
+    MODE_ACCURATE,
+    STEP,
+    TRIAL_CABLE_PAYED_OUT,
+    TRIAL_SPEED,
+    TURN_RATE_FROM_HEADING,
+    TURN_RATE_FROM_YAW_RATE,
+    steady,
+)
+
+# The FMU and `towsim solve` run the same solver at the same condition, the FMU from a warm
+# start, which moves the converged point only within the solver's tolerances (1e-6 m in radius).
+ANGLE_TOLERANCE = 1e-6  # rad
+LENGTH_TOLERANCE = 1e-4  # m
+RELATIVE_TOLERANCE = 1e-6
+DEFAULT_STATIC_OFFSET = math.radians(4.75)  # Version B (physics.md Sec. 7)
+
+OUTPUTS = [
+    "headingDifference",
+    "headingDifferenceSymmetric",
+    "body.heading",
+    "turnRate",
+    "body.depth",
+    "body.trail",
+    "body.crossTrail",
+    "body.roll",
+    "body.pitch",
+    "body.yaw",
+    "body.speed",
+    "cable.towpointTension",
+    "status",
+]
+
+
+def signals(columns: dict, rows: list) -> np.ndarray:
+    """A structured input array: `rows` of (time, value per column)."""
+    dtype = [("time", np.float64)] + [(name, np.float64) for name in columns]
+    return np.array([tuple(row) for row in rows], dtype=dtype)
+
+
+def simulate(fmu_path, stop_time, input, turn_rate_source=TURN_RATE_FROM_HEADING, turn_filter=False, **start):
+    start_values = {
+        "mode": MODE_ACCURATE,
+        "turnRateSource": turn_rate_source,
+        "turnFilter": turn_filter,
+        "ship.speed": TRIAL_SPEED,
+        "cablePayedOut": TRIAL_CABLE_PAYED_OUT,
+    }
+    start_values.update(start)
+    return simulate_fmu(
+        fmu_path,
+        start_values=start_values,
+        input=input,
+        output=OUTPUTS,
+        stop_time=stop_time,
+        output_interval=STEP,
+    )
+
+
+def assert_matches_steady(row, solution):
+    assert row["headingDifferenceSymmetric"] == pytest.approx(solution["heading_difference_rad"], abs=ANGLE_TOLERANCE)
+    assert row["headingDifference"] == pytest.approx(
+        solution["heading_difference_rad"] + DEFAULT_STATIC_OFFSET, abs=ANGLE_TOLERANCE
+    )
+    for output, key in [("body.roll", "body_roll_rad"), ("body.pitch", "body_pitch_rad"), ("body.yaw", "body_yaw_rad")]:
+        assert row[output] == pytest.approx(solution[key], abs=ANGLE_TOLERANCE), output
+    for output, key in [("body.depth", "body_depth_m"), ("body.trail", "body_trail_m"), ("body.crossTrail", "body_cross_trail_m")]:
+        assert row[output] == pytest.approx(solution[key], abs=LENGTH_TOLERANCE), output
+    assert row["body.speed"] == pytest.approx(solution["body_speed_m_per_s"], rel=RELATIVE_TOLERANCE)
+    assert row["cable.towpointTension"] == pytest.approx(solution["towpoint_tension_N"], rel=RELATIVE_TOLERANCE)
+    assert row["status"] == 0
+
+
+def test_straight_tow_agrees_with_the_steady_solver(fmu_path):
+    result = simulate(fmu_path, 10.0, signals(["ship.heading"], [(0.0, 0.0), (10.0, 0.0)]))
+    solution = steady(0.0)
+    assert_matches_steady(result[0], solution)  # initialization: the steady straight tow
+    assert_matches_steady(result[-1], solution)
+    assert result[-1]["body.depth"] > 0.0
+
+
+def test_steady_starboard_turn_from_a_heading_ramp_agrees_with_the_steady_solver(fmu_path):
+    rate = math.radians(1.0)
+    result = simulate(fmu_path, 10.0, signals(["ship.heading"], [(0.0, 0.0), (10.0, 10.0 * rate)]))
+    last = result[-1]
+    assert last["turnRate"] == pytest.approx(rate, rel=1e-9)
+    assert_matches_steady(last, steady(rate))
+    # physics.md Sec. 2: DH has the sign of the turn; the body is inside the turn.
+    assert last["headingDifferenceSymmetric"] > 0.0
+    assert last["body.crossTrail"] > 0.0
+
+
+def test_steady_port_turn_from_the_yaw_rate_mirrors_the_starboard_turn(fmu_path):
+    rate = math.radians(1.0)
+
+    def turn(yaw_rate):
+        rows = [(0.0, 0.0, yaw_rate), (10.0, 10.0 * yaw_rate, yaw_rate)]
+        result = simulate(fmu_path, 10.0, signals(["ship.heading", "ship.yawRate"], rows), TURN_RATE_FROM_YAW_RATE)
+        return result[-1]
+
+    starboard, port = turn(rate), turn(-rate)
+    assert_matches_steady(port, steady(-rate))
+    assert port["headingDifferenceSymmetric"] < 0.0
+    odd = {
+        "headingDifferenceSymmetric": ANGLE_TOLERANCE,
+        "body.yaw": ANGLE_TOLERANCE,
+        "body.roll": ANGLE_TOLERANCE,
+        "body.crossTrail": LENGTH_TOLERANCE,
+    }
+    for name, tolerance in odd.items():
+        assert port[name] == pytest.approx(-starboard[name], abs=tolerance), name
+    for even in ["body.depth", "body.trail", "body.pitch", "cable.towpointTension"]:
+        assert port[even] == pytest.approx(starboard[even], rel=RELATIVE_TOLERANCE), even
+
+
+def test_more_cable_payed_out_tows_deeper_and_agrees_with_the_steady_solver(fmu_path):
+    short = 300.0 * FOOT
+    # The step from 300 ft to 520 ft at t = 4 s: two rows at the same time make it a jump.
+    rows = [(0.0, 0.0, short), (4.0, 0.0, short), (4.0, 0.0, TRIAL_CABLE_PAYED_OUT), (8.0, 0.0, TRIAL_CABLE_PAYED_OUT)]
+    result = simulate(fmu_path, 8.0, signals(["ship.heading", "cablePayedOut"], rows))
+    on_short = result[result["time"] <= 4.0 + 1e-9][-1]
+    on_long = result[-1]
+    assert_matches_steady(on_short, steady(0.0, short))
+    assert_matches_steady(on_long, steady(0.0, TRIAL_CABLE_PAYED_OUT))
+    assert 0.0 < on_short["body.depth"] < on_long["body.depth"]
+
+
+def test_heading_crossing_north_gives_no_spike(fmu_path):
+    # A starboard turn at 1 deg/s from 300 deg through 360/0 deg, fed wrapped into [0, 360)
+    # (a jump at 60 s, given as two rows at the same time) and unwrapped.
+    rate = math.radians(1.0)
+    start, crossing, stop = math.radians(300.0), 60.0, 120.0
+    unwrapped = signals(["ship.heading"], [(0.0, start), (stop, start + stop * rate)])
+    wrapped = signals(
+        ["ship.heading"],
+        [(0.0, start), (crossing, 2.0 * math.pi), (crossing, 0.0), (stop, (stop - crossing) * rate)],
+    )
+    common = dict(turn_filter=True, **{"ship.heading": start})
+    from_unwrapped = simulate(fmu_path, stop, unwrapped, **common)
+    from_wrapped = simulate(fmu_path, stop, wrapped, **common)
+    np.testing.assert_allclose(from_wrapped["turnRate"], from_unwrapped["turnRate"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(
+        from_wrapped["headingDifference"], from_unwrapped["headingDifference"], rtol=0, atol=1e-9
+    )
+    # The turn rate never leaves [0, 1 deg/s]: a wrap taken as a turn would give about 1800 deg/s.
+    assert np.all(from_wrapped["turnRate"] >= -1e-12)
+    assert np.all(from_wrapped["turnRate"] <= rate * (1 + 1e-9))
+    # body.heading keeps the input's wrapping: equal to the unwrapped one modulo 360 deg.
+    difference = np.angle(np.exp(1j * (from_wrapped["body.heading"] - from_unwrapped["body.heading"])))
+    np.testing.assert_allclose(difference, 0.0, atol=1e-9)
+    assert np.all(from_wrapped["status"] == 0)

@@ -1,0 +1,106 @@
+"""The packaged FMU is valid and declares the contract of fmu-interface.md."""
+
+import fmpy
+import pytest
+from fmpy import read_model_description
+
+
+def test_validate_fmu_finds_no_problems(fmu_path):
+    assert fmpy.validate_fmu(fmu_path) == []
+
+
+@pytest.fixture(scope="module")
+def model(fmu_path):
+    return read_model_description(fmu_path)
+
+
+def test_co_simulation_capabilities_are_those_of_the_contract(model):
+    cs = model.coSimulation
+    assert cs is not None
+    assert cs.modelIdentifier == "TowedSystem"
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate
+    assert cs.canSerializeFMUstate
+    assert not cs.canBeInstantiatedOnlyOncePerProcess
+    assert not cs.needsExecutionTool
+    assert model.variableNamingConvention == "structured"
+
+
+def test_default_experiment_is_600_s_at_the_production_data_rate(model):
+    experiment = model.defaultExperiment
+    assert float(experiment.startTime) == 0.0
+    assert float(experiment.stopTime) == 600.0
+    assert float(experiment.stepSize) == 0.2
+
+
+# name -> (causality, unit, display unit) from fmu-interface.md.
+CONTRACT = {
+    "staticOffset": ("parameter", "rad", "deg"),
+    "ship.length": ("parameter", "m", "ft"),
+    "waterTemperature": ("parameter", "K", "degF"),
+    "ship.speed": ("input", "m/s", "kn"),
+    "ship.heading": ("input", "rad", "deg"),
+    "ship.yawRate": ("input", "rad/s", "deg/s"),
+    "cablePayedOut": ("input", "m", "ft"),
+    "current.direction": ("input", "rad", "deg"),
+    "current.speedDifference": ("input", "m/s", "kn"),
+    "headingDifference": ("output", "rad", "deg"),
+    "headingDifferenceSymmetric": ("output", "rad", "deg"),
+    "body.heading": ("output", "rad", "deg"),
+    "turnRate": ("output", "rad/s", "deg/s"),
+    "body.depth": ("output", "m", "ft"),
+    "body.trail": ("output", "m", "ft"),
+    "body.crossTrail": ("output", "m", "ft"),
+    "body.roll": ("output", "rad", "deg"),
+    "body.pitch": ("output", "rad", "deg"),
+    "body.yaw": ("output", "rad", "deg"),
+    "body.speed": ("output", "m/s", "kn"),
+    "cable.towpointTension": ("output", "N", "lbf"),
+}
+
+
+def _unit(variable):
+    declared = variable.declaredType
+    unit = variable.unit or (declared.unit if declared is not None else None)
+    display = variable.displayUnit or (declared.displayUnit if declared is not None else None)
+    return unit, display
+
+
+@pytest.mark.parametrize("name", sorted(CONTRACT))
+def test_real_variable_has_the_contract_causality_and_units(model, name):
+    variables = {v.name: v for v in model.modelVariables}
+    assert name in variables, f"{name} missing from modelDescription.xml"
+    causality, unit, display = CONTRACT[name]
+    variable = variables[name]
+    assert variable.type == "Real"
+    assert variable.causality == causality
+    assert _unit(variable) == (unit, display)
+
+
+def test_enumerations_integers_and_strings_of_the_contract_exist(model):
+    variables = {v.name: v for v in model.modelVariables}
+    assert variables["mode"].type == "Enumeration"
+    items = {item.name: int(item.value) for item in variables["mode"].declaredType.items}
+    assert items == {"fast": 1, "accurate": 2, "dynamic": 3}
+    sources = {item.name: int(item.value) for item in variables["turnRateSource"].declaredType.items}
+    assert sources == {"heading": 1, "yawRate": 2}
+    assert variables["systemFile"].type == "String"
+    assert variables["metamodelFile"].type == "String"
+    assert variables["currentCorrection"].type == "Boolean"
+    assert variables["turnFilter"].type == "Boolean"
+    assert variables["status"].type == "Integer"
+    assert variables["status"].causality == "output"
+
+
+def test_display_units_convert_to_knots_feet_and_degrees(model):
+    factors = {
+        (unit.name, display.name): (float(display.factor), float(display.offset))
+        for unit in model.unitDefinitions
+        for display in unit.displayUnits
+    }
+    # FMI 2.0: value_display = factor * value + offset; physics.md Sec. 2 for the factors.
+    assert factors[("m/s", "kn")][0] == pytest.approx(3600.0 / 1852.0, rel=1e-9)
+    assert factors[("m", "ft")][0] == pytest.approx(1.0 / 0.3048, rel=1e-9)
+    assert factors[("rad", "deg")][0] == pytest.approx(57.29577951308232, rel=1e-12)
+    factor, offset = factors[("K", "degF")]
+    assert factor * 288.15 + offset == pytest.approx(59.0, abs=1e-9)
