@@ -13,6 +13,7 @@ pub mod rk4;
 pub mod ship;
 pub mod steady;
 pub mod system;
+pub mod turn_rate;
 pub mod units;
 
 pub use error::SolveError;

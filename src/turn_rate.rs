@@ -1,0 +1,395 @@
+//! The turn-rate front end shared by the fast and accurate modes (physics.md Sec. 8): the turn
+//! rate from consecutive ship headings (or the measured yaw rate), the mean speed of the two
+//! samples, and the two-stage turn-rate filter.
+//!
+//! Everything is SI: headings [rad], rates [rad/s], speeds [m/s], lengths [m], times [s].
+//! Each filter stage is defined in continuous time, `y += (1 - exp(-dt/tau)) (x - y)`, so that
+//! with an input held over a step the result does not depend on the communication step.
+
+use std::f64::consts::PI;
+
+/// Where the turn rate comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TurnRateSource {
+    /// Differences of consecutive `ship.heading` samples (the paper's way, Eqs. 32-33).
+    Heading,
+    /// The measured `ship.yawRate`.
+    YawRate,
+}
+
+/// The filter's time constants, each a multiple of the towed system's transit time
+/// `scope / speed` [s] (dimensionless).
+///
+/// Provisional values: the paper gives none; they are to be fitted against the time-domain
+/// model (physics.md Secs. 8-9) in a later issue.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurnFilterConstants {
+    /// Stage 1, linear low-pass: `tau1 = stage1 * scope / speed` (default 0.3).
+    pub stage1: f64,
+    /// Stage 2 while |r| grows (entering a turn, slow attack): `tau = attack * scope / speed`
+    /// (default 0.6).
+    pub attack: f64,
+    /// Stage 2 while |r| shrinks (leaving a turn, fast release): `tau = release * scope / speed`
+    /// (default 0.15).
+    pub release: f64,
+}
+
+impl Default for TurnFilterConstants {
+    fn default() -> Self {
+        TurnFilterConstants {
+            stage1: 0.3,
+            attack: 0.6,
+            release: 0.15,
+        }
+    }
+}
+
+/// Wraps an angle difference into (-pi, pi] [rad], so that a heading passing 360/0 deg gives
+/// no spike whether the headings are wrapped or unwrapped.
+pub fn wrap_difference(difference: f64) -> f64 {
+    let wrapped = (difference + PI).rem_euclid(2.0 * PI) - PI;
+    // rem_euclid maps +pi to -pi; the interval is closed at +pi.
+    if wrapped == -PI { PI } else { wrapped }
+}
+
+/// Turn rate from two heading samples `earlier`, `later` [rad] taken `dt` [s] apart (dt > 0)
+/// [rad/s] (paper Eq. 32).
+pub fn rate_from_headings(earlier: f64, later: f64, dt: f64) -> f64 {
+    wrap_difference(later - earlier) / dt
+}
+
+/// Fraction of the way a first-order lag with time constant `tau` [s] moves toward a held input
+/// in `dt` [s]: `1 - exp(-dt/tau)`; 1 for tau = 0, 0 for an infinite or undefined tau.
+fn lag_fraction(dt: f64, tau: f64) -> f64 {
+    if tau == 0.0 {
+        1.0
+    } else if tau.is_finite() && tau > 0.0 {
+        -(-dt / tau).exp_m1()
+    } else {
+        0.0
+    }
+}
+
+/// The two filter stages' states [rad/s].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TwoStageFilter {
+    /// Output of stage 1, the linear low-pass [rad/s].
+    pub stage1: f64,
+    /// Output of stage 2, the nonlinear attack/release low-pass: the filtered rate [rad/s].
+    pub stage2: f64,
+}
+
+impl TwoStageFilter {
+    /// A filter settled at `rate` [rad/s] (a ship already in a steady turn, or straight at 0).
+    pub fn settled(rate: f64) -> TwoStageFilter {
+        TwoStageFilter {
+            stage1: rate,
+            stage2: rate,
+        }
+    }
+
+    /// Advances both stages by `dt` [s] with the raw rate `input` [rad/s] held over it;
+    /// `transit_time` = scope / speed [s] scales the time constants. Returns the filtered
+    /// rate [rad/s].
+    pub fn update(
+        &mut self,
+        input: f64,
+        dt: f64,
+        transit_time: f64,
+        constants: &TurnFilterConstants,
+    ) -> f64 {
+        self.stage1 += lag_fraction(dt, constants.stage1 * transit_time) * (input - self.stage1);
+        // Entering a turn: the stage-1 output is larger than the filtered rate and on the same
+        // side; anything else (shrinking, or reversing through zero) is leaving one.
+        let entering = self.stage1 * self.stage2 >= 0.0 && self.stage1.abs() > self.stage2.abs();
+        let k = if entering {
+            constants.attack
+        } else {
+            constants.release
+        };
+        self.stage2 += lag_fraction(dt, k * transit_time) * (self.stage1 - self.stage2);
+        self.stage2
+    }
+}
+
+/// One heading sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeadingSample {
+    /// When it was taken [s].
+    pub time: f64,
+    /// Ship heading, clockwise from north, wrapped or unwrapped [rad].
+    pub heading: f64,
+    /// Ship speed through the water [m/s].
+    pub speed: f64,
+}
+
+/// What the front end gives the model for one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurnRateEstimate {
+    /// Unfiltered turn rate [rad/s].
+    pub raw_rate: f64,
+    /// The rate the model is evaluated at: filtered when the filter is on [rad/s].
+    pub rate: f64,
+    /// Ship speed for the model: the mean of the two heading samples, or the current speed
+    /// with the yaw-rate source [m/s].
+    pub speed: f64,
+}
+
+/// The turn-rate front end: sample history and filter state. Everything in it influences later
+/// outputs, so all of it is public for FMU-state serialisation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurnRateFrontEnd {
+    /// Where the rate comes from.
+    pub source: TurnRateSource,
+    /// Whether the two-stage filter is applied.
+    pub filter_on: bool,
+    /// Filter time-constant multiples.
+    pub constants: TurnFilterConstants,
+    /// The previous heading sample (heading source).
+    pub last_sample: Option<HeadingSample>,
+    /// The latest raw turn rate [rad/s].
+    pub raw_rate: f64,
+    /// Filter states [rad/s].
+    pub filter: TwoStageFilter,
+}
+
+impl TurnRateFrontEnd {
+    /// A front end with no history.
+    pub fn new(
+        source: TurnRateSource,
+        filter_on: bool,
+        constants: TurnFilterConstants,
+    ) -> TurnRateFrontEnd {
+        TurnRateFrontEnd {
+            source,
+            filter_on,
+            constants,
+            last_sample: None,
+            raw_rate: 0.0,
+            filter: TwoStageFilter::default(),
+        }
+    }
+
+    /// Starts at time `time` [s] from the sample `heading` [rad], `yaw_rate` [rad/s], `speed`
+    /// [m/s]. With the heading source there is one sample only, so the rate starts at zero
+    /// (straight tow); with the yaw-rate source the filter starts settled at `yaw_rate` (a ship
+    /// already in a steady turn). Returns the initial estimate.
+    pub fn initialize(
+        &mut self,
+        time: f64,
+        heading: f64,
+        yaw_rate: f64,
+        speed: f64,
+    ) -> TurnRateEstimate {
+        let rate = match self.source {
+            TurnRateSource::Heading => 0.0,
+            TurnRateSource::YawRate => yaw_rate,
+        };
+        self.last_sample = Some(HeadingSample {
+            time,
+            heading,
+            speed,
+        });
+        self.raw_rate = rate;
+        self.filter = TwoStageFilter::settled(rate);
+        TurnRateEstimate {
+            raw_rate: rate,
+            rate,
+            speed,
+        }
+    }
+
+    /// One communication step from `time` [s] over `dt` [s] (> 0), with the sample `heading`
+    /// [rad], `yaw_rate` [rad/s], `speed` [m/s] taken at `time` and held over the step, and the
+    /// immersed `scope` [m] for the filter's time constants.
+    ///
+    /// With the heading source the raw rate is the wrapped difference to the previous sample
+    /// over the time between them (kept from the last step when no time has passed), and the
+    /// speed is the mean of the two samples.
+    pub fn step(
+        &mut self,
+        time: f64,
+        dt: f64,
+        heading: f64,
+        yaw_rate: f64,
+        speed: f64,
+        scope: f64,
+    ) -> TurnRateEstimate {
+        let model_speed = match self.source {
+            TurnRateSource::Heading => {
+                let mean_speed = match self.last_sample {
+                    Some(last) if time > last.time => {
+                        self.raw_rate = rate_from_headings(last.heading, heading, time - last.time);
+                        0.5 * (last.speed + speed)
+                    }
+                    _ => speed,
+                };
+                self.last_sample = Some(HeadingSample {
+                    time,
+                    heading,
+                    speed,
+                });
+                mean_speed
+            }
+            TurnRateSource::YawRate => {
+                self.raw_rate = yaw_rate;
+                speed
+            }
+        };
+        let rate = if self.filter_on {
+            let transit_time = scope / model_speed;
+            self.filter
+                .update(self.raw_rate, dt, transit_time, &self.constants)
+        } else {
+            self.filter = TwoStageFilter::settled(self.raw_rate);
+            self.raw_rate
+        };
+        TurnRateEstimate {
+            raw_rate: self.raw_rate,
+            rate,
+            speed: model_speed,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DEG: f64 = PI / 180.0;
+
+    #[test]
+    fn wrap_difference_maps_into_half_open_interval() {
+        assert!((wrap_difference(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-12);
+        assert!((wrap_difference(-3.0 * PI / 2.0) - PI / 2.0).abs() < 1e-12);
+        assert_eq!(wrap_difference(PI), PI);
+        assert_eq!(wrap_difference(-PI), PI);
+        assert!((wrap_difference(0.1) - 0.1).abs() < 1e-15);
+    }
+
+    #[test]
+    fn wrapped_heading_across_north_gives_no_spike() {
+        // 359.5 deg -> 0.5 deg in 1 s is a 1 deg/s starboard turn, not -359 deg/s.
+        let r = rate_from_headings(359.5 * DEG, 0.5 * DEG, 1.0);
+        assert!((r - DEG).abs() < 1e-12, "{r}");
+        // Port across north.
+        let r = rate_from_headings(0.5 * DEG, 359.5 * DEG, 1.0);
+        assert!((r + DEG).abs() < 1e-12, "{r}");
+    }
+
+    #[test]
+    fn wrapped_and_unwrapped_headings_give_the_same_filtered_rate() {
+        let mut wrapped = TurnRateFrontEnd::new(
+            TurnRateSource::Heading,
+            true,
+            TurnFilterConstants::default(),
+        );
+        let mut unwrapped = wrapped;
+        wrapped.initialize(0.0, 350.0 * DEG, 0.0, 7.7);
+        unwrapped.initialize(0.0, 350.0 * DEG, 0.0, 7.7);
+        let dt = 0.2;
+        let mut worst: f64 = 0.0;
+        for k in 0..1000 {
+            let t = k as f64 * dt;
+            let h = 350.0 * DEG + 1.2 * DEG * t;
+            let a = wrapped.step(t, dt, h.rem_euclid(2.0 * PI), 0.0, 7.7, 155.4);
+            let b = unwrapped.step(t, dt, h, 0.0, 7.7, 155.4);
+            assert!(
+                a.raw_rate.abs() < 2.0 * DEG,
+                "spike at t = {t}: {}",
+                a.raw_rate
+            );
+            worst = worst.max((a.rate - b.rate).abs());
+        }
+        assert!(worst < 1e-12, "{worst}");
+    }
+
+    /// A 60 s run entering a 1 deg/s turn from straight tow at 15 kn, 155 m scope.
+    fn filtered_rate_after_turn_entry(dt: f64) -> f64 {
+        let mut front = TurnRateFrontEnd::new(
+            TurnRateSource::Heading,
+            true,
+            TurnFilterConstants::default(),
+        );
+        let speed = 7.716;
+        let scope = 155.4;
+        front.initialize(0.0, 0.0, 0.0, speed);
+        let steps = (60.0 / dt).round() as usize;
+        let mut rate = 0.0;
+        for k in 0..steps {
+            let t = k as f64 * dt;
+            // Rudder over at t = 10 s: heading ramps at 1 deg/s.
+            let heading = (t - 10.0).max(0.0) * DEG;
+            rate = front.step(t, dt, heading, 0.0, speed, scope).rate;
+        }
+        rate
+    }
+
+    #[test]
+    fn filtered_rate_does_not_depend_on_the_communication_step() {
+        let fine = filtered_rate_after_turn_entry(0.01);
+        let coarse = filtered_rate_after_turn_entry(1.0);
+        // The sampling delays the heading ramp by about half a step; that is all that differs.
+        assert!(fine > 0.9 * DEG, "{}", fine / DEG);
+        assert!(
+            (fine - coarse).abs() < 0.01 * DEG,
+            "fine {} deg/s, coarse {} deg/s",
+            fine / DEG,
+            coarse / DEG
+        );
+    }
+
+    #[test]
+    fn filter_stage_is_exact_for_a_held_input() {
+        // One step of 1 s equals a hundred of 0.01 s for a held input (continuous-time stage).
+        let constants = TurnFilterConstants::default();
+        let mut one = TwoStageFilter::default();
+        one.update(DEG, 1.0, 20.0, &constants);
+        let mut many = TwoStageFilter::default();
+        for _ in 0..100 {
+            many.update(DEG, 0.01, 20.0, &constants);
+        }
+        assert!((one.stage1 - many.stage1).abs() < 1e-15);
+    }
+
+    #[test]
+    fn entering_a_turn_is_slower_than_leaving_it() {
+        let constants = TurnFilterConstants::default();
+        let mut entering = TwoStageFilter::default();
+        let mut leaving = TwoStageFilter::settled(DEG);
+        for _ in 0..50 {
+            entering.update(DEG, 0.2, 20.0, &constants);
+            leaving.update(0.0, 0.2, 20.0, &constants);
+        }
+        // After 10 s the rise has covered less of the way than the fall.
+        assert!(entering.stage2 < DEG - leaving.stage2);
+    }
+
+    #[test]
+    fn yaw_rate_source_starts_settled_and_follows_yaw_rate() {
+        let mut front = TurnRateFrontEnd::new(
+            TurnRateSource::YawRate,
+            true,
+            TurnFilterConstants::default(),
+        );
+        let start = front.initialize(0.0, 0.0, 0.5 * DEG, 7.7);
+        assert_eq!(start.rate, 0.5 * DEG);
+        let next = front.step(0.0, 0.2, 3.0, 0.5 * DEG, 7.7, 155.0);
+        assert!((next.rate - 0.5 * DEG).abs() < 1e-15);
+    }
+
+    #[test]
+    fn unfiltered_rate_is_the_raw_rate_and_speed_is_the_mean() {
+        let mut front = TurnRateFrontEnd::new(
+            TurnRateSource::Heading,
+            false,
+            TurnFilterConstants::default(),
+        );
+        front.initialize(0.0, 0.0, 0.0, 7.0);
+        let first = front.step(0.0, 2.0, 0.0, 0.0, 7.0, 155.0);
+        assert_eq!(first.rate, 0.0);
+        let second = front.step(2.0, 2.0, 2.0 * DEG, 0.0, 8.0, 155.0);
+        assert!((second.rate - DEG).abs() < 1e-15);
+        assert_eq!(second.speed, 7.5);
+    }
+}
