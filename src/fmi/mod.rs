@@ -1,1 +1,77 @@
 //! The FMI 2.0 Co-Simulation layer (see `../shared/docs/fmu-interface.md`).
+//!
+//! - [`variables`]: the variable table, the single source of truth for get/set and the XML;
+//! - [`model_description`]: `modelDescription.xml` generated from the table;
+//! - [`state_machine`]: the FMI calling sequence as data;
+//! - [`instance`]: one FMU instance (safe Rust): parameters, inputs, outputs, stepping;
+//! - [`fmu_state`]: the versioned byte format of FMU states;
+//! - [`resource`]: `fmuResourceLocation` URIs;
+//! - [`seawater`]: water density against temperature;
+//! - [`ffi`]: the 34 exported C functions, the only place with `unsafe`.
+
+pub mod ffi;
+pub mod fmu_state;
+pub mod instance;
+pub mod model_description;
+pub mod resource;
+pub mod seawater;
+pub mod state_machine;
+pub mod variables;
+
+/// `fmi2Status`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// The log categories of the modelDescription (same order as
+/// [`variables::LOG_CATEGORIES`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LogCategory {
+    StatusWarning,
+    StatusError,
+    StatusFatal,
+    Events,
+    Solver,
+    All,
+}
+
+impl LogCategory {
+    pub const ALL: [LogCategory; 6] = [
+        LogCategory::StatusWarning,
+        LogCategory::StatusError,
+        LogCategory::StatusFatal,
+        LogCategory::Events,
+        LogCategory::Solver,
+        LogCategory::All,
+    ];
+
+    /// The name the importer sees.
+    pub fn name(self) -> &'static str {
+        variables::LOG_CATEGORIES[self as usize].0
+    }
+
+    /// The category named `name`, if any.
+    pub fn from_name(name: &str) -> Option<LogCategory> {
+        Self::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    /// The category a message of `status` is logged under.
+    pub fn for_status(status: Status) -> LogCategory {
+        match status {
+            Status::Warning => LogCategory::StatusWarning,
+            Status::Error | Status::Discard => LogCategory::StatusError,
+            Status::Fatal => LogCategory::StatusFatal,
+            Status::Ok | Status::Pending => LogCategory::Events,
+        }
+    }
+}
+
+/// The `modelIdentifier`: the shared library's name inside the FMU.
+pub const MODEL_IDENTIFIER: &str = "TowedSystem";

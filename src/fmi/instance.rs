@@ -1,0 +1,1138 @@
+//! One FMU instance, in safe Rust: the variable values, the calling-sequence state, the
+//! turn-rate front end, the steady solver and the importer's logger. The C functions in
+//! [`super::ffi`] only translate pointers and call the methods here.
+//!
+//! Timing (contract "Behaviour"): inputs set before `do_step(t, h)` hold over the step; the
+//! outputs after it are at `t + h`. In initialization mode the outputs are the steady solution
+//! for the inputs and parameters as they stand.
+
+use super::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE, density_ratio};
+use super::state_machine::{Call, MachineState, is_allowed, may_set};
+use super::variables::{
+    self, Causality, MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST, SOURCE_HEADING, SOURCE_YAW_RATE,
+    STATUS_INPUT_OUT_OF_RANGE, STATUS_NOT_CONVERGED, STATUS_OK, Start, ValueType, VarId, Variable,
+};
+use super::{LogCategory, Status};
+use crate::error::SolveError;
+use crate::steady::{Condition, SteadySolution, SteadySolver, WarmStart};
+use crate::system::TowedSystem;
+use crate::turn_rate::{TurnFilterConstants, TurnRateEstimate, TurnRateFrontEnd, TurnRateSource};
+use std::f64::consts::TAU;
+use std::path::{Path, PathBuf};
+
+/// One variable's value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    fn from_start(start: Option<Start>, value_type: ValueType) -> Value {
+        match (start, value_type) {
+            (Some(Start::Real(x)), _) => Value::Real(x),
+            (Some(Start::Integer(i)), _) => Value::Integer(i),
+            (Some(Start::Boolean(b)), _) => Value::Boolean(b),
+            (Some(Start::String(s)), _) => Value::String(s.to_string()),
+            // Outputs have no start; they read zero until the first solve.
+            (None, ValueType::Real) => Value::Real(0.0),
+            (None, ValueType::Integer) => Value::Integer(0),
+            (None, ValueType::Boolean) => Value::Boolean(false),
+            (None, ValueType::String) => Value::String(String::new()),
+        }
+    }
+}
+
+/// Everything that influences later outputs: what an FMU state holds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelState {
+    /// Place in the calling sequence.
+    pub machine: MachineState,
+    /// Every variable's value, in [`variables::VARIABLES`] order (SI).
+    pub values: Vec<Value>,
+    /// `startTime` of fmi2SetupExperiment [s].
+    pub start_time: f64,
+    /// `stopTime` of fmi2SetupExperiment, if defined [s].
+    pub stop_time: Option<f64>,
+    /// Time the outputs are at: the end of the last step [s].
+    pub time: f64,
+    /// Heading history and filter states.
+    pub front_end: TurnRateFrontEnd,
+    /// The steady solver's warm start for the next solve.
+    pub warm: Option<WarmStart>,
+    /// The speed-too-low warning was given for the current excursion.
+    pub speed_warning_given: bool,
+    /// A steady solution has been had since initialization (else the held outputs are zero).
+    pub has_solution: bool,
+    /// The initialization-mode outputs are up to date with the inputs and parameters.
+    pub initial_outputs_current: bool,
+}
+
+impl ModelState {
+    /// The just-instantiated state: every variable at its start value.
+    pub fn start() -> ModelState {
+        ModelState {
+            machine: MachineState::Instantiated,
+            values: variables::VARIABLES
+                .iter()
+                .map(|v| Value::from_start(v.start, v.value_type))
+                .collect(),
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            front_end: TurnRateFrontEnd::new(
+                TurnRateSource::Heading,
+                true,
+                TurnFilterConstants::default(),
+            ),
+            warm: None,
+            speed_warning_given: false,
+            has_solution: false,
+            initial_outputs_current: false,
+        }
+    }
+
+    /// The Real value of `id` (0 if `id` is not a Real, which the table rules out).
+    pub fn real(&self, id: VarId) -> f64 {
+        match self.values[id.index()] {
+            Value::Real(x) => x,
+            _ => 0.0,
+        }
+    }
+
+    fn integer(&self, id: VarId) -> i32 {
+        match self.values[id.index()] {
+            Value::Integer(i) => i,
+            _ => 0,
+        }
+    }
+
+    fn boolean(&self, id: VarId) -> bool {
+        matches!(self.values[id.index()], Value::Boolean(true))
+    }
+
+    fn string(&self, id: VarId) -> &str {
+        match &self.values[id.index()] {
+            Value::String(s) => s,
+            _ => "",
+        }
+    }
+
+    fn set_real(&mut self, id: VarId, x: f64) {
+        self.values[id.index()] = Value::Real(x);
+    }
+}
+
+/// Receives each log message: status, category name, message.
+pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
+
+/// The fixed parameters a built system depends on.
+#[derive(Debug, Clone, PartialEq)]
+struct SystemKey {
+    system_file: String,
+    ship_length: u64,
+    water_temperature: u64,
+}
+
+/// One FMU instance.
+pub struct Instance {
+    /// `instanceName` of fmi2Instantiate.
+    name: String,
+    /// The FMU's `resources` directory, if the importer gave a usable one.
+    resource_dir: Option<PathBuf>,
+    logger: Option<LogSink>,
+    /// Enabled log categories, by [`LogCategory`] index.
+    enabled: [bool; 6],
+    state: ModelState,
+    /// The solver for the system built from `SystemKey`.
+    solver: Option<(SystemKey, SteadySolver)>,
+    /// The built-in system, for range checks before a system file is read.
+    default_system: TowedSystem,
+}
+
+impl std::fmt::Debug for Instance {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Instance")
+            .field("name", &self.name)
+            .field("state", &self.state)
+            .finish_non_exhaustive()
+    }
+}
+
+/// A message naming a variable, the value received and the allowed range.
+fn out_of_range(variable: &Variable, value: impl std::fmt::Display, allowed: &str) -> String {
+    let unit = variable.unit.map(|u| format!(" {u}")).unwrap_or_default();
+    format!(
+        "{} = {value}{unit} is outside the allowed range {allowed}",
+        variable.name
+    )
+}
+
+impl Instance {
+    /// A new instance named `name`, with the resources in `resource_dir`, logging through
+    /// `logger`; debug categories (events, solver) on when `debug_logging`.
+    pub fn new(
+        name: &str,
+        resource_dir: Option<PathBuf>,
+        logger: Option<LogSink>,
+        debug_logging: bool,
+    ) -> Instance {
+        Instance {
+            name: name.to_string(),
+            resource_dir,
+            logger,
+            enabled: [true, true, true, debug_logging, debug_logging, false],
+            state: ModelState::start(),
+            solver: None,
+            default_system: TowedSystem::default_system(),
+        }
+    }
+
+    /// `instanceName`.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The calling-sequence state.
+    pub fn machine_state(&self) -> MachineState {
+        self.state.machine
+    }
+
+    /// Time the outputs are at [s].
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Logs `message` under `category` if that category (or logAll) is enabled.
+    pub fn log(&self, status: Status, category: LogCategory, message: &str) {
+        let on = self.enabled[category as usize] || self.enabled[LogCategory::All as usize];
+        if let (true, Some(logger)) = (on, &self.logger) {
+            logger(status, category.name(), message);
+        }
+    }
+
+    /// Logs `message` as an error and returns [`Status::Error`].
+    pub fn error(&self, message: &str) -> Status {
+        self.log(Status::Error, LogCategory::StatusError, message);
+        Status::Error
+    }
+
+    fn warning(&self, message: &str) -> Status {
+        self.log(Status::Warning, LogCategory::StatusWarning, message);
+        Status::Warning
+    }
+
+    /// Checks that `call` is allowed now; logs and gives [`Status::Error`] if not. Every
+    /// exported function goes through here first.
+    pub fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
+        if is_allowed(call, self.state.machine) {
+            Ok(())
+        } else {
+            Err(self.error(&format!(
+                "{function} is not allowed in state {:?}",
+                self.state.machine
+            )))
+        }
+    }
+
+    /// Moves to the error or fatal state after a call returned `status`.
+    pub fn after_call(&mut self, status: Status) {
+        match status {
+            Status::Error => self.state.machine = MachineState::Error,
+            Status::Fatal => self.state.machine = MachineState::Fatal,
+            _ => {}
+        }
+    }
+
+    /// fmi2SetDebugLogging: switches the named categories (all when `categories` is empty).
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
+        if categories.is_empty() {
+            self.enabled = [logging_on; 6];
+            return Status::Ok;
+        }
+        for name in categories {
+            match LogCategory::from_name(name) {
+                Some(c) => self.enabled[c as usize] = logging_on,
+                None => {
+                    let allowed: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
+                    return self.error(&format!(
+                        "fmi2SetDebugLogging: category '{name}' is unknown (allowed: {})",
+                        allowed.join(", ")
+                    ));
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
+        if !start_time.is_finite() {
+            return self.error(&format!(
+                "fmi2SetupExperiment: startTime = {start_time} s is not a finite number"
+            ));
+        }
+        if let Some(stop) = stop_time.filter(|s| !(s.is_finite() && *s >= start_time)) {
+            return self.error(&format!(
+                "fmi2SetupExperiment: stopTime = {stop} s is outside the allowed range \
+                 [startTime = {start_time} s, inf)"
+            ));
+        }
+        self.state.start_time = start_time;
+        self.state.stop_time = stop_time;
+        self.state.time = start_time;
+        Status::Ok
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        self.state.machine = MachineState::InitializationMode;
+        self.state.initial_outputs_current = false;
+        Status::Ok
+    }
+
+    /// fmi2ExitInitializationMode: reads the system, checks everything, and solves for the
+    /// initial outputs.
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        let status = if self.state.initial_outputs_current {
+            Status::Ok
+        } else {
+            self.initialize_outputs()
+        };
+        if status <= Status::Warning {
+            self.state.machine = MachineState::StepComplete;
+            self.log(
+                Status::Ok,
+                LogCategory::Events,
+                &format!("initialized at t = {} s", self.state.time),
+            );
+        }
+        status
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> Status {
+        self.state.machine = MachineState::Terminated;
+        Status::Ok
+    }
+
+    /// fmi2Reset: back to the just-instantiated state with the start values.
+    pub fn reset(&mut self) -> Status {
+        self.state = ModelState::start();
+        // A system file may have changed on disk: read it again.
+        self.solver = None;
+        Status::Ok
+    }
+
+    /// The variable with `value_reference`, if it is of type `value_type`.
+    fn variable(
+        &self,
+        value_reference: u32,
+        value_type: ValueType,
+    ) -> Result<&'static Variable, Status> {
+        match variables::by_value_reference(value_reference) {
+            Some(v) if v.value_type == value_type => Ok(v),
+            Some(v) => Err(self.error(&format!(
+                "value reference {value_reference} is {} of type {:?}, not {value_type:?}",
+                v.name, v.value_type
+            ))),
+            None => Err(self.error(&format!(
+                "value reference {value_reference} is unknown (allowed: the valueReferences of \
+                 modelDescription.xml)"
+            ))),
+        }
+    }
+
+    /// Brings the outputs up to date before one is read in initialization mode.
+    fn before_get(&mut self, variable: &Variable) -> Result<(), Status> {
+        if variable.causality == Causality::Output
+            && self.state.machine == MachineState::InitializationMode
+            && !self.state.initial_outputs_current
+        {
+            let status = self.initialize_outputs();
+            if status > Status::Warning {
+                return Err(status);
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2GetReal for one value reference.
+    pub fn get_real(&mut self, value_reference: u32) -> Result<f64, Status> {
+        let v = self.variable(value_reference, ValueType::Real)?;
+        self.before_get(v)?;
+        Ok(self.state.real(v.id))
+    }
+
+    /// fmi2GetInteger (integers and enumerations) for one value reference.
+    pub fn get_integer(&mut self, value_reference: u32) -> Result<i32, Status> {
+        let v = self.variable(value_reference, ValueType::Integer)?;
+        self.before_get(v)?;
+        Ok(self.state.integer(v.id))
+    }
+
+    /// fmi2GetBoolean for one value reference.
+    pub fn get_boolean(&mut self, value_reference: u32) -> Result<bool, Status> {
+        let v = self.variable(value_reference, ValueType::Boolean)?;
+        self.before_get(v)?;
+        Ok(self.state.boolean(v.id))
+    }
+
+    /// fmi2GetString for one value reference.
+    pub fn get_string(&mut self, value_reference: u32) -> Result<String, Status> {
+        let v = self.variable(value_reference, ValueType::String)?;
+        self.before_get(v)?;
+        Ok(self.state.string(v.id).to_string())
+    }
+
+    /// Whether `variable` may be set now; logs why not.
+    fn check_settable(&self, variable: &Variable) -> Result<(), Status> {
+        if may_set(variable, self.state.machine) {
+            return Ok(());
+        }
+        let why = match (variable.causality, self.state.machine) {
+            (Causality::Output, _) => "it is an output".to_string(),
+            (Causality::Parameter, MachineState::StepComplete) => {
+                "it is a fixed parameter and initialization has ended".to_string()
+            }
+            (_, state) => format!("nothing may be set in state {state:?}"),
+        };
+        Err(self.error(&format!("{} cannot be set: {why}", variable.name)))
+    }
+
+    fn store(&mut self, id: VarId, value: Value) {
+        self.state.values[id.index()] = value;
+        if self.state.machine != MachineState::StepComplete {
+            self.state.initial_outputs_current = false;
+        }
+    }
+
+    /// fmi2SetReal for one value reference; a bad value is not taken.
+    pub fn set_real(&mut self, value_reference: u32, value: f64) -> Status {
+        let v = match self.variable(value_reference, ValueType::Real) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        if let Err(s) = self.check_settable(v) {
+            return s;
+        }
+        if let Err(message) = self.check_real(v, value) {
+            return self.error(&message);
+        }
+        self.store(v.id, Value::Real(value));
+        Status::Ok
+    }
+
+    /// fmi2SetInteger (integers and enumerations) for one value reference.
+    pub fn set_integer(&mut self, value_reference: u32, value: i32) -> Status {
+        let v = match self.variable(value_reference, ValueType::Integer) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        if let Err(s) = self.check_settable(v) {
+            return s;
+        }
+        let allowed = match v.id {
+            VarId::Mode => MODE_FAST..=MODE_DYNAMIC,
+            VarId::TurnRateSource => SOURCE_HEADING..=SOURCE_YAW_RATE,
+            _ => i32::MIN..=i32::MAX,
+        };
+        if !allowed.contains(&value) {
+            let items = variables::ENUMERATIONS
+                .iter()
+                .find(|e| Some(e.name) == v.declared_type)
+                .map(|e| {
+                    e.items
+                        .iter()
+                        .map(|(n, i, _)| format!("{n} = {i}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
+                .unwrap_or_default();
+            return self.error(&out_of_range(v, value, &format!("{{{items}}}")));
+        }
+        self.store(v.id, Value::Integer(value));
+        Status::Ok
+    }
+
+    /// fmi2SetBoolean for one value reference.
+    pub fn set_boolean(&mut self, value_reference: u32, value: bool) -> Status {
+        let v = match self.variable(value_reference, ValueType::Boolean) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        if let Err(s) = self.check_settable(v) {
+            return s;
+        }
+        self.store(v.id, Value::Boolean(value));
+        Status::Ok
+    }
+
+    /// fmi2SetString for one value reference.
+    pub fn set_string(&mut self, value_reference: u32, value: &str) -> Status {
+        let v = match self.variable(value_reference, ValueType::String) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        if let Err(s) = self.check_settable(v) {
+            return s;
+        }
+        self.store(v.id, Value::String(value.to_string()));
+        Status::Ok
+    }
+
+    /// The system the range checks use now: the built one if it is current, the built-in
+    /// one while `systemFile` is "", and none while a file is named but not yet read.
+    fn system_for_checks(&self) -> Option<&TowedSystem> {
+        match &self.solver {
+            Some((key, solver)) if key.system_file == self.state.string(VarId::SystemFile) => {
+                Some(solver.system())
+            }
+            _ if self.state.string(VarId::SystemFile).is_empty() => Some(&self.default_system),
+            _ => None,
+        }
+    }
+
+    /// The range check of a Real about to be set.
+    fn check_real(&self, v: &Variable, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(out_of_range(
+                v,
+                value,
+                "of finite numbers; the value was not taken",
+            ));
+        }
+        match v.id {
+            VarId::ShipSpeed if value < 0.0 => Err(out_of_range(v, value, "[0, inf) m/s")),
+            VarId::CablePayedOut => self.check_cable_payed_out(value),
+            VarId::ShipLength if value <= 0.0 => Err(out_of_range(v, value, "(0, inf) m")),
+            VarId::WaterTemperature
+                if !(MINIMUM_TEMPERATURE..=MAXIMUM_TEMPERATURE).contains(&value) =>
+            {
+                Err(out_of_range(
+                    v,
+                    value,
+                    &format!(
+                        "[{MINIMUM_TEMPERATURE}, {MAXIMUM_TEMPERATURE}] K (-2 to 40 deg C, the \
+                         seawater density formula's range)"
+                    ),
+                ))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// `cablePayedOut` must leave a positive scope and fit on the drum: (drum_to_water,
+    /// cable length + drum_to_water] of the system known now.
+    fn check_cable_payed_out(&self, value: f64) -> Result<(), String> {
+        let v = VarId::CablePayedOut.variable();
+        match self.system_for_checks() {
+            Some(system) => {
+                let low = system.ship.drum_to_water;
+                let high = system.max_cable_payed_out();
+                if value > low && value <= high {
+                    Ok(())
+                } else {
+                    Err(out_of_range(
+                        v,
+                        value,
+                        &format!(
+                            "({low}, {high}] m (scope = cablePayedOut - {low} m must be > 0, \
+                             and at most the {} m of cable on the drum)",
+                            high - low
+                        ),
+                    ))
+                }
+            }
+            None if value > 0.0 => Ok(()),
+            None => Err(out_of_range(v, value, "(0, inf) m")),
+        }
+    }
+
+    /// The path `systemFile` names: absolute, or relative to the resources directory.
+    fn resolve(&self, file: &str) -> PathBuf {
+        let path = Path::new(file);
+        match &self.resource_dir {
+            Some(dir) if path.is_relative() => dir.join(path),
+            _ => path.to_path_buf(),
+        }
+    }
+
+    /// Builds the solver for the current fixed parameters unless it is built already.
+    fn ensure_solver(&mut self) -> Result<(), String> {
+        let key = SystemKey {
+            system_file: self.state.string(VarId::SystemFile).to_string(),
+            ship_length: self.state.real(VarId::ShipLength).to_bits(),
+            water_temperature: self.state.real(VarId::WaterTemperature).to_bits(),
+        };
+        if self.solver.as_ref().is_some_and(|(k, _)| *k == key) {
+            return Ok(());
+        }
+        let mut system = if key.system_file.is_empty() {
+            TowedSystem::default_system()
+        } else {
+            let path = self.resolve(&key.system_file);
+            TowedSystem::from_file(&path).map_err(|e| format!("systemFile: {e}"))?
+        };
+        system.ship.length = self.state.real(VarId::ShipLength);
+        system.water.density *= density_ratio(self.state.real(VarId::WaterTemperature));
+        system.validate().map_err(|e| {
+            format!(
+                "systemFile '{}' with ship.length = {} m and waterTemperature = {} K: {e}",
+                key.system_file,
+                self.state.real(VarId::ShipLength),
+                self.state.real(VarId::WaterTemperature)
+            )
+        })?;
+        self.log(
+            Status::Ok,
+            LogCategory::Events,
+            &format!(
+                "system: {} (water density {} kg/m^3)",
+                if key.system_file.is_empty() {
+                    "built-in default".to_string()
+                } else {
+                    self.resolve(&key.system_file).display().to_string()
+                },
+                system.water.density
+            ),
+        );
+        self.solver = Some((key, SteadySolver::new(system)));
+        Ok(())
+    }
+
+    /// The checks that need the system: mode, system file, inputs against the system.
+    fn check_model_ready(&mut self) -> Result<(), String> {
+        let mode = self.state.integer(VarId::Mode);
+        if mode != MODE_ACCURATE {
+            let name = if mode == MODE_FAST { "fast" } else { "dynamic" };
+            return Err(format!(
+                "mode = {name} ({mode}) is not implemented yet (allowed for now: accurate = \
+                 {MODE_ACCURATE})"
+            ));
+        }
+        self.ensure_solver()?;
+        let speed = self.state.real(VarId::ShipSpeed);
+        if speed < 0.0 {
+            return Err(out_of_range(
+                VarId::ShipSpeed.variable(),
+                speed,
+                "[0, inf) m/s",
+            ));
+        }
+        self.check_cable_payed_out(self.state.real(VarId::CablePayedOut))
+    }
+
+    fn front_end_settings(&self) -> TurnRateFrontEnd {
+        let source = if self.state.integer(VarId::TurnRateSource) == SOURCE_YAW_RATE {
+            TurnRateSource::YawRate
+        } else {
+            TurnRateSource::Heading
+        };
+        TurnRateFrontEnd::new(
+            source,
+            self.state.boolean(VarId::TurnFilter),
+            TurnFilterConstants::default(),
+        )
+    }
+
+    /// Initialization: the steady solution for the inputs and parameters as they stand
+    /// (straight tow with the heading source: one sample gives no rate).
+    fn initialize_outputs(&mut self) -> Status {
+        if let Err(message) = self.check_model_ready() {
+            return self.error(&message);
+        }
+        let s = &self.state;
+        let mut front_end = self.front_end_settings();
+        let estimate = front_end.initialize(
+            s.time,
+            s.real(VarId::ShipHeading),
+            s.real(VarId::ShipYawRate),
+            s.real(VarId::ShipSpeed),
+        );
+        self.state.front_end = front_end;
+        self.state.warm = None;
+        self.state.has_solution = false;
+        self.state.speed_warning_given = false;
+        for output in variables::VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+        {
+            self.state.values[output.id.index()] = Value::from_start(None, output.value_type);
+        }
+        let status = self.solve_and_apply(&estimate);
+        if status <= Status::Warning {
+            self.state.initial_outputs_current = true;
+        }
+        status
+    }
+
+    /// fmi2DoStep(t, h): the inputs as set hold over [t, t + h]; the outputs are at t + h.
+    pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
+        let t = current_communication_point;
+        let h = step_size;
+        if !(h.is_finite() && h > 0.0) {
+            return self.error(&format!(
+                "fmi2DoStep: communicationStepSize = {h} s is outside the allowed range (0, inf) s"
+            ));
+        }
+        let last = self.state.time;
+        if !t.is_finite() || (t - last).abs() > 1e-9 * last.abs().max(1.0) {
+            return self.error(&format!(
+                "fmi2DoStep: currentCommunicationPoint = {t} s does not continue the last step, \
+                 which ended at {last} s (allowed: {last} s within 1e-9 relative)"
+            ));
+        }
+        if let Err(message) = self.check_model_ready() {
+            return self.error(&message);
+        }
+        let scope = self.scope();
+        let s = &self.state;
+        let (heading, yaw_rate, speed) = (
+            s.real(VarId::ShipHeading),
+            s.real(VarId::ShipYawRate),
+            s.real(VarId::ShipSpeed),
+        );
+        let estimate = self
+            .state
+            .front_end
+            .step(t, h, heading, yaw_rate, speed, scope);
+        let status = self.solve_and_apply(&estimate);
+        if status <= Status::Warning {
+            self.state.time = t + h;
+        }
+        status
+    }
+
+    /// Immersed scope [m] (the solver is built).
+    fn scope(&self) -> f64 {
+        let drum_to_water = self
+            .solver
+            .as_ref()
+            .map_or(0.0, |(_, s)| s.system().ship.drum_to_water);
+        self.state.real(VarId::CablePayedOut) - drum_to_water
+    }
+
+    /// One steady solve at the front end's estimate; sets the outputs, or holds the last good
+    /// ones with `status` 1 or 2.
+    fn solve_and_apply(&mut self, estimate: &TurnRateEstimate) -> Status {
+        let condition = Condition {
+            ship_speed: estimate.speed,
+            turn_rate: estimate.rate,
+            cable_payed_out: self.state.real(VarId::CablePayedOut),
+        };
+        let Some((_, solver)) = self.solver.as_mut() else {
+            return self.error("internal: the steady solver is not built");
+        };
+        solver.set_warm_start(self.state.warm);
+        let result = solver.solve(&condition);
+        self.state.warm = solver.warm_start();
+        self.state.set_real(VarId::TurnRate, estimate.rate);
+        let status = match result {
+            Ok(solution) => {
+                self.log(
+                    Status::Ok,
+                    LogCategory::Solver,
+                    &format!(
+                        "t = {} s: solved at {} m/s, {} rad/s, {} m in {} iterations",
+                        self.state.time,
+                        condition.ship_speed,
+                        condition.turn_rate,
+                        condition.cable_payed_out,
+                        solution.iterations
+                    ),
+                );
+                self.apply_solution(&solution, condition.ship_speed);
+                self.state.has_solution = true;
+                self.state.speed_warning_given = false;
+                self.state.values[VarId::Status.index()] = Value::Integer(STATUS_OK);
+                Status::Ok
+            }
+            Err(SolveError::SpeedTooLow { speed, minimum }) => {
+                self.state.values[VarId::Status.index()] =
+                    Value::Integer(STATUS_INPUT_OUT_OF_RANGE);
+                if self.state.speed_warning_given {
+                    Status::Ok
+                } else {
+                    self.state.speed_warning_given = true;
+                    self.warning(&format!(
+                        "ship.speed = {speed} m/s is outside the allowed range [{minimum}, inf) \
+                         m/s for a towed configuration: the last valid outputs are held \
+                         (status = 1) until the speed is back in range"
+                    ))
+                }
+            }
+            Err(
+                e @ (SolveError::NonConvergence { .. } | SolveError::NoSteadyConfiguration { .. }),
+            ) => {
+                self.state.values[VarId::Status.index()] = Value::Integer(STATUS_NOT_CONVERGED);
+                self.warning(&format!(
+                    "steady solve at ship.speed = {} m/s, turnRate = {} rad/s, cablePayedOut = \
+                     {} m: {e}; the last good outputs are held (status = 2)",
+                    condition.ship_speed, condition.turn_rate, condition.cable_payed_out
+                ))
+            }
+            Err(e @ SolveError::InvalidCondition { .. }) => self.error(&format!(
+                "steady solve at ship.speed = {} m/s, turnRate = {} rad/s, cablePayedOut = {} m: \
+                 {e}",
+                condition.ship_speed, condition.turn_rate, condition.cable_payed_out
+            )),
+        };
+        // The body follows the ship's heading even while the heading difference is held.
+        let ship_heading = self.state.real(VarId::ShipHeading);
+        let body_heading = same_wrapping(
+            ship_heading,
+            ship_heading - self.state.real(VarId::HeadingDifference),
+        );
+        self.state.set_real(VarId::BodyHeading, body_heading);
+        status
+    }
+
+    /// Sets the outputs from a solution, with the Version B and C corrections (physics.md
+    /// Sec. 7) at ship speed `speed` [m/s].
+    fn apply_solution(&mut self, solution: &SteadySolution, speed: f64) {
+        let s = &self.state;
+        let symmetric = solution.heading_difference;
+        let offset = symmetric + s.real(VarId::StaticOffset);
+        let corrected = if s.boolean(VarId::CurrentCorrection) {
+            current_corrected(
+                offset,
+                s.real(VarId::ShipHeading),
+                speed,
+                s.real(VarId::CurrentDirection),
+                s.real(VarId::CurrentSpeedDifference),
+            )
+        } else {
+            offset
+        };
+        let outputs = [
+            (VarId::HeadingDifference, corrected),
+            (VarId::HeadingDifferenceSymmetric, symmetric),
+            (VarId::BodyDepth, solution.body_depth),
+            (VarId::BodyTrail, solution.body_trail),
+            (VarId::BodyCrossTrail, solution.body_cross_trail),
+            (VarId::BodyRoll, solution.body_roll),
+            (VarId::BodyPitch, solution.body_pitch),
+            (VarId::BodyYaw, solution.body_yaw),
+            (VarId::BodySpeed, solution.body_speed),
+            (VarId::CableTowpointTension, solution.towpoint_tension),
+        ];
+        for (id, value) in outputs {
+            self.state.set_real(id, value);
+        }
+    }
+
+    /// A copy of the state (fmi2GetFMUstate).
+    pub fn get_state(&self) -> ModelState {
+        self.state.clone()
+    }
+
+    /// Restores a state (fmi2SetFMUstate); the solver is rebuilt on the next step if the
+    /// state's fixed parameters differ from the ones it was built for.
+    pub fn set_state(&mut self, state: &ModelState) -> Status {
+        if state.values.len() != self.state.values.len() {
+            return self.error("fmi2SetFMUstate: the state does not belong to this FMU");
+        }
+        self.state = state.clone();
+        Status::Ok
+    }
+}
+
+/// Version C (physics.md Sec. 7, paper Eqs. 41-45): the heading difference `dh` [rad] (with
+/// the Version B offset) corrected for a current setting toward `set` [rad] whose speed at the
+/// surface exceeds that at the body's depth by `difference` [m/s], for the ship at `heading`
+/// [rad] and `speed` [m/s].
+pub fn current_corrected(dh: f64, heading: f64, speed: f64, set: f64, difference: f64) -> f64 {
+    let body_heading = heading - dh;
+    let u = set - body_heading;
+    let a = (difference * u.sin() / (speed + difference * u.cos())).atan();
+    let corrected_body_heading = body_heading + a;
+    heading - corrected_body_heading
+}
+
+/// `value` [rad] in the wrapping of `reference`: into [0, 2 pi) if `reference` is there,
+/// unchanged (continuous) if `reference` is an unwrapped heading outside it.
+pub fn same_wrapping(reference: f64, value: f64) -> f64 {
+    if (0.0..TAU).contains(&reference) {
+        let wrapped = value.rem_euclid(TAU);
+        // rem_euclid can round up to exactly 2 pi for tiny negative values.
+        if wrapped >= TAU { 0.0 } else { wrapped }
+    } else {
+        value
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::{Arc, Mutex};
+
+    type Messages = Arc<Mutex<Vec<(Status, String, String)>>>;
+
+    fn instance() -> (Instance, Messages) {
+        let messages: Messages = Arc::default();
+        let sink = messages.clone();
+        let logger: LogSink = Box::new(move |status, category, message| {
+            sink.lock()
+                .unwrap()
+                .push((status, category.to_string(), message.to_string()));
+        });
+        (Instance::new("test", None, Some(logger), false), messages)
+    }
+
+    fn vr(id: VarId) -> u32 {
+        id.variable().value_reference
+    }
+
+    fn last_message(messages: &Messages) -> String {
+        messages
+            .lock()
+            .unwrap()
+            .last()
+            .map(|m| m.2.clone())
+            .unwrap_or_default()
+    }
+
+    #[test]
+    fn start_values_come_from_the_variable_table() {
+        let (mut inst, _) = instance();
+        assert!(
+            (inst.get_real_unchecked(VarId::ShipSpeed) - 15.0 * crate::units::KNOT).abs() < 1e-12
+        );
+        assert_eq!(inst.state.integer(VarId::Mode), MODE_ACCURATE);
+        assert_eq!(inst.state.integer(VarId::TurnRateSource), SOURCE_HEADING);
+        assert!(inst.state.boolean(VarId::TurnFilter));
+        assert!(!inst.state.boolean(VarId::CurrentCorrection));
+        assert_eq!(inst.state.string(VarId::SystemFile), "");
+        inst.enter_initialization_mode();
+        assert_eq!(inst.get_string(vr(VarId::SystemFile)), Ok(String::new()));
+    }
+
+    impl Instance {
+        fn get_real_unchecked(&self, id: VarId) -> f64 {
+            self.state.real(id)
+        }
+    }
+
+    #[test]
+    fn set_then_get_by_value_reference() {
+        let (mut inst, _) = instance();
+        inst.enter_initialization_mode();
+        assert_eq!(inst.set_real(vr(VarId::ShipSpeed), 5.0), Status::Ok);
+        assert_eq!(inst.get_real(vr(VarId::ShipSpeed)), Ok(5.0));
+        assert_eq!(inst.set_integer(vr(VarId::TurnRateSource), 2), Status::Ok);
+        assert_eq!(inst.get_integer(vr(VarId::TurnRateSource)), Ok(2));
+        assert_eq!(
+            inst.set_boolean(vr(VarId::CurrentCorrection), true),
+            Status::Ok
+        );
+        assert_eq!(inst.get_boolean(vr(VarId::CurrentCorrection)), Ok(true));
+        assert_eq!(
+            inst.set_string(vr(VarId::MetamodelFile), "m.toml"),
+            Status::Ok
+        );
+        assert_eq!(
+            inst.get_string(vr(VarId::MetamodelFile)),
+            Ok("m.toml".into())
+        );
+    }
+
+    #[test]
+    fn unknown_value_reference_and_wrong_type_are_errors_with_messages() {
+        let (mut inst, messages) = instance();
+        assert_eq!(inst.set_real(9999, 1.0), Status::Error);
+        assert!(last_message(&messages).contains("9999"));
+        assert_eq!(inst.set_real(vr(VarId::Mode), 1.0), Status::Error);
+        assert!(last_message(&messages).contains("mode"));
+        inst.enter_initialization_mode();
+        assert_eq!(inst.get_integer(vr(VarId::ShipSpeed)), Err(Status::Error));
+    }
+
+    #[test]
+    fn non_finite_value_is_rejected_and_not_taken() {
+        let (mut inst, messages) = instance();
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(inst.set_real(vr(VarId::ShipHeading), bad), Status::Error);
+            assert_eq!(inst.state.real(VarId::ShipHeading), 0.0);
+        }
+        let message = last_message(&messages);
+        assert!(
+            message.contains("ship.heading") && message.contains("-inf"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn negative_speed_is_an_error_naming_value_and_range() {
+        let (mut inst, messages) = instance();
+        assert_eq!(inst.set_real(vr(VarId::ShipSpeed), -1.0), Status::Error);
+        let message = last_message(&messages);
+        assert!(message.contains("ship.speed = -1 m/s") && message.contains("[0, inf)"));
+        assert_eq!(inst.set_real(vr(VarId::ShipSpeed), 0.0), Status::Ok);
+    }
+
+    #[test]
+    fn cable_payed_out_beyond_the_drum_or_without_scope_is_an_error() {
+        let (mut inst, messages) = instance();
+        let system = TowedSystem::default_system();
+        let max = system.max_cable_payed_out();
+        assert_eq!(
+            inst.set_real(vr(VarId::CablePayedOut), max + 0.01),
+            Status::Error
+        );
+        assert!(last_message(&messages).contains("cablePayedOut"));
+        assert_eq!(inst.set_real(vr(VarId::CablePayedOut), max), Status::Ok);
+        let drum = system.ship.drum_to_water;
+        assert_eq!(inst.set_real(vr(VarId::CablePayedOut), drum), Status::Error);
+        assert!(last_message(&messages).contains("scope"));
+    }
+
+    #[test]
+    fn cable_payed_out_is_checked_only_loosely_while_a_system_file_is_unread() {
+        let (mut inst, _) = instance();
+        inst.set_string(vr(VarId::SystemFile), "long.toml");
+        assert_eq!(inst.set_real(vr(VarId::CablePayedOut), 1000.0), Status::Ok);
+        assert_eq!(inst.set_real(vr(VarId::CablePayedOut), -1.0), Status::Error);
+    }
+
+    #[test]
+    fn enumeration_outside_its_items_is_an_error() {
+        let (mut inst, messages) = instance();
+        assert_eq!(inst.set_integer(vr(VarId::Mode), 4), Status::Error);
+        let message = last_message(&messages);
+        assert!(
+            message.contains("mode = 4") && message.contains("accurate = 2"),
+            "{message}"
+        );
+        assert_eq!(
+            inst.set_integer(vr(VarId::TurnRateSource), 0),
+            Status::Error
+        );
+    }
+
+    #[test]
+    fn fast_and_dynamic_modes_fail_at_exit_initialization_as_not_implemented() {
+        for mode in [MODE_FAST, MODE_DYNAMIC] {
+            let (mut inst, messages) = instance();
+            assert_eq!(inst.set_integer(vr(VarId::Mode), mode), Status::Ok);
+            inst.enter_initialization_mode();
+            assert_eq!(inst.exit_initialization_mode(), Status::Error);
+            assert!(last_message(&messages).contains("not implemented yet"));
+            assert_eq!(inst.machine_state(), MachineState::InitializationMode);
+        }
+    }
+
+    #[test]
+    fn missing_system_file_fails_at_exit_initialization_naming_the_file() {
+        let (mut inst, messages) = instance();
+        inst.set_string(vr(VarId::SystemFile), "/nonexistent/system.toml");
+        inst.enter_initialization_mode();
+        assert_eq!(inst.exit_initialization_mode(), Status::Error);
+        assert!(last_message(&messages).contains("/nonexistent/system.toml"));
+    }
+
+    #[test]
+    fn invalid_system_file_error_names_line_and_key() {
+        let dir = std::env::temp_dir().join(format!("towsim-fmi-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut text = TowedSystem::default_system().to_toml_string();
+        text = text.replacen("density = 1025.0", "density = -3.0", 1);
+        std::fs::write(dir.join("bad.toml"), &text).unwrap();
+        let messages: Messages = Arc::default();
+        let sink = messages.clone();
+        let logger: LogSink =
+            Box::new(move |s, c, m| sink.lock().unwrap().push((s, c.to_string(), m.to_string())));
+        let mut inst = Instance::new("t", Some(dir.clone()), Some(logger), false);
+        // A relative path is found in the resources directory.
+        inst.set_string(vr(VarId::SystemFile), "bad.toml");
+        inst.enter_initialization_mode();
+        assert_eq!(inst.exit_initialization_mode(), Status::Error);
+        let message = last_message(&messages);
+        assert!(
+            message.contains("bad.toml:") && message.contains("density"),
+            "{message}"
+        );
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn fixed_parameter_cannot_be_set_after_initialization() {
+        let (mut inst, messages) = instance();
+        inst.state.machine = MachineState::StepComplete;
+        assert_eq!(
+            inst.set_boolean(vr(VarId::TurnFilter), false),
+            Status::Error
+        );
+        assert!(last_message(&messages).contains("fixed parameter"));
+        assert_eq!(inst.set_real(vr(VarId::StaticOffset), 0.0), Status::Ok);
+        assert_eq!(
+            inst.set_real(vr(VarId::HeadingDifference), 0.0),
+            Status::Error
+        );
+    }
+
+    #[test]
+    fn do_step_rejects_bad_step_sizes_and_discontinuous_times() {
+        let (mut inst, messages) = instance();
+        inst.state.machine = MachineState::StepComplete;
+        assert_eq!(inst.do_step(0.0, 0.0), Status::Error);
+        assert!(last_message(&messages).contains("communicationStepSize = 0"));
+        assert_eq!(inst.do_step(0.0, -0.2), Status::Error);
+        assert_eq!(inst.do_step(0.0, f64::NAN), Status::Error);
+        assert_eq!(inst.do_step(1.0, 0.2), Status::Error);
+        assert!(last_message(&messages).contains("does not continue"));
+    }
+
+    #[test]
+    fn reset_returns_to_start_values() {
+        let (mut inst, _) = instance();
+        inst.set_real(vr(VarId::ShipSpeed), 3.0);
+        inst.enter_initialization_mode();
+        inst.reset();
+        assert_eq!(inst.get_state(), ModelState::start());
+    }
+
+    #[test]
+    fn debug_logging_is_honoured() {
+        let (mut inst, messages) = instance();
+        inst.log(Status::Ok, LogCategory::Events, "hidden");
+        assert!(messages.lock().unwrap().is_empty());
+        assert_eq!(inst.set_debug_logging(true, &["logEvents"]), Status::Ok);
+        inst.log(Status::Ok, LogCategory::Events, "shown");
+        assert_eq!(last_message(&messages), "shown");
+        assert_eq!(inst.set_debug_logging(false, &[]), Status::Ok);
+        inst.error("silenced");
+        assert_eq!(last_message(&messages), "shown");
+        assert_eq!(inst.set_debug_logging(true, &["logNothing"]), Status::Error);
+    }
+
+    #[test]
+    fn version_c_follows_the_paper_equations() {
+        let deg = std::f64::consts::PI / 180.0;
+        // No current difference: unchanged.
+        assert!((current_corrected(5.0 * deg, 1.0, 7.7, 0.3, 0.0) - 5.0 * deg).abs() < 1e-15);
+        // Current setting 90 deg to starboard of the body heading pushes the body's heading
+        // toward it: DH'' = DH' - atan(dUc / U).
+        let dh = 5.0 * deg;
+        let heading = 0.0;
+        let set = (heading - dh) + 90.0 * deg;
+        let corrected = current_corrected(dh, heading, 7.7, set, 1.0);
+        assert!((corrected - (dh - (1.0_f64 / 7.7).atan())).abs() < 1e-12);
+    }
+
+    #[test]
+    fn body_heading_keeps_the_input_wrapping() {
+        let deg = std::f64::consts::PI / 180.0;
+        assert!((same_wrapping(2.0 * deg, -3.0 * deg) - 357.0 * deg).abs() < 1e-12);
+        assert_eq!(same_wrapping(-2.0, -2.5), -2.5);
+        assert_eq!(same_wrapping(7.0, 6.9), 6.9);
+    }
+
+    #[test]
+    fn instance_can_move_to_another_thread() {
+        fn assert_send<T: Send>() {}
+        assert_send::<Instance>();
+    }
+}

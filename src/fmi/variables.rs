@@ -1,0 +1,828 @@
+//! The FMU's variables: the single source of truth for names, value references, types,
+//! causality, variability, initial, units, start values and descriptions. Get/set dispatch
+//! and `modelDescription.xml` are both derived from [`VARIABLES`].
+//!
+//! Value references are part of the released interface: never renumber one; add new variables
+//! with new numbers.
+
+use crate::units::{FOOT, KNOT};
+
+/// Identifies a variable inside the crate; the discriminant is its position in [`VARIABLES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VarId {
+    Mode,
+    TurnRateSource,
+    SystemFile,
+    MetamodelFile,
+    StaticOffset,
+    CurrentCorrection,
+    TurnFilter,
+    ShipLength,
+    WaterTemperature,
+    ShipSpeed,
+    ShipHeading,
+    ShipYawRate,
+    CablePayedOut,
+    CurrentDirection,
+    CurrentSpeedDifference,
+    HeadingDifference,
+    HeadingDifferenceSymmetric,
+    BodyHeading,
+    TurnRate,
+    BodyDepth,
+    BodyTrail,
+    BodyCrossTrail,
+    BodyRoll,
+    BodyPitch,
+    BodyYaw,
+    BodySpeed,
+    CableTowpointTension,
+    Status,
+}
+
+impl VarId {
+    /// Position in [`VARIABLES`] (0-based; the modelDescription index is this + 1).
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The variable's table entry.
+    pub fn variable(self) -> &'static Variable {
+        &VARIABLES[self.index()]
+    }
+}
+
+/// The FMI base type a variable is accessed with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ValueType {
+    Real,
+    /// Integers and enumerations (both use fmi2Get/SetInteger).
+    Integer,
+    Boolean,
+    String,
+}
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Calculated,
+}
+
+/// A start value, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+/// One scalar variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variable {
+    pub id: VarId,
+    /// Structured name, exactly as in the interface contract.
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub value_type: ValueType,
+    /// For enumerations, the TypeDefinitions name (`TowMode`, `TurnRateSource`).
+    pub declared_type: Option<&'static str>,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` where FMI forbids the attribute (inputs).
+    pub initial: Option<Initial>,
+    /// SI unit, one of [`UNITS`].
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub start: Option<Start>,
+    pub description: &'static str,
+    /// Outputs: the inputs the value after a step depends on.
+    pub depends_on: &'static [VarId],
+    /// Outputs: the inputs and exact parameters the value in initialization mode depends on.
+    pub initial_depends_on: &'static [VarId],
+}
+
+/// A display unit: `display = factor * value + offset`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// An SI unit with its base-unit exponents and display units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unit {
+    pub name: &'static str,
+    /// Exponents of kg, m, s, K, rad.
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub kelvin: i32,
+    pub rad: i32,
+    pub display: &'static [DisplayUnit],
+}
+
+const DEGREES_PER_RADIAN: f64 = 180.0 / std::f64::consts::PI;
+
+/// Every unit the variables use.
+pub const UNITS: &[Unit] = &[
+    Unit {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        kelvin: 0,
+        rad: 0,
+        display: &[DisplayUnit {
+            name: "kn",
+            factor: 1.0 / KNOT,
+            offset: 0.0,
+        }],
+    },
+    Unit {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        kelvin: 0,
+        rad: 0,
+        display: &[DisplayUnit {
+            name: "ft",
+            factor: 1.0 / FOOT,
+            offset: 0.0,
+        }],
+    },
+    Unit {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        kelvin: 0,
+        rad: 1,
+        display: &[DisplayUnit {
+            name: "deg",
+            factor: DEGREES_PER_RADIAN,
+            offset: 0.0,
+        }],
+    },
+    Unit {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        kelvin: 0,
+        rad: 1,
+        display: &[DisplayUnit {
+            name: "deg/s",
+            factor: DEGREES_PER_RADIAN,
+            offset: 0.0,
+        }],
+    },
+    Unit {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        kelvin: 0,
+        rad: 0,
+        display: &[DisplayUnit {
+            name: "lbf",
+            factor: 1.0 / crate::units::POUND_FORCE,
+            offset: 0.0,
+        }],
+    },
+    Unit {
+        name: "K",
+        kg: 0,
+        m: 0,
+        s: 0,
+        kelvin: 1,
+        rad: 0,
+        // degF = 1.8 K - 459.67
+        display: &[DisplayUnit {
+            name: "degF",
+            factor: 1.8,
+            offset: -459.67,
+        }],
+    },
+];
+
+/// An enumeration type: name and (item name, value, description).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnumerationType {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub items: &'static [(&'static str, i32, &'static str)],
+}
+
+/// The enumeration types of the TypeDefinitions.
+pub const ENUMERATIONS: &[EnumerationType] = &[
+    EnumerationType {
+        name: "TowMode",
+        description: "How the towed system is computed",
+        items: &[
+            ("fast", 1, "QUICKTOW metamodel with the turn-rate filter"),
+            ("accurate", 2, "steady-state solve each step"),
+            ("dynamic", 3, "time-domain model"),
+        ],
+    },
+    EnumerationType {
+        name: "TurnRateSource",
+        description: "Where the turn rate comes from",
+        items: &[
+            (
+                "heading",
+                1,
+                "differences of consecutive ship.heading samples",
+            ),
+            ("yawRate", 2, "the ship.yawRate input"),
+        ],
+    },
+];
+
+/// `TowMode` values.
+pub const MODE_FAST: i32 = 1;
+pub const MODE_ACCURATE: i32 = 2;
+pub const MODE_DYNAMIC: i32 = 3;
+/// `TurnRateSource` values.
+pub const SOURCE_HEADING: i32 = 1;
+pub const SOURCE_YAW_RATE: i32 = 2;
+
+/// The log categories, with descriptions.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logStatusWarning",
+        "Warnings: inputs clamped, solver fallbacks",
+    ),
+    (
+        "logStatusError",
+        "Errors: bad inputs, calls out of sequence",
+    ),
+    ("logStatusFatal", "Fatal errors: a panic inside the model"),
+    ("logEvents", "Initialization, steps, state changes"),
+    ("logSolver", "Steady-solver iterations and warm starts"),
+    ("logAll", "Everything"),
+];
+
+/// Inputs every steady-solve output depends on.
+const SOLVE_INPUTS: &[VarId] = &[
+    VarId::ShipSpeed,
+    VarId::ShipHeading,
+    VarId::ShipYawRate,
+    VarId::CablePayedOut,
+];
+
+/// Inputs of the corrected heading difference (Versions B and C).
+const CORRECTED_INPUTS: &[VarId] = &[
+    VarId::ShipSpeed,
+    VarId::ShipHeading,
+    VarId::ShipYawRate,
+    VarId::CablePayedOut,
+    VarId::CurrentDirection,
+    VarId::CurrentSpeedDifference,
+];
+
+/// Knowns of every steady-solve output in initialization mode.
+const SOLVE_KNOWNS: &[VarId] = &[
+    VarId::Mode,
+    VarId::TurnRateSource,
+    VarId::SystemFile,
+    VarId::MetamodelFile,
+    VarId::ShipLength,
+    VarId::WaterTemperature,
+    VarId::ShipSpeed,
+    VarId::ShipHeading,
+    VarId::ShipYawRate,
+    VarId::CablePayedOut,
+];
+
+/// Knowns of the corrected heading difference in initialization mode.
+const CORRECTED_KNOWNS: &[VarId] = &[
+    VarId::Mode,
+    VarId::TurnRateSource,
+    VarId::SystemFile,
+    VarId::MetamodelFile,
+    VarId::StaticOffset,
+    VarId::CurrentCorrection,
+    VarId::ShipLength,
+    VarId::WaterTemperature,
+    VarId::ShipSpeed,
+    VarId::ShipHeading,
+    VarId::ShipYawRate,
+    VarId::CablePayedOut,
+    VarId::CurrentDirection,
+    VarId::CurrentSpeedDifference,
+];
+
+const fn parameter(
+    id: VarId,
+    name: &'static str,
+    value_reference: u32,
+    value_type: ValueType,
+    variability: Variability,
+    start: Start,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        id,
+        name,
+        value_reference,
+        value_type,
+        declared_type: None,
+        causality: Causality::Parameter,
+        variability,
+        initial: Some(Initial::Exact),
+        unit: None,
+        display_unit: None,
+        start: Some(start),
+        description,
+        depends_on: &[],
+        initial_depends_on: &[],
+    }
+}
+
+const fn with_unit(mut v: Variable, unit: &'static str, display: &'static str) -> Variable {
+    v.unit = Some(unit);
+    v.display_unit = Some(display);
+    v
+}
+
+const fn enumeration(mut v: Variable, declared_type: &'static str) -> Variable {
+    v.declared_type = Some(declared_type);
+    v
+}
+
+const fn input(
+    id: VarId,
+    name: &'static str,
+    value_reference: u32,
+    unit: &'static str,
+    display: &'static str,
+    start: f64,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        id,
+        name,
+        value_reference,
+        value_type: ValueType::Real,
+        declared_type: None,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        unit: Some(unit),
+        display_unit: Some(display),
+        start: Some(Start::Real(start)),
+        description,
+        depends_on: &[],
+        initial_depends_on: &[],
+    }
+}
+
+const fn output(
+    id: VarId,
+    name: &'static str,
+    value_reference: u32,
+    unit: &'static str,
+    display: &'static str,
+    depends_on: &'static [VarId],
+    initial_depends_on: &'static [VarId],
+    description: &'static str,
+) -> Variable {
+    Variable {
+        id,
+        name,
+        value_reference,
+        value_type: ValueType::Real,
+        declared_type: None,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Some(Initial::Calculated),
+        unit: Some(unit),
+        display_unit: Some(display),
+        start: None,
+        description,
+        depends_on,
+        initial_depends_on,
+    }
+}
+
+/// Every variable, in modelDescription order (position = [`VarId`] discriminant).
+pub const VARIABLES: &[Variable] = &[
+    enumeration(
+        parameter(
+            VarId::Mode,
+            "mode",
+            1,
+            ValueType::Integer,
+            Variability::Fixed,
+            Start::Integer(MODE_ACCURATE),
+            "fast: QUICKTOW metamodel + filter; accurate: steady-state solve each step; \
+             dynamic: time-domain model",
+        ),
+        "TowMode",
+    ),
+    enumeration(
+        parameter(
+            VarId::TurnRateSource,
+            "turnRateSource",
+            2,
+            ValueType::Integer,
+            Variability::Fixed,
+            Start::Integer(SOURCE_HEADING),
+            "turn rate from consecutive ship.heading samples or from ship.yawRate",
+        ),
+        "TurnRateSource",
+    ),
+    parameter(
+        VarId::SystemFile,
+        "systemFile",
+        3,
+        ValueType::String,
+        Variability::Fixed,
+        Start::String(""),
+        "path of a towed-system file (relative paths from the FMU's resources); \
+         \"\" = the built-in default system",
+    ),
+    parameter(
+        VarId::MetamodelFile,
+        "metamodelFile",
+        4,
+        ValueType::String,
+        Variability::Fixed,
+        Start::String(""),
+        "path of a fitted metamodel (fast mode); \"\" = the coefficients for the default system",
+    ),
+    with_unit(
+        parameter(
+            VarId::StaticOffset,
+            "staticOffset",
+            5,
+            ValueType::Real,
+            Variability::Tunable,
+            Start::Real(4.75_f64.to_radians()),
+            "Version B heading-difference offset; 0 gives Version A",
+        ),
+        "rad",
+        "deg",
+    ),
+    parameter(
+        VarId::CurrentCorrection,
+        "currentCorrection",
+        6,
+        ValueType::Boolean,
+        Variability::Tunable,
+        Start::Boolean(false),
+        "apply the Version C ocean-current correction",
+    ),
+    parameter(
+        VarId::TurnFilter,
+        "turnFilter",
+        7,
+        ValueType::Boolean,
+        Variability::Fixed,
+        Start::Boolean(true),
+        "two-stage turn-rate filter on/off",
+    ),
+    with_unit(
+        parameter(
+            VarId::ShipLength,
+            "ship.length",
+            8,
+            ValueType::Real,
+            Variability::Fixed,
+            Start::Real(414.5 * FOOT),
+            "ship length used by the drift-angle model (overrides the system file's)",
+        ),
+        "m",
+        "ft",
+    ),
+    with_unit(
+        parameter(
+            VarId::WaterTemperature,
+            "waterTemperature",
+            9,
+            ValueType::Real,
+            Variability::Fixed,
+            Start::Real(288.15),
+            "seawater temperature (scales the water density)",
+        ),
+        "K",
+        "degF",
+    ),
+    input(
+        VarId::ShipSpeed,
+        "ship.speed",
+        100,
+        "m/s",
+        "kn",
+        15.0 * KNOT,
+        "speed through the water",
+    ),
+    input(
+        VarId::ShipHeading,
+        "ship.heading",
+        101,
+        "rad",
+        "deg",
+        0.0,
+        "heading, clockwise from north; may be unwrapped (continuous) or wrapped",
+    ),
+    input(
+        VarId::ShipYawRate,
+        "ship.yawRate",
+        102,
+        "rad/s",
+        "deg/s",
+        0.0,
+        "yaw rate, positive to starboard; used when turnRateSource = yawRate",
+    ),
+    input(
+        VarId::CablePayedOut,
+        "cablePayedOut",
+        103,
+        "m",
+        "ft",
+        520.0 * FOOT,
+        "cable payed out from the drum; immersed scope = this - the drum-to-water length",
+    ),
+    input(
+        VarId::CurrentDirection,
+        "current.direction",
+        104,
+        "rad",
+        "deg",
+        0.0,
+        "direction toward which the current sets",
+    ),
+    input(
+        VarId::CurrentSpeedDifference,
+        "current.speedDifference",
+        105,
+        "m/s",
+        "kn",
+        0.0,
+        "current speed at the surface minus at the body's depth",
+    ),
+    output(
+        VarId::HeadingDifference,
+        "headingDifference",
+        200,
+        "rad",
+        "deg",
+        CORRECTED_INPUTS,
+        CORRECTED_KNOWNS,
+        "ship heading minus body heading, with the corrections that are on",
+    ),
+    output(
+        VarId::HeadingDifferenceSymmetric,
+        "headingDifferenceSymmetric",
+        201,
+        "rad",
+        "deg",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "Version A heading difference (no offset, no current)",
+    ),
+    output(
+        VarId::BodyHeading,
+        "body.heading",
+        202,
+        "rad",
+        "deg",
+        CORRECTED_INPUTS,
+        CORRECTED_KNOWNS,
+        "ship.heading - headingDifference, in the same wrapping as the input",
+    ),
+    output(
+        VarId::TurnRate,
+        "turnRate",
+        203,
+        "rad/s",
+        "deg/s",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "the (filtered) turn rate the model used",
+    ),
+    output(
+        VarId::BodyDepth,
+        "body.depth",
+        204,
+        "m",
+        "ft",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "depth of the body's tow point below the surface",
+    ),
+    output(
+        VarId::BodyTrail,
+        "body.trail",
+        205,
+        "m",
+        "ft",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "distance aft of the ship's tow point, ship axes",
+    ),
+    output(
+        VarId::BodyCrossTrail,
+        "body.crossTrail",
+        206,
+        "m",
+        "ft",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "distance to starboard of the ship's centreline, ship axes",
+    ),
+    output(
+        VarId::BodyRoll,
+        "body.roll",
+        207,
+        "rad",
+        "deg",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "body roll, starboard side down positive",
+    ),
+    output(
+        VarId::BodyPitch,
+        "body.pitch",
+        208,
+        "rad",
+        "deg",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "body pitch, nose up positive",
+    ),
+    output(
+        VarId::BodyYaw,
+        "body.yaw",
+        209,
+        "rad",
+        "deg",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "body yaw relative to its own velocity, bow to starboard positive",
+    ),
+    output(
+        VarId::BodySpeed,
+        "body.speed",
+        210,
+        "m/s",
+        "kn",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "body speed through the water",
+    ),
+    output(
+        VarId::CableTowpointTension,
+        "cable.towpointTension",
+        211,
+        "N",
+        "lbf",
+        SOLVE_INPUTS,
+        SOLVE_KNOWNS,
+        "tension at the ship's tow point",
+    ),
+    Variable {
+        id: VarId::Status,
+        name: "status",
+        value_reference: 212,
+        value_type: ValueType::Integer,
+        declared_type: None,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: Some(Initial::Calculated),
+        unit: None,
+        display_unit: None,
+        start: None,
+        description: "0 ok; 1 an input is outside the model's valid range and was clamped; \
+                      2 the steady solve did not converge and the last good values are held",
+        depends_on: SOLVE_INPUTS,
+        initial_depends_on: SOLVE_KNOWNS,
+    },
+];
+
+/// `status` values.
+pub const STATUS_OK: i32 = 0;
+pub const STATUS_INPUT_OUT_OF_RANGE: i32 = 1;
+pub const STATUS_NOT_CONVERGED: i32 = 2;
+
+/// The variable with value reference `value_reference`, if any.
+pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {
+    VARIABLES
+        .iter()
+        .find(|v| v.value_reference == value_reference)
+}
+
+/// The variable named `name`, if any.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn table_position_matches_variable_id() {
+        for (i, v) in VARIABLES.iter().enumerate() {
+            assert_eq!(v.id.index(), i, "{}", v.name);
+        }
+    }
+
+    #[test]
+    fn value_references_and_names_are_unique() {
+        let refs: HashSet<u32> = VARIABLES.iter().map(|v| v.value_reference).collect();
+        let names: HashSet<&str> = VARIABLES.iter().map(|v| v.name).collect();
+        assert_eq!(refs.len(), VARIABLES.len());
+        assert_eq!(names.len(), VARIABLES.len());
+    }
+
+    #[test]
+    fn released_value_references_never_change() {
+        // The interface is released with these numbers; a renumbering is a breaking change.
+        let expected = [
+            ("mode", 1),
+            ("turnRateSource", 2),
+            ("systemFile", 3),
+            ("metamodelFile", 4),
+            ("staticOffset", 5),
+            ("currentCorrection", 6),
+            ("turnFilter", 7),
+            ("ship.length", 8),
+            ("waterTemperature", 9),
+            ("ship.speed", 100),
+            ("ship.heading", 101),
+            ("ship.yawRate", 102),
+            ("cablePayedOut", 103),
+            ("current.direction", 104),
+            ("current.speedDifference", 105),
+            ("headingDifference", 200),
+            ("headingDifferenceSymmetric", 201),
+            ("body.heading", 202),
+            ("turnRate", 203),
+            ("body.depth", 204),
+            ("body.trail", 205),
+            ("body.crossTrail", 206),
+            ("body.roll", 207),
+            ("body.pitch", 208),
+            ("body.yaw", 209),
+            ("body.speed", 210),
+            ("cable.towpointTension", 211),
+            ("status", 212),
+        ];
+        for (name, vr) in expected {
+            assert_eq!(by_name(name).map(|v| v.value_reference), Some(vr), "{name}");
+        }
+    }
+
+    #[test]
+    fn every_unit_used_is_defined_with_its_display_unit() {
+        for v in VARIABLES {
+            if let Some(unit) = v.unit {
+                let u = UNITS.iter().find(|u| u.name == unit).expect(unit);
+                let display = v.display_unit.expect(v.name);
+                assert!(u.display.iter().any(|d| d.name == display), "{}", v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn display_units_convert_si_to_marine_units() {
+        let factor = |name: &str| {
+            UNITS
+                .iter()
+                .flat_map(|u| u.display.iter())
+                .find(|d| d.name == name)
+                .copied()
+                .expect(name)
+        };
+        let kn = factor("kn");
+        assert!((kn.factor * 15.0 * KNOT - 15.0).abs() < 1e-12);
+        let degf = factor("degF");
+        assert!((degf.factor * 288.15 + degf.offset - 59.0).abs() < 1e-9);
+        let ft = factor("ft");
+        assert!((ft.factor * 0.3048 - 1.0).abs() < 1e-15);
+    }
+}
