@@ -14,6 +14,7 @@ pub mod roots;
 pub mod ship;
 pub mod steady;
 pub mod system;
+pub mod turn_rate;
 pub mod units;
 
 pub use error::SolveError;
