@@ -109,14 +109,25 @@ fn test() -> Result<()> {
     let root = workspace_root();
     apt::ensure_installed(LOADER_PACKAGES)?;
     fmu::build(&root)?;
-    run(cargo(&root).args(["test", "--workspace"]))?;
+    // Every suite runs even when an earlier one fails, so that one run shows every failure.
+    let mut failures = Vec::new();
+    if let Err(error) = run(cargo(&root).args(["test", "--workspace", "--no-fail-fast"])) {
+        failures.push(error);
+    }
     // The Python tests compare the FMU with the steady solver called through this binary.
     run(cargo(&root).args(["build", "--package", "towsim", "--bin", "towsim"]))?;
     let python = python_venv(&root)?;
-    run(std::process::Command::new(&python)
+    if let Err(error) = run(std::process::Command::new(&python)
         .current_dir(&root)
         .env("TOWSIM_CLI", root.join("target/debug/towsim"))
-        .args(["-m", "pytest", "tests/python"]))?;
+        .args(["-m", "pytest", "tests/python"]))
+    {
+        failures.push(error);
+    }
+    if !failures.is_empty() {
+        let list: Vec<String> = failures.iter().map(|error| format!("{error:#}")).collect();
+        bail!("test suites failed:\n  {}", list.join("\n  "));
+    }
     println!(
         "xtask: all tests passed in {:.0} s",
         started.elapsed().as_secs_f64()

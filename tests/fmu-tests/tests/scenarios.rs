@@ -320,18 +320,34 @@ fn heading_crossing_north_wrapped_gives_the_same_outputs_as_unwrapped() {
     let rate = rad(1.0);
     let unwrapped = move |t: f64| rad(300.0) + rate * t;
     let wrapped = move |t: f64| unwrapped(t).rem_euclid(2.0 * std::f64::consts::PI);
+    // Each step's held input heading with the outputs after the step.
     let run = |name: &str, heading: &dyn Fn(f64) -> f64| {
         let mut slave = fmu.instantiate(name);
         slave
             .set_real("ship.heading", heading(0.0))
             .expect("set ship.heading");
         slave.start_accurate_trial(TURN_RATE_FROM_HEADING, true);
-        fly_heading(&mut slave, 120.0, heading)
+        let steps = (120.0 / STEP).round() as usize;
+        (0..steps)
+            .map(|_| {
+                let input = heading(slave.time());
+                slave
+                    .set_real("ship.heading", input)
+                    .expect("set ship.heading");
+                slave.step(STEP);
+                (input, slave.outputs())
+            })
+            .collect::<Vec<_>>()
     };
     let from_unwrapped = run("unwrapped", &unwrapped);
-    let from_wrapped = run("wrapped", &wrapped);
+    let (wrapped_inputs, from_wrapped): (Vec<f64>, Vec<Outputs>) =
+        run("wrapped", &wrapped).into_iter().unzip();
     let crossing = (60.0 / STEP) as usize;
-    for (index, (u, w)) in from_unwrapped.iter().zip(&from_wrapped).enumerate() {
+    assert!(
+        wrapped_inputs[crossing + 1] < rad(1.0),
+        "the wrapped input does wrap"
+    );
+    for (index, ((_, u), w)) in from_unwrapped.iter().zip(&from_wrapped).enumerate() {
         let time = (index + 1) as f64 * STEP;
         assert_close(
             &format!("turnRate at {time:.1} s"),
@@ -345,17 +361,28 @@ fn heading_crossing_north_wrapped_gives_the_same_outputs_as_unwrapped() {
             u.heading_difference,
             1e-9,
         );
-        // body.heading is in the same wrapping as the input.
-        let expected_body = w.body_heading - (wrapped(time - STEP) - unwrapped(time - STEP));
+        // body.heading = ship.heading - headingDifference, in the wrapping of the input: a
+        // heading in [0, 360) deg gives a body heading in [0, 360) deg.
+        let turn = 2.0 * std::f64::consts::PI;
+        let literal = wrapped_inputs[index] - w.heading_difference;
+        assert!((0.0..turn).contains(&w.body_heading), "{time} s: {w:?}");
         assert_close(
-            &format!("body.heading at {time:.1} s"),
-            expected_body,
-            u.body_heading,
+            &format!("body.heading at {time:.1} s, modulo 360 deg"),
+            (w.body_heading - literal + 0.5 * turn).rem_euclid(turn) - 0.5 * turn,
+            0.0,
             1e-9,
         );
         assert!(
             w.turn_rate >= 0.0 && w.turn_rate <= rate * (1.0 + 1e-9),
             "{time} s: {w:?}"
+        );
+    }
+    for (index, (input, u)) in from_unwrapped.iter().enumerate() {
+        assert_close(
+            &format!("unwrapped body.heading at step {index}"),
+            u.body_heading,
+            input - u.heading_difference,
+            1e-9,
         );
     }
     // Across the crossing DH keeps changing smoothly: no step larger than its neighbours'.
