@@ -26,11 +26,39 @@ from conftest import FOOT, MODE_ACCURATE, MODE_FAST, STEP, TRIAL_CABLE_PAYED_OUT
 OK, WARNING, ERROR, FATAL = 0, 1, 3, 4
 
 
+# Messages by instance name. fmpy's native logger proxy (which formats the printf-style
+# arguments that ctypes cannot pass to Python) keeps the Python logger in one process-wide
+# variable, so there is one logger, alive for the whole session, that files each message
+# under its instance and prints those of instances it does not know (as fmpy's default does).
+_MESSAGES = {}
+_CALLBACKS = []
+
+
+def _log(environment, instance_name, status, category, message):
+    name = instance_name.decode() if instance_name else ""
+    entry = (status, category.decode() if category else "", message.decode() if message else "")
+    if name in _MESSAGES:
+        _MESSAGES[name].append(entry)
+    else:
+        print(f"[{name}] {entry}")
+
+
+def _callbacks():
+    if not _CALLBACKS:
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger = fmi2CallbackLoggerTYPE(_log)
+        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(callbacks))
+        _CALLBACKS.append(callbacks)
+    return _CALLBACKS[0]
+
+
 class Instance:
-    """One FMU2Slave with a logger that keeps every message."""
+    """One FMU2Slave whose log messages are kept in `messages`."""
 
     def __init__(self, unzipdir, model, name):
-        self.messages = []  # (status, category, message)
+        self.messages = _MESSAGES.setdefault(name, [])  # (status, category, message)
         self.references = {v.name: v.valueReference for v in model.modelVariables}
         self.slave = FMU2Slave(
             guid=model.guid,
@@ -38,21 +66,8 @@ class Instance:
             modelIdentifier=model.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        self.slave.instantiate(callbacks=self._callbacks(), loggingOn=True)
+        self.slave.instantiate(callbacks=_callbacks(), loggingOn=True)
         self.time = 0.0
-
-    def _callbacks(self):
-        def log(environment, instance, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        callbacks = fmi2CallbackFunctions()
-        callbacks.logger = fmi2CallbackLoggerTYPE(log)
-        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        # The FMU formats with printf-style arguments, which ctypes cannot pass to Python.
-        addLoggerProxy(byref(callbacks))
-        self._keep_alive = callbacks
-        return callbacks
 
     def status_of(self, call):
         """The status `call` returns, or that of the FMICallException it raises."""

@@ -1,12 +1,12 @@
 """The packaged FMU is valid and declares the contract of fmu-interface.md."""
 
-import fmpy
+from fmpy.validation import validate_fmu
 import pytest
 from fmpy import read_model_description
 
 
 def test_validate_fmu_finds_no_problems(fmu_path):
-    assert fmpy.validate_fmu(fmu_path) == []
+    assert validate_fmu(fmu_path) == []
 
 
 @pytest.fixture(scope="module")
