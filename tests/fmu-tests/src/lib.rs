@@ -173,11 +173,17 @@ impl Slave<'_> {
         self.initialize();
     }
 
-    /// `fmi2SetupExperiment` at t = 0, `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode`.
-    pub fn initialize(&mut self) {
+    /// `fmi2SetupExperiment` at t = 0 and `fmi2EnterInitializationMode` (where, unlike right
+    /// after instantiation, values can be read: FMI 2.0 Sec. 4.2.4).
+    pub fn enter_initialization(&mut self) {
         FmiInstance::enter_initialization_mode(&mut self.instance, None, 0.0, None).unwrap_or_else(
             |error| panic!("{}: entering initialization failed: {error}", self.name()),
         );
+    }
+
+    /// `fmi2SetupExperiment` at t = 0, `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode`.
+    pub fn initialize(&mut self) {
+        self.enter_initialization();
         Common::exit_initialization_mode(&mut self.instance).unwrap_or_else(|error| {
             panic!("{}: exiting initialization failed: {error}", self.name())
         });

@@ -92,25 +92,37 @@ fn deserialized_state_continues_bit_identically_in_another_instance() {
     assert_eq!(fly(&mut restored, &maneuver, CONTINUE_STEPS), expected);
 }
 
+/// Parameters and inputs whose start values fmi2Reset must restore (fmu-interface.md).
+const START_VALUE_NAMES: [&str; 5] = [
+    "ship.speed",
+    "cablePayedOut",
+    "staticOffset",
+    "ship.heading",
+    "ship.yawRate",
+];
+
+fn start_values(slave: &mut Slave) -> [u64; 5] {
+    START_VALUE_NAMES.map(|name| slave.real(name).to_bits())
+}
+
 #[test]
 fn reset_returns_to_the_start_values() {
     let fmu = Fmu::load_packaged();
     let maneuver = turn();
     let mut fresh = fmu.instantiate("fresh");
+    fresh.enter_initialization();
+    let fresh_start_values = start_values(&mut fresh);
+    let mut fresh = fmu.instantiate("fresh-run");
     fresh.start_accurate_trial(TURN_RATE_FROM_HEADING, true);
-    let start_values = [
-        "ship.speed",
-        "cablePayedOut",
-        "staticOffset",
-        "ship.heading",
-    ]
-    .map(|name| (name, fresh.real(name).to_bits()));
     let expected = fly(&mut fresh, &maneuver, SAVE_AFTER_STEPS);
 
     let mut reused = fmu.instantiate("reset");
     reused
         .set_real("staticOffset", 0.0)
         .expect("set staticOffset");
+    reused
+        .set_real("ship.yawRate", 0.01)
+        .expect("set ship.yawRate");
     reused.start_accurate_trial(TURN_RATE_FROM_HEADING, false);
     reused.set_real("ship.speed", 5.0).expect("set ship.speed");
     reused
@@ -118,24 +130,23 @@ fn reset_returns_to_the_start_values() {
         .expect("set cablePayedOut");
     fly(&mut reused, &maneuver, 50);
     fmi::traits::FmiInstance::reset(&mut reused.instance).expect("fmi2Reset");
-    for (name, bits) in start_values {
-        if name != "ship.speed" && name != "cablePayedOut" {
-            assert_eq!(reused.real(name).to_bits(), bits, "{name} after fmi2Reset");
-        }
-    }
+    reused.enter_initialization();
+    assert_eq!(
+        start_values(&mut reused),
+        fresh_start_values,
+        "{START_VALUE_NAMES:?} after fmi2Reset"
+    );
+    // fmu-interface.md, Inputs: ship.speed starts at 15 kn, cablePayedOut at 520 ft.
+    assert_eq!(reused.real("ship.speed"), 15.0 * towsim::units::KNOT);
+    assert_eq!(reused.real("cablePayedOut"), 520.0 * towsim::units::FOOT);
+
+    // And a run after the reset is bit-identical to one in a fresh instance.
+    let mut reused = fmu.instantiate("reset-run");
+    reused.set_real("ship.speed", 5.0).expect("set ship.speed");
+    reused.start_accurate_trial(TURN_RATE_FROM_HEADING, false);
+    fly(&mut reused, &maneuver, 50);
+    fmi::traits::FmiInstance::reset(&mut reused.instance).expect("fmi2Reset");
     reused.start_accurate_trial(TURN_RATE_FROM_HEADING, true);
     reused.rewind(0.0);
     assert_eq!(fly(&mut reused, &maneuver, SAVE_AFTER_STEPS), expected);
-}
-
-#[test]
-fn reset_restores_the_start_values_of_inputs() {
-    let fmu = Fmu::load_packaged();
-    let start = fmu.instantiate("start-values").real("ship.speed");
-    let mut slave = fmu.instantiate("reset-inputs");
-    slave.set_real("ship.speed", 5.0).expect("set ship.speed");
-    fmi::traits::FmiInstance::reset(&mut slave.instance).expect("fmi2Reset");
-    // fmu-interface.md, Inputs: ship.speed starts at 15 kn.
-    assert_eq!(start, 15.0 * towsim::units::KNOT);
-    assert_eq!(slave.real("ship.speed"), start);
 }
