@@ -267,7 +267,34 @@ impl SteadySolver {
                 }
             }
         };
-        model.turn(condition, &warm)
+        if condition.turn_rate.abs() >= SLOWEST_RESOLVED_TURN_RATE {
+            return model.turn(condition, &warm);
+        }
+        // Slower turns: solve at the slowest resolved rate and scale what is odd in r.
+        let rate = SLOWEST_RESOLVED_TURN_RATE.copysign(condition.turn_rate);
+        let (mut s, warm_out) = model.turn(
+            &Condition {
+                turn_rate: rate,
+                ..*condition
+            },
+            &warm,
+        )?;
+        let scale = condition.turn_rate / rate;
+        s.condition = *condition;
+        for odd in [
+            &mut s.heading_difference,
+            &mut s.drift_angle,
+            &mut s.towpoint_lag,
+            &mut s.body_lag,
+            &mut s.body_yaw,
+            &mut s.body_roll,
+            &mut s.body_cross_trail,
+        ] {
+            *odd *= scale;
+        }
+        s.ship_turn_radius = Some(condition.ship_speed / condition.turn_rate.abs());
+        s.body_turn_radius = s.body_turn_radius.map(|r| r / scale);
+        Ok((s, warm_out))
     }
 
     /// Checks a condition; returns the immersed scope [m].
@@ -321,6 +348,12 @@ impl SteadySolver {
         Ok(scope.min(self.system.cable.length()))
     }
 }
+
+/// Slowest turn solved as a turn [rad/s]. Below it (turn radii beyond some 7000 km) the
+/// radius-matching tolerance becomes comparable with the lines' sideways offsets, so the turn is
+/// solved at this rate and its odd outputs scaled to the rate asked for (even outputs differ
+/// from straight tow there by less than a micrometre).
+pub const SLOWEST_RESOLVED_TURN_RATE: f64 = 1e-6;
 
 /// Fastest turn accepted [rad/s] (10 deg/s, far beyond any frigate).
 pub const MAX_TURN_RATE: f64 = 10.0 * std::f64::consts::PI / 180.0;

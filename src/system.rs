@@ -305,6 +305,8 @@ pub enum SystemError {
     Syntax {
         file: String,
         line: Option<usize>,
+        /// The key path where the problem is, when the document parses as TOML.
+        key: Option<String>,
         reason: String,
     },
     /// A value is outside its allowed range.
@@ -327,7 +329,20 @@ impl fmt::Display for SystemError {
             SystemError::Unreadable { file, reason } => {
                 write!(f, "cannot read system file {file}: {reason}")
             }
-            SystemError::Syntax { file, line, reason } => {
+            SystemError::Syntax {
+                file,
+                line,
+                key: Some(key),
+                reason,
+            } => {
+                write!(f, "invalid system file {}: {key}: {reason}", at(file, line))
+            }
+            SystemError::Syntax {
+                file,
+                line,
+                key: None,
+                reason,
+            } => {
                 write!(f, "invalid system file {}: {reason}", at(file, line))
             }
             SystemError::OutOfRange {
@@ -501,6 +516,7 @@ impl TowedSystem {
         let system: TowedSystem = toml::from_str(text).map_err(|e| SystemError::Syntax {
             file: file.to_string(),
             line: e.span().map(|s| line_of_offset(text, s.start)),
+            key: e.span().and_then(|s| key_at_offset(text, s.start)),
             reason: e.message().to_string(),
         })?;
         if let Some(c) = system.checks().into_iter().find(|c| !c.rule.holds(c.value)) {
@@ -824,6 +840,52 @@ fn line_of_offset(text: &str, offset: usize) -> usize {
         + 1
 }
 
+/// The key path (`cable.length`, `trailing[1].diameter`) whose key or value holds the byte
+/// `offset`, the deepest one that does.
+pub fn key_at_offset(text: &str, offset: usize) -> Option<String> {
+    use toml::de::{DeTable, DeValue};
+    // A header table's span covers its header only, so tables are searched whatever their span.
+    fn search(table: &DeTable<'_>, offset: usize, prefix: &str) -> Option<String> {
+        for (key, value) in table.iter() {
+            let path = if prefix.is_empty() {
+                key.get_ref().to_string()
+            } else {
+                format!("{prefix}.{}", key.get_ref())
+            };
+            let inside = key.span().contains(&offset)
+                || (key.span().start..value.span().end).contains(&offset);
+            match value.get_ref() {
+                DeValue::Table(t) => {
+                    if let Some(found) = search(t, offset, &path) {
+                        return Some(found);
+                    }
+                }
+                DeValue::Array(items) => {
+                    for (i, item) in items.iter().enumerate() {
+                        let indexed = format!("{path}[{i}]");
+                        match item.get_ref() {
+                            DeValue::Table(t) => {
+                                if let Some(found) = search(t, offset, &indexed) {
+                                    return Some(found);
+                                }
+                            }
+                            _ if item.span().contains(&offset) => return Some(indexed),
+                            _ => {}
+                        }
+                    }
+                }
+                _ => {}
+            }
+            if inside {
+                return Some(path);
+            }
+        }
+        None
+    }
+    let doc = DeTable::parse(text).ok()?;
+    search(doc.get_ref(), offset, "")
+}
+
 /// The 1-based line of a key path such as `cable.length`, `trailing[1].diameter` or
 /// `body.centre_of_gravity[2]`, found from the TOML document's spans.
 pub fn line_of_key(text: &str, key: &str) -> Option<usize> {
@@ -941,6 +1003,31 @@ mod tests {
             }
             other => panic!("unexpected {other:?}"),
         }
+    }
+
+    #[test]
+    fn wrong_type_names_the_key_and_its_line() {
+        let text = TowedSystem::default_system().to_toml_string();
+        let line = text
+            .lines()
+            .position(|l| l.starts_with("length ="))
+            .unwrap();
+        let mut lines: Vec<&str> = text.lines().collect();
+        lines[line] = "length = \"long\"";
+        let bad = lines.join("\n");
+        let err = TowedSystem::from_toml_str(&bad, "bad.toml").unwrap_err();
+        match &err {
+            SystemError::Syntax { line: l, key, .. } => {
+                assert_eq!(*l, Some(line + 1));
+                assert_eq!(key.as_deref(), Some("ship.length"));
+            }
+            other => panic!("unexpected {other:?}"),
+        }
+        assert!(
+            err.to_string()
+                .contains(&format!("bad.toml:{}: ship.length:", line + 1)),
+            "{err}"
+        );
     }
 
     #[test]

@@ -163,6 +163,34 @@ fn slow_turns_tend_continuously_to_straight_tow() {
 }
 
 #[test]
+fn vanishing_turn_rates_give_small_heading_differences_of_the_turns_sign() {
+    // The FMU's filter decays through such rates after every turn (regression: 9.3e-6 rad/s
+    // once failed to match the trailing lines).
+    let mut previous = f64::INFINITY;
+    for rate in [9.3e-6, 1e-6, 5e-7, 1e-8, 1e-9, 1e-12] {
+        for sign in [1.0, -1.0] {
+            let s = solve(&Condition {
+                turn_rate: sign * rate,
+                ..trial(0.0)
+            });
+            assert!(
+                s.heading_difference * sign > 0.0,
+                "DH {} at {}",
+                s.heading_difference,
+                sign * rate
+            );
+        }
+        let dh = solve(&Condition {
+            turn_rate: rate,
+            ..trial(0.0)
+        })
+        .heading_difference;
+        assert!(dh < previous && dh < 40.0 * rate, "DH {dh} at {rate} rad/s");
+        previous = dh;
+    }
+}
+
+#[test]
 fn halving_the_step_changes_dh_by_under_a_thousandth_of_a_degree_and_depth_by_under_a_millimetre() {
     // physics.md Sec. 3 "Integration": the default step is converged.
     let default = SolverOptions::default();

@@ -175,9 +175,12 @@ def test_negative_speed_is_an_error(instance):
 def test_speed_below_the_solver_minimum_warns_once_and_holds_the_last_outputs(instance):
     instance.initialize()
     assert instance.do_step() == OK
-    held = instance.outputs()
     slow = 0.3  # m/s, below the steady solver's one-knot minimum (SolverOptions::minimum_speed)
-    statuses = [instance.set_real("ship.speed", slow)] + [instance.do_step() for _ in range(5)]
+    # The first step after the drop is solved at the mean of the two speed samples (paper
+    # Eqs. 32-33), (15 kn + 0.3 m/s) / 2, which is still towable: those are the last valid outputs.
+    statuses = [instance.set_real("ship.speed", slow), instance.do_step()]
+    held = instance.outputs()
+    statuses += [instance.do_step() for _ in range(5)]
     assert statuses.count(WARNING) == 1, statuses
     assert set(statuses) <= {OK, WARNING}, statuses
     assert instance.integer("status") == 1
