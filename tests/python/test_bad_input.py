@@ -21,7 +21,7 @@ from fmpy.fmi2 import (
 )
 from fmpy.logging import addLoggerProxy
 
-from conftest import FOOT, MODE_ACCURATE, MODE_FAST, STEP, TRIAL_CABLE_PAYED_OUT, TRIAL_SPEED
+from conftest import FOOT, MODE_ACCURATE, MODE_FAST, STEP, TRIAL_CABLE_PAYED_OUT, TRIAL_SPEED, TURN_RATE_FROM_YAW_RATE
 
 OK, WARNING, ERROR, FATAL = 0, 1, 3, 4
 
@@ -324,8 +324,25 @@ def test_null_pointer_is_an_error_not_a_crash(instance):
     assert instance.messages_at_least(ERROR)
 
 
-def test_non_convergence_warns_and_holds_the_last_values():
-    pytest.skip("no input of the default system is known to make the steady solve fail to converge")
+def test_non_convergence_warns_and_holds_the_last_values(instance):
+    # A 7 deg/s turn (a 63 m ship radius) with 600 ft of scope has no steady configuration: the
+    # trailing lines would have to go slack (tests/steady_solver.rs).
+    instance.set_integer("turnRateSource", TURN_RATE_FROM_YAW_RATE)
+    instance.slave.setBoolean([instance.references["turnFilter"]], [False])
+    instance.initialize()
+    assert instance.set_real("cablePayedOut", 610.0 * FOOT) == OK
+    assert instance.do_step() == OK
+    held = instance.outputs()
+    assert instance.set_real("ship.yawRate", math.radians(7.0)) == OK
+    assert instance.do_step() == WARNING
+    assert instance.integer("status") == 2
+    assert instance.outputs() == held
+    assert any("7" in m or "0.122" in m for m in instance.messages_at_least(WARNING)), instance.messages
+    # Back to a turn the system can follow: fresh values, status 0.
+    assert instance.set_real("ship.yawRate", math.radians(0.5)) == OK
+    assert instance.do_step() == OK
+    assert instance.integer("status") == 0
+    assert instance.real("headingDifference") > held["headingDifference"]
 
 
 def test_panic_inside_the_model_is_fatal():
