@@ -93,16 +93,28 @@ pub fn solve(
     }
 }
 
+/// Drag and wet weight of a point body in water moving at `u` [m/s] relative to it [N]
+/// (the steady solver's point-body loads without the turn's centrifugal term).
+pub fn point_body_loads_in_flow(
+    b: &PointBody,
+    density: f64,
+    gravity: f64,
+    u: &Vector3<f64>,
+) -> Vector3<f64> {
+    let displaced = density * b.displaced_volume;
+    let drag = u * (0.5 * density * b.drag_area * u.norm());
+    let weight = Vector3::z() * ((b.mass - displaced) * gravity);
+    drag + weight
+}
+
 /// Load on a point body, everything but the cable [N].
 fn point_load(b: &PointBody, around: &BodySurroundings) -> Vector3<f64> {
     let origin = Vector3::zeros();
     let u = around.frame.water_velocity(&origin);
     let displaced = around.density * b.displaced_volume;
-    let drag = u * (0.5 * around.density * b.drag_area * u.norm());
-    let weight = Vector3::z() * ((b.mass - displaced) * around.gravity);
     let centrifugal = around.frame.horizontal_radius_vector(&origin)
         * ((b.mass + b.added_mass_coefficient * displaced) * around.frame.yaw_rate_squared());
-    drag + weight + centrifugal
+    point_body_loads_in_flow(b, around.density, around.gravity, &u) + centrifugal
 }
 
 /// Forces (all but the cable's) and moments about the tow point on a winged body [N, N m].
@@ -113,6 +125,48 @@ fn winged_loads(
     attitude: &Attitude,
 ) -> (Vector3<f64>, Vector3<f64>) {
     let rot = attitude.rotation();
+    let r_g = rot * Vector3::from(b.centre_of_gravity);
+    let r_h = rot * Vector3::from(b.hydrodynamic_centre);
+    let centrifugal = around.frame.horizontal_radius_vector(&r_g)
+        * ((b.mass + b.lateral_added_mass) * around.frame.yaw_rate_squared());
+    let flow = WingedBodyFlow {
+        rotation: rot,
+        water_velocity_at_hydrodynamic_centre: around.frame.water_velocity(&r_h),
+        inertial_force_at_centre_of_gravity: centrifugal,
+        density: around.density,
+        gravity: around.gravity,
+    };
+    winged_loads_in_flow(b, &flow, tail_force)
+}
+
+/// What a winged body's loads depend on besides the tether: its orientation, the water's
+/// velocity relative to its hydrodynamic centre, and an inertial (pseudo-)force at G.
+#[derive(Debug, Clone, Copy)]
+pub struct WingedBodyFlow {
+    /// Rotation from body axes to the axes the loads are wanted in (the steady frame, or
+    /// earth axes) [-].
+    pub rotation: Matrix3<f64>,
+    /// Water velocity relative to the hydrodynamic centre, in those axes [m/s].
+    pub water_velocity_at_hydrodynamic_centre: Vector3<f64>,
+    /// Inertial pseudo-force acting at the centre of gravity (the steady turn's centrifugal
+    /// load; zero in the time-domain model, which has the inertia itself) [N].
+    pub inertial_force_at_centre_of_gravity: Vector3<f64>,
+    /// Water density [kg/m^3].
+    pub density: f64,
+    /// Gravitational acceleration [m/s^2].
+    pub gravity: f64,
+}
+
+/// Forces (all but the cable's) and moments about the tow point on a winged body, in the axes
+/// of `flow.rotation` [N, N m]: weight, buoyancy, drag, lift, side force, the hydrodynamic
+/// moments, `flow`'s inertial force and the tether's pull `tail_force` at the tail. The steady
+/// solver and the time-domain model share it.
+pub fn winged_loads_in_flow(
+    b: &WingedBody,
+    flow: &WingedBodyFlow,
+    tail_force: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let rot = flow.rotation;
     let at = |p: [f64; 3]| rot * Vector3::from(p);
     let (r_g, r_b, r_h, r_tail) = (
         at(b.centre_of_gravity),
@@ -125,14 +179,14 @@ fn winged_loads(
         rot.column(1).into_owned(),
         rot.column(2).into_owned(),
     );
+    let around = flow;
 
     let weight = Vector3::z() * (b.mass * around.gravity);
     let buoyancy = -Vector3::z() * (around.density * around.gravity * b.displaced_volume);
-    let centrifugal = around.frame.horizontal_radius_vector(&r_g)
-        * ((b.mass + b.lateral_added_mass) * around.frame.yaw_rate_squared());
+    let centrifugal = flow.inertial_force_at_centre_of_gravity;
 
     // Hydrodynamic loads from the flow at the hydrodynamic centre.
-    let u = around.frame.water_velocity(&r_h);
+    let u = flow.water_velocity_at_hydrodynamic_centre;
     let speed = u.norm();
     let (mut hydro_force, mut hydro_moment) = (Vector3::zeros(), Vector3::zeros());
     if speed > 0.0 {

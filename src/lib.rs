@@ -6,6 +6,7 @@
 //! of FMI; the `fmi` module is the thin layer that exports it.
 
 pub mod body;
+pub mod dynamic;
 pub mod error;
 pub mod fmi;
 pub mod line;

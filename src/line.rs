@@ -133,6 +133,29 @@ pub enum LineFailure {
     },
 }
 
+/// Hydrodynamic load per length [N/m] on a line with unit tangent `t` in water moving at `u`
+/// [m/s] relative to it (physics.md Sec. 3, MoorDyn's form):
+/// `1/2 rho dn Cn |un| un + 1/2 rho pi dt Ct |ut| ut`. The steady equations and the
+/// time-domain model both call this.
+#[inline]
+pub fn hydrodynamic_load_in_flow(
+    line: &LineProperties,
+    density: f64,
+    t: &Vector3<f64>,
+    u: &Vector3<f64>,
+) -> Vector3<f64> {
+    let ut = t * u.dot(t);
+    let un = u - ut;
+    let normal = 0.5 * density * line.normal_drag_width * line.normal_drag_coefficient * un.norm();
+    let tangential = 0.5
+        * density
+        * std::f64::consts::PI
+        * line.tangential_drag_diameter
+        * line.tangential_drag_coefficient
+        * ut.norm();
+    un * normal + ut * tangential
+}
+
 /// The right-hand side of one line's equations in a frame.
 #[derive(Debug, Clone, Copy)]
 pub struct LineEquations<'a> {
@@ -148,19 +171,7 @@ impl LineEquations<'_> {
     /// Hydrodynamic load per length at a point with unit tangent `t` [N/m] (physics.md Sec. 3).
     #[inline]
     pub fn hydrodynamic_load(&self, t: &Vector3<f64>, p: &Vector3<f64>) -> Vector3<f64> {
-        let u = self.frame.water_velocity(p);
-        let ut = t * u.dot(t);
-        let un = u - ut;
-        let l = self.line;
-        let normal =
-            0.5 * self.density * l.normal_drag_width * l.normal_drag_coefficient * un.norm();
-        let tangential = 0.5
-            * self.density
-            * std::f64::consts::PI
-            * l.tangential_drag_diameter
-            * l.tangential_drag_coefficient
-            * ut.norm();
-        un * normal + ut * tangential
+        hydrodynamic_load_in_flow(self.line, self.density, t, &self.frame.water_velocity(p))
     }
 
     /// Total distributed load per length: drag, wet weight and, in a turn, the centrifugal

@@ -164,6 +164,70 @@ impl WarmStart {
     }
 }
 
+/// The shape of one line in a steady configuration, from its lower (aft) end toward the ship.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineShape {
+    /// The line's name.
+    pub name: String,
+    /// Unstretched arc length from the lower end of each point [m].
+    pub arc_length: Vec<f64>,
+    /// Position of each point in the steady frame's local axes [m].
+    pub position: Vec<Vector3<f64>>,
+}
+
+impl LineShape {
+    fn new(name: &str, length: f64, position: Vec<Vector3<f64>>) -> LineShape {
+        let steps = position.len().saturating_sub(1).max(1) as f64;
+        LineShape {
+            name: name.to_string(),
+            arc_length: (0..position.len())
+                .map(|i| length * i as f64 / steps)
+                .collect(),
+            position,
+        }
+    }
+
+    /// Position at unstretched arc length `s` from the lower end, linear between the solver's
+    /// points (clamped to the line) [m].
+    pub fn position_at(&self, s: f64) -> Vector3<f64> {
+        let n = self.position.len();
+        if n == 1 {
+            return self.position[0];
+        }
+        let k = self.arc_length.partition_point(|&a| a <= s).clamp(1, n - 1);
+        let (s0, s1) = (self.arc_length[k - 1], self.arc_length[k]);
+        let f = ((s - s0) / (s1 - s0)).clamp(0.0, 1.0);
+        self.position[k - 1] * (1.0 - f) + self.position[k] * f
+    }
+}
+
+/// The converged configuration of a steady solve: every line's shape and the body's attitude,
+/// in the steady frame with its local origin at the body's tow point (straight tow: x along the
+/// ship's track; turn: x along the body's velocity, the turn centre at `-origin`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteadyShape {
+    /// The steady frame the shapes are in.
+    pub frame: Frame,
+    /// Body attitude in that frame [rad].
+    pub attitude: Attitude,
+    /// The faired cable, from the body up to the ship's tow point [m].
+    pub cable: LineShape,
+    /// The trailing lines in the system's order (from the body aft), each from its aft end [m].
+    pub trailing: Vec<LineShape>,
+}
+
+/// Start of the trailing chain (the free tail) at polar angle `gamma` [rad] ahead of the body
+/// and radius `epsilon` [m] outside it, in the turn's local frame with the body at the origin
+/// moving along +x and the turn centre to the side `sign` [m].
+fn tail_start(sign: f64, body_radius: f64, gamma: f64, epsilon: f64) -> Vector3<f64> {
+    // Local unit vectors at the body: outward-from-centre is -c_hat; motion is +x.
+    let c_hat = Vector3::new(0.0, -sign, 0.0);
+    let motion = Vector3::x();
+    let half = (0.5 * gamma).sin();
+    c_hat * (epsilon * gamma.cos() - 2.0 * body_radius * half * half)
+        + motion * ((body_radius + epsilon) * gamma.sin())
+}
+
 /// The steady solver for one towed system. It keeps the last solution as a warm start.
 #[derive(Debug, Clone)]
 pub struct SteadySolver {
@@ -217,6 +281,54 @@ impl SteadySolver {
     /// Solves from cold, leaving the warm start alone.
     pub fn solve_cold(&self, condition: &Condition) -> Result<SteadySolution, SolveError> {
         self.solve_from(condition, None).map(|(s, _)| s)
+    }
+
+    /// Solves from cold and also returns the converged configuration's shape (the lines'
+    /// points at the solver's integration steps, the body attitude), for starting a
+    /// time-domain model from it. Turns slower than [`SLOWEST_RESOLVED_TURN_RATE`] get the
+    /// straight-tow shape.
+    pub fn solve_cold_with_shape(
+        &self,
+        condition: &Condition,
+    ) -> Result<(SteadySolution, SteadyShape), SolveError> {
+        let scope = self.check(condition)?;
+        let model = Model::new(&self.system, &self.options, scope);
+        let straight = model.straight(condition, Attitude::default())?;
+        if condition.turn_rate.abs() < SLOWEST_RESOLVED_TURN_RATE {
+            let frame = Frame::Straight {
+                speed: condition.ship_speed,
+            };
+            let shape = model.shape(frame, straight.attitude, &straight.pull, Vector3::zeros())?;
+            let solution = if condition.turn_rate == 0.0 {
+                straight.solution
+            } else {
+                self.solve_cold(condition)?
+            };
+            return Ok((solution, shape));
+        }
+        let warm = WarmStart {
+            radius_offset: f64::NAN,
+            towpoint_radius: f64::NAN,
+            attitude: [0.0, straight.attitude.pitch, 0.0],
+            tail_radius_offset: f64::NAN,
+            tail_polar_angle: f64::NAN,
+            turn_sign: 0.0,
+            horizontal_scope: straight.solution.body_trail,
+            radius_slope: f64::NAN,
+        };
+        let (solution, _, trial) = model.turn_with_trial(condition, &warm)?;
+        let frame = Frame::Turn {
+            yaw_rate: condition.turn_rate,
+            origin: trial.origin,
+        };
+        let tail = tail_start(
+            condition.turn_rate.signum(),
+            trial.body_radius,
+            trial.tail_polar_angle,
+            trial.tail_radius_offset,
+        );
+        let shape = model.shape(frame, trial.attitude, &trial.pull, tail)?;
+        Ok((solution, shape))
     }
 
     fn solve_from(
@@ -381,6 +493,8 @@ struct Model<'a> {
 struct Straight {
     solution: SteadySolution,
     attitude: Attitude,
+    /// Pull of the cable on the body [N].
+    pull: Vector3<f64>,
 }
 
 /// What one turn-radius trial produced.
@@ -390,6 +504,8 @@ struct TurnTrial {
     origin: Vector3<f64>,
     top: LinePoint,
     bottom_tension: f64,
+    /// Pull of the cable on the body [N].
+    pull: Vector3<f64>,
     attitude: Attitude,
     junctions: Vec<Junction>,
     tail_radius_offset: f64,
@@ -449,6 +565,7 @@ impl<'a> Model<'a> {
         &self,
         frame: Frame,
         start: Vector3<f64>,
+        mut shapes: Option<&mut Vec<LineShape>>,
     ) -> Result<(LinePoint, Vec<Junction>), SolveError> {
         let density = self.system.water.density;
         let mut point = LinePoint {
@@ -466,8 +583,12 @@ impl<'a> Model<'a> {
             if i == 0 {
                 point.tangent = eq.balanced_free_end_direction(&start);
             }
-            point =
-                line::integrate(&eq, point, *steps, None).map_err(|f| line_error(&line.name, f))?;
+            let mut nodes = shapes.as_ref().map(|_| Vec::with_capacity(steps + 1));
+            point = line::integrate(&eq, point, *steps, nodes.as_mut())
+                .map_err(|f| line_error(&line.name, f))?;
+            if let (Some(shapes), Some(nodes)) = (shapes.as_deref_mut(), nodes) {
+                shapes.push(LineShape::new(&line.name, line.length, nodes));
+            }
             let forward = self.aft.get(i + 1).map_or("body", |(l, _)| l.name.as_str());
             junctions.push(Junction {
                 name: format!("{forward}/{}", line.name),
@@ -480,6 +601,16 @@ impl<'a> Model<'a> {
 
     /// Integrates the faired cable up from the body, whose cable pull is `pull` [N].
     fn cable_top(&self, frame: Frame, pull: &Vector3<f64>) -> Result<LinePoint, SolveError> {
+        self.cable_top_nodes(frame, pull, None)
+    }
+
+    /// [`Model::cable_top`], recording the positions after every step in `nodes`.
+    fn cable_top_nodes(
+        &self,
+        frame: Frame,
+        pull: &Vector3<f64>,
+        nodes: Option<&mut Vec<Vector3<f64>>>,
+    ) -> Result<LinePoint, SolveError> {
         let tension = pull.norm();
         if tension == 0.0 {
             return Err(SolveError::NoSteadyConfiguration {
@@ -497,8 +628,54 @@ impl<'a> Model<'a> {
             tangent: pull / tension,
             position: Vector3::zeros(),
         };
-        line::integrate(&eq, start, self.cable_steps, None)
+        line::integrate(&eq, start, self.cable_steps, nodes)
             .map_err(|f| line_error(&self.cable.name, f))
+    }
+
+    /// The lines' shapes for a converged body (attitude, cable pull); the trailing chain is
+    /// integrated from `tail` (a turn's matched free end) and moved so that its top meets the
+    /// body's tail attachment.
+    fn shape(
+        &self,
+        frame: Frame,
+        attitude: Attitude,
+        pull: &Vector3<f64>,
+        tail: Vector3<f64>,
+    ) -> Result<SteadyShape, SolveError> {
+        let mut nodes = Vec::with_capacity(self.cable_steps + 1);
+        self.cable_top_nodes(frame, pull, Some(&mut nodes))?;
+        let cable = LineShape::new(&self.cable.name, self.cable.length, nodes);
+        let mut trailing = Vec::with_capacity(self.aft.len());
+        if !self.aft.is_empty() {
+            let (top, _) = self.aft_chain(frame, tail, Some(&mut trailing))?;
+            // The loads do not depend on depth, nor (in a turn) on the polar angle: move the
+            // chain so that its top meets the tail, as the matching does for its pull.
+            let target = body::tail_point(&self.system.body, &attitude);
+            let (centre, turn) = match frame {
+                Frame::Turn { origin, .. } => {
+                    let centre = Vector3::new(-origin.x, -origin.y, 0.0);
+                    let (a, b) = (top.position - centre, target - centre);
+                    let zeta = (a.x * b.y - a.y * b.x).atan2(a.x * b.x + a.y * b.y);
+                    (centre, Rotation3::from_axis_angle(&Vector3::z_axis(), zeta))
+                }
+                Frame::Straight { .. } => (Vector3::zeros(), Rotation3::identity()),
+            };
+            let moved = |p: &Vector3<f64>| centre + turn * (p - centre);
+            let shift = target - moved(&top.position);
+            for line in &mut trailing {
+                for p in &mut line.position {
+                    *p = moved(p) + shift;
+                }
+            }
+            // Recorded from the tail forward; the system lists them from the body aft.
+            trailing.reverse();
+        }
+        Ok(SteadyShape {
+            frame,
+            attitude,
+            cable,
+            trailing,
+        })
     }
 
     fn straight(&self, c: &Condition, guess: Attitude) -> Result<Straight, SolveError> {
@@ -508,7 +685,7 @@ impl<'a> Model<'a> {
         let (tail_force, junctions) = if self.aft.is_empty() {
             (Vector3::zeros(), Vec::new())
         } else {
-            let (top, junctions) = self.aft_chain(frame, Vector3::zeros())?;
+            let (top, junctions) = self.aft_chain(frame, Vector3::zeros(), None)?;
             (-top.tension_vector(), junctions)
         };
         let eq = body::solve(
@@ -542,6 +719,7 @@ impl<'a> Model<'a> {
         Ok(Straight {
             solution,
             attitude: a,
+            pull: eq.cable_pull,
         })
     }
 
@@ -614,6 +792,7 @@ impl<'a> Model<'a> {
             origin,
             top,
             bottom_tension: pull.norm(),
+            pull,
             attitude,
             junctions,
             tail_radius_offset: guess.tail_radius_offset,
@@ -632,16 +811,9 @@ impl<'a> Model<'a> {
         tail: &Vector3<f64>,
         guess: &mut TurnGuess,
     ) -> Result<(Vector3<f64>, Vec<Junction>), SolveError> {
-        // Local unit vectors at the body: outward-from-centre is -c_hat; motion is +x.
-        let c_hat = Vector3::new(0.0, -sign, 0.0);
-        let origin = c_hat * body_radius;
-        let motion = Vector3::x();
+        let origin = Vector3::new(0.0, -sign, 0.0) * body_radius;
         let gamma = guess.tail_polar_angle;
-        let start_for = |epsilon: f64| {
-            let half = (0.5 * gamma).sin();
-            c_hat * (epsilon * gamma.cos() - 2.0 * body_radius * half * half)
-                + motion * ((body_radius + epsilon) * gamma.sin())
-        };
+        let start_for = |epsilon: f64| tail_start(sign, body_radius, gamma, epsilon);
         let radius_difference = |p: &Vector3<f64>| {
             // |O + p| - |O + tail| (horizontal) without cancellation.
             let d = 2.0 * (origin.x * (p.x - tail.x) + origin.y * (p.y - tail.y))
@@ -656,7 +828,7 @@ impl<'a> Model<'a> {
         let mut last: Option<(f64, LinePoint, Vec<Junction>)> = None;
         let root = roots::find_root(
             |epsilon| {
-                let (top, junctions) = self.aft_chain(frame, start_for(epsilon))?;
+                let (top, junctions) = self.aft_chain(frame, start_for(epsilon), None)?;
                 let r = radius_difference(&top.position);
                 last = Some((epsilon, top, junctions));
                 Ok(r)
@@ -671,7 +843,7 @@ impl<'a> Model<'a> {
         .map_err(|e| root_error(e, "trailing-line radius matching"))?;
         let (top, junctions) = match last {
             Some((epsilon, top, junctions)) if epsilon == root.x => (top, junctions),
-            _ => self.aft_chain(frame, start_for(root.x))?,
+            _ => self.aft_chain(frame, start_for(root.x), None)?,
         };
         guess.tail_radius_offset = root.x;
         if root.slope.is_finite() && root.slope > 0.0 {
@@ -698,6 +870,15 @@ impl<'a> Model<'a> {
         c: &Condition,
         warm: &WarmStart,
     ) -> Result<(SteadySolution, WarmStart), SolveError> {
+        self.turn_with_trial(c, warm).map(|(s, w, _)| (s, w))
+    }
+
+    /// [`Model::turn`], also returning the matched trial (for the shape).
+    fn turn_with_trial(
+        &self,
+        c: &Condition,
+        warm: &WarmStart,
+    ) -> Result<(SteadySolution, WarmStart, TurnTrial), SolveError> {
         let sign = c.turn_rate.signum();
         let geometry = ship::turn_geometry(&self.system.ship, c.ship_speed, c.turn_rate);
         let rtp = geometry.towpoint_radius;
@@ -807,9 +988,9 @@ impl<'a> Model<'a> {
             Some(t) => t.clone(),
             None => self.turn_trial(c, rtp, root, &mut guess)?,
         };
-        let (solution, mut warm_out) = self.turn_solution(c, &geometry, trial, evaluations);
+        let (solution, mut warm_out) = self.turn_solution(c, &geometry, trial.clone(), evaluations);
         warm_out.radius_slope = radius_slope;
-        Ok((solution, warm_out))
+        Ok((solution, warm_out, trial))
     }
 
     fn turn_solution(

@@ -1,0 +1,73 @@
+//! The time-domain ("dynamic") model of the towed system (physics.md Sec. 9): lumped-mass
+//! lines with axial elasticity and internal damping, a rigid six-degree-of-freedom towed body,
+//! and the ship's tow point driven by the ship's motion. It uses the steady solver's physics
+//! (line loads from [`crate::line::hydrodynamic_load_in_flow`], body loads from
+//! [`crate::body::winged_loads_in_flow`]), so that a long steady run settles on the steady
+//! solution, and it starts from that solution.
+//!
+//! No FMI and no I/O here; errors are [`DynamicError`].
+
+mod model;
+pub mod scheme;
+pub mod ship;
+
+pub use model::{
+    DynamicInputs, DynamicModel, DynamicOptions, DynamicOutputs, Energy, Steering, dynamic_system,
+};
+
+use crate::error::SolveError;
+use std::fmt;
+
+/// Why the time-domain model cannot start or go on.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DynamicError {
+    /// An input or option is outside what the model accepts.
+    InvalidInput {
+        /// Which input, with its unit, e.g. `ship speed [m/s]`.
+        name: &'static str,
+        /// The value received, SI.
+        value: f64,
+        /// The allowed range, in words.
+        allowed: String,
+    },
+    /// The steady solution to start from could not be had.
+    Start(SolveError),
+    /// The state became non-finite (the model blew up) at `time` [s].
+    NotFinite {
+        /// Model time [s].
+        time: f64,
+    },
+    /// A state vector does not fit this model.
+    BadState {
+        /// Why.
+        reason: String,
+    },
+}
+
+impl fmt::Display for DynamicError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DynamicError::InvalidInput {
+                name,
+                value,
+                allowed,
+            } => write!(f, "{name} = {value} is outside the allowed range {allowed}"),
+            DynamicError::Start(e) => write!(f, "cannot start the dynamic model: {e}"),
+            DynamicError::NotFinite { time } => {
+                write!(
+                    f,
+                    "the dynamic model's state became non-finite at t = {time} s"
+                )
+            }
+            DynamicError::BadState { reason } => write!(f, "bad dynamic-model state: {reason}"),
+        }
+    }
+}
+
+impl std::error::Error for DynamicError {}
+
+impl From<SolveError> for DynamicError {
+    fn from(e: SolveError) -> Self {
+        DynamicError::Start(e)
+    }
+}

@@ -1,0 +1,150 @@
+//! The ship's motion in the time-domain model: speed and yaw rate held over a communication
+//! step, the drift angle of physics.md Sec. 5 (bow inside the turn), and the tow point `xtp` aft
+//! of the centre of gravity on the centreline.
+
+use crate::ship as geometry;
+use crate::system::Ship;
+use nalgebra::Vector3;
+
+/// Where the ship is and how it moves over one communication step (earth axes: x north,
+/// y east, z down; headings clockwise from north).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShipMotion {
+    /// Start of the current interval [s].
+    pub start_time: f64,
+    /// Centre of gravity at the start (z = 0, the surface) [m].
+    pub start_position: Vector3<f64>,
+    /// Heading at the start [rad].
+    pub start_heading: f64,
+    /// Speed of the centre of gravity through the water [m/s].
+    pub speed: f64,
+    /// Yaw rate, positive = starboard [rad/s].
+    pub yaw_rate: f64,
+    /// Drift angle, bow inside the turn, signed like the yaw rate [rad].
+    pub drift_angle: f64,
+    /// Tow point aft of the centre of gravity [m].
+    pub towpoint_offset: f64,
+}
+
+/// The ship's pose and the tow point's motion at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShipPose {
+    /// Centre of gravity [m].
+    pub position: Vector3<f64>,
+    /// Velocity of the centre of gravity [m/s].
+    pub velocity: Vector3<f64>,
+    /// Heading of the centreline [rad].
+    pub heading: f64,
+    /// Tow point [m].
+    pub towpoint: Vector3<f64>,
+    /// Tow point velocity [m/s].
+    pub towpoint_velocity: Vector3<f64>,
+}
+
+/// Below this yaw rate [rad/s] the track is integrated as straight over an interval (the
+/// arc formula loses precision; the error is below 1e-12 m per second).
+const STRAIGHT_RATE: f64 = 1e-12;
+
+impl ShipMotion {
+    /// A ship at `position` [m] with `heading` [rad] at `time` [s], moving at `speed` [m/s]
+    /// and `yaw_rate` [rad/s].
+    pub fn new(
+        ship: &Ship,
+        time: f64,
+        position: Vector3<f64>,
+        heading: f64,
+        speed: f64,
+        yaw_rate: f64,
+    ) -> ShipMotion {
+        ShipMotion {
+            start_time: time,
+            start_position: position,
+            start_heading: heading,
+            speed,
+            yaw_rate,
+            drift_angle: geometry::drift_angle(ship, speed, yaw_rate),
+            towpoint_offset: ship.towpoint_offset(),
+        }
+    }
+
+    /// Starts a new interval at `time` [s] from where the ship is then, with new speed and yaw
+    /// rate (the drift angle follows them at once).
+    pub fn restart(&mut self, ship: &Ship, time: f64, speed: f64, yaw_rate: f64) {
+        let pose = self.pose(time);
+        *self = ShipMotion::new(ship, time, pose.position, pose.heading, speed, yaw_rate);
+    }
+
+    /// The pose at `time` [s] within the interval, integrated exactly.
+    pub fn pose(&self, time: f64) -> ShipPose {
+        let tau = time - self.start_time;
+        let r = self.yaw_rate;
+        let heading = self.start_heading + r * tau;
+        let track0 = self.start_heading - self.drift_angle;
+        let track = heading - self.drift_angle;
+        let (s1, c1) = track.sin_cos();
+        let displacement = if r.abs() > STRAIGHT_RATE {
+            let (s0, c0) = track0.sin_cos();
+            Vector3::new(s1 - s0, -(c1 - c0), 0.0) * (self.speed / r)
+        } else {
+            Vector3::new(c1, s1, 0.0) * (self.speed * tau)
+        };
+        let position = self.start_position + displacement;
+        let velocity = Vector3::new(c1, s1, 0.0) * self.speed;
+        let (sh, ch) = heading.sin_cos();
+        let aft = Vector3::new(ch, sh, 0.0) * self.towpoint_offset;
+        let towpoint_velocity = velocity - Vector3::new(-sh, ch, 0.0) * (r * self.towpoint_offset);
+        ShipPose {
+            position,
+            velocity,
+            heading,
+            towpoint: position - aft,
+            towpoint_velocity,
+        }
+    }
+
+    /// Centre of the turn at `time` [s]; `None` in straight motion [m].
+    pub fn turn_centre(&self, time: f64) -> Option<Vector3<f64>> {
+        if self.yaw_rate == 0.0 || self.speed <= 0.0 {
+            return None;
+        }
+        let pose = self.pose(time);
+        let track = pose.heading - self.drift_angle;
+        let inward = Vector3::new(-track.sin(), track.cos(), 0.0) * self.yaw_rate.signum();
+        Some(pose.position + inward * (self.speed / self.yaw_rate.abs()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::system::TowedSystem;
+    use crate::units::KNOT;
+
+    #[test]
+    fn towpoint_runs_on_the_radius_of_paper_eq_30_in_a_steady_turn() {
+        let ship = TowedSystem::default_system().ship;
+        let (u, r) = (15.0 * KNOT, 0.8f64.to_radians());
+        let motion = ShipMotion::new(&ship, 0.0, Vector3::zeros(), 0.3, u, r);
+        let g = geometry::turn_geometry(&ship, u, r);
+        let centre = motion.turn_centre(0.0).unwrap();
+        for t in [0.0, 17.0, 200.0] {
+            let pose = motion.pose(t);
+            assert!(((pose.towpoint - centre).norm() - g.towpoint_radius).abs() < 1e-9);
+            assert!(((pose.position - centre).norm() - g.ship_radius).abs() < 1e-9);
+            // The tow point's velocity is the rigid rotation about the centre.
+            let rigid = Vector3::z().cross(&(pose.towpoint - centre)) * r;
+            assert!((pose.towpoint_velocity - rigid).norm() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn velocity_is_the_derivative_of_position() {
+        let ship = TowedSystem::default_system().ship;
+        let motion = ShipMotion::new(&ship, 2.0, Vector3::new(5.0, 1.0, 0.0), 1.0, 6.0, -0.01);
+        let h = 1e-5;
+        let (a, b) = (motion.pose(10.0 - h), motion.pose(10.0 + h));
+        let p = motion.pose(10.0);
+        assert!(((b.towpoint - a.towpoint) / (2.0 * h) - p.towpoint_velocity).norm() < 1e-6);
+        assert!(((b.position - a.position) / (2.0 * h) - p.velocity).norm() < 1e-6);
+    }
+}
