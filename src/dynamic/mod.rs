@@ -71,3 +71,6 @@ impl From<SolveError> for DynamicError {
         DynamicError::Start(e)
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -90,12 +90,12 @@ mod tests {
     }
 
     #[test]
-    fn damped_oscillator_is_stable_just_inside_and_unstable_just_outside_the_limit() {
+    fn damped_oscillator_is_stable_inside_and_unstable_outside_the_limit() {
         // The Jury criterion of the scheme's amplification matrix gives
         // omega h < 2 (sqrt(1 + zeta^2) - zeta).
         let zeta = 0.2;
         let limit = SemiImplicitEuler::stability_limit(zeta);
         assert!(amplitude_after(0.98 * limit, zeta, 20_000) < 1.0);
-        assert!(amplitude_after(1.02 * limit, zeta, 20_000) > 1e3);
+        assert!(amplitude_after(1.02 * limit, zeta, 200) > 1e3);
     }
 }

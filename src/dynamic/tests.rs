@@ -1,0 +1,397 @@
+//! Checks of the time-domain model (issue 5, physics.md Sec. 9). Reference values come from
+//! the accurate steady solver (physics.md Secs. 3-5) run on the same system with the same EA
+//! (`dynamic_system`), which is the limit the time-domain model must settle on.
+
+use super::*;
+use crate::steady::{Condition, SteadySolution, SteadySolver};
+use crate::system::TowedSystem;
+use crate::units::{FOOT, KNOT};
+
+fn condition(knots: f64, deg_per_s: f64, feet: f64) -> Condition {
+    Condition {
+        ship_speed: knots * KNOT,
+        turn_rate: deg_per_s.to_radians(),
+        cable_payed_out: feet * FOOT,
+    }
+}
+
+fn start(c: &Condition) -> DynamicModel {
+    DynamicModel::start(
+        &TowedSystem::default_system(),
+        DynamicOptions::default(),
+        c,
+        0.0,
+    )
+    .unwrap()
+}
+
+fn inputs(c: &Condition) -> DynamicInputs {
+    DynamicInputs {
+        ship_speed: c.ship_speed,
+        steering: Steering::YawRate(c.turn_rate),
+        cable_payed_out: c.cable_payed_out,
+    }
+}
+
+fn steady(model: &DynamicModel, c: &Condition) -> SteadySolution {
+    SteadySolver::new(model.system().clone())
+        .solve_cold(c)
+        .unwrap()
+}
+
+/// Runs `duration` [s] in steps of `dt` [s] with the inputs `at(t)`; returns DH [deg] after
+/// every step.
+fn run(
+    model: &mut DynamicModel,
+    duration: f64,
+    dt: f64,
+    at: impl Fn(f64) -> DynamicInputs,
+) -> Vec<(f64, f64)> {
+    let steps = (duration / dt).round() as usize;
+    let t0 = model.time();
+    let mut out = Vec::with_capacity(steps);
+    for i in 0..steps {
+        let t = t0 + dt * i as f64;
+        model.advance(&at(t), dt).unwrap();
+        out.push((
+            model.time(),
+            model.outputs().heading_difference.to_degrees(),
+        ));
+    }
+    out
+}
+
+/// Transit time of the whole system, cable scope plus trailing lines over the speed [s].
+fn transit_time(c: &Condition) -> f64 {
+    let system = TowedSystem::default_system();
+    let trailing: f64 = system.trailing.iter().map(|l| l.length()).sum();
+    (c.cable_payed_out - system.ship.drum_to_water + trailing) / c.ship_speed
+}
+
+#[test]
+fn constant_inputs_keep_heading_difference_within_a_hundredth_of_a_degree_for_a_minute() {
+    // Issue 5: a run that keeps its inputs constant stays put, straight or in a steady turn.
+    for c in [
+        condition(15.0, 0.0, 520.0),
+        condition(15.0, 1.0, 520.0),
+        condition(10.0, -0.5, 600.0),
+    ] {
+        let mut model = start(&c);
+        let dh0 = model.outputs().heading_difference.to_degrees();
+        let depth0 = model.outputs().body_depth;
+        let history = run(&mut model, 60.0, 1.0, |_| inputs(&c));
+        let worst = history
+            .iter()
+            .map(|(_, dh)| (dh - dh0).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 0.01, "{c:?}: DH moved by {worst} deg");
+        assert!((model.outputs().body_depth - depth0).abs() < 0.01);
+    }
+}
+
+/// Runs a turn entered from straight tow (or straight tow from a turn) long enough to settle,
+/// and compares it with the accurate solver (issue 5: DH 0.5 deg, depth 1 %, radius 0.5 %).
+fn settles_on_the_accurate_solver(knots: f64, feet: f64, deg_per_s: f64) {
+    let from = condition(knots, if deg_per_s == 0.0 { 0.5 } else { 0.0 }, feet);
+    let to = condition(knots, deg_per_s, feet);
+    let mut model = start(&from);
+    run(&mut model, 10.0 * transit_time(&to), 1.0, |_| inputs(&to));
+    let o = model.outputs();
+    let s = steady(&model, &to);
+    let dh = (o.heading_difference - s.heading_difference).to_degrees();
+    let depth = (o.body_depth - s.body_depth) / s.body_depth;
+    assert!(
+        dh.abs() < 0.5,
+        "{knots} kn {feet} ft {deg_per_s} deg/s: DH off by {dh} deg"
+    );
+    assert!(
+        depth.abs() < 0.01,
+        "{knots} kn {feet} ft: depth off by {depth}"
+    );
+    if let (Some(r), Some(rs)) = (o.body_turn_radius, s.body_turn_radius) {
+        let radius = (r - rs) / rs;
+        assert!(
+            radius.abs() < 0.005,
+            "{knots} kn {feet} ft: radius off by {radius}"
+        );
+    }
+}
+
+#[test]
+fn long_steady_turn_settles_on_the_accurate_solver_at_three_speeds_and_two_scopes() {
+    for knots in [10.0, 15.0, 20.0] {
+        for feet in [200.0, 600.0] {
+            settles_on_the_accurate_solver(knots, feet, 0.5);
+        }
+    }
+}
+
+#[test]
+fn straight_tow_after_a_turn_settles_on_the_accurate_solver_at_three_speeds_and_two_scopes() {
+    for knots in [10.0, 15.0, 20.0] {
+        for feet in [200.0, 600.0] {
+            settles_on_the_accurate_solver(knots, feet, 0.0);
+        }
+    }
+}
+
+/// Time from `t0` until DH has covered 63 % of the way from `from` to `to` [deg] [s].
+fn time_to_63_percent(history: &[(f64, f64)], t0: f64, from: f64, to: f64) -> f64 {
+    let mark = from + 0.632 * (to - from);
+    history
+        .iter()
+        .find(|(t, dh)| *t > t0 && (dh - mark) * (to - from).signum() >= 0.0)
+        .map(|(t, _)| t - t0)
+        .unwrap_or(f64::INFINITY)
+}
+
+#[test]
+fn turn_entry_and_exit_take_a_time_of_the_order_of_scope_over_speed() {
+    // Issue 5: DH builds up over a time of the order of scope over speed, and decays after the
+    // turn in the same way.
+    let straight = condition(15.0, 0.0, 520.0);
+    let turn = condition(15.0, 1.0, 520.0);
+    let scope_over_speed = (520.0 * FOOT - 10.0 * FOOT) / turn.ship_speed;
+    let mut model = start(&straight);
+    let (t_on, t_off) = (10.0, 400.0);
+    let history = run(&mut model, 800.0, 0.5, |t| {
+        if (t_on..t_off).contains(&t) {
+            inputs(&turn)
+        } else {
+            inputs(&straight)
+        }
+    });
+    let dh_turn = steady(&model, &turn).heading_difference.to_degrees();
+    let entry = time_to_63_percent(&history, t_on, 0.0, dh_turn);
+    let exit = time_to_63_percent(&history, t_off, dh_turn, 0.0);
+    for (what, t) in [("entry", entry), ("exit", exit)] {
+        let ratio = t / scope_over_speed;
+        assert!(
+            (0.2..5.0).contains(&ratio),
+            "{what}: 63 % after {t} s = {ratio} x scope/speed"
+        );
+    }
+    // Settled at both ends.
+    let at = |t: f64| history.iter().find(|(s, _)| *s >= t).unwrap().1;
+    assert!((at(t_off) - dh_turn).abs() < 0.5);
+    assert!(at(800.0).abs() < 0.5);
+}
+
+#[test]
+fn port_and_starboard_maneuvers_mirror() {
+    let straight = condition(15.0, 0.0, 400.0);
+    let rate = |sign: f64, t: f64| {
+        let r = if (5.0..150.0).contains(&t) {
+            sign * 0.8
+        } else {
+            0.0
+        };
+        inputs(&condition(15.0, r, 400.0))
+    };
+    let mut starboard = start(&straight);
+    let mut port = start(&straight);
+    let a = run(&mut starboard, 250.0, 1.0, |t| rate(1.0, t));
+    let b = run(&mut port, 250.0, 1.0, |t| rate(-1.0, t));
+    let worst = a
+        .iter()
+        .zip(&b)
+        .map(|((_, x), (_, y))| (x + y).abs())
+        .fold(0.0, f64::max);
+    let largest = a.iter().map(|(_, x)| x.abs()).fold(0.0, f64::max);
+    assert!(largest > 5.0);
+    assert!(worst < 1e-6, "DH(port) + DH(starboard) up to {worst} deg");
+    let (s, p) = (starboard.outputs(), port.outputs());
+    assert!((s.body_depth - p.body_depth).abs() < 1e-6);
+    assert!((s.body_cross_trail + p.body_cross_trail).abs() < 1e-6);
+}
+
+/// A maneuver whose inputs change only on whole seconds, so that every communication step
+/// below sees the same inputs: turn entry, reversal and exit with a winch change.
+fn stepped_maneuver(t: f64) -> DynamicInputs {
+    let second = t.floor();
+    let rate = if second < 5.0 {
+        0.0
+    } else if second < 60.0 {
+        // A ramp in whole-second stairs to 1 deg/s.
+        (((second - 5.0) / 20.0).min(1.0)).to_radians()
+    } else if second < 90.0 {
+        -0.6f64.to_radians()
+    } else {
+        0.0
+    };
+    let feet = if second < 30.0 { 400.0 } else { 430.0 };
+    inputs(&condition(15.0, rate, feet))
+}
+
+#[test]
+fn communication_steps_of_a_hundredth_a_fifth_and_one_second_agree_within_a_tenth_of_a_degree() {
+    // Issue 5: the same maneuver at communication steps 0.01, 0.2 and 1 s gives DH within
+    // 0.1 deg.
+    let c = condition(15.0, 0.0, 400.0);
+    let base = start(&c);
+    let mut histories = Vec::new();
+    for dt in [0.01, 0.2, 1.0] {
+        let mut model = base.clone();
+        let history = run(&mut model, 120.0, dt, stepped_maneuver);
+        let per_second: Vec<f64> = history
+            .iter()
+            .filter(|(t, _)| (t - t.round()).abs() < 1e-6)
+            .map(|(_, dh)| *dh)
+            .collect();
+        assert_eq!(per_second.len(), 120);
+        histories.push(per_second);
+    }
+    for other in &histories[1..] {
+        let worst = histories[0]
+            .iter()
+            .zip(other)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 0.1, "DH differs by {worst} deg between steps");
+    }
+}
+
+#[test]
+fn two_hour_maneuvering_run_stays_finite_without_drift_and_with_bounded_energy() {
+    // Issue 5: speed changes, winch changes and full circles for two hours: no NaN, no drift,
+    // bounded energy. Legs of 10 minutes cycle through speeds, scopes and turns (a full circle
+    // at 0.6 deg/s takes exactly 10 minutes), and the run ends with the starting inputs.
+    let legs = [
+        (15.0, 0.0, 520.0),
+        (15.0, 0.6, 520.0),
+        (10.0, 0.0, 300.0),
+        (10.0, -0.6, 300.0),
+        (20.0, 0.0, 600.0),
+        (20.0, 0.6, 600.0),
+        (12.0, -0.6, 450.0),
+        (18.0, 0.3, 200.0),
+        (15.0, -1.0, 400.0),
+        (10.0, 0.6, 600.0),
+        (15.0, 0.0, 520.0),
+        (15.0, 0.0, 520.0),
+    ];
+    let leg = 600.0;
+    let first = condition(legs[0].0, legs[0].1, legs[0].2);
+    let mut model = start(&first);
+    let mut largest = Energy {
+        kinetic: 0.0,
+        elastic: 0.0,
+        potential: 0.0,
+    };
+    for &(knots, rate, feet) in &legs {
+        let c = condition(knots, rate, feet);
+        for _ in 0..(leg as usize) {
+            model.advance(&inputs(&c), 1.0).unwrap();
+            let e = model.energy();
+            assert!(e.kinetic.is_finite() && e.elastic.is_finite() && e.potential.is_finite());
+            largest.kinetic = largest.kinetic.max(e.kinetic);
+            largest.elastic = largest.elastic.max(e.elastic);
+        }
+    }
+    // No drift: back on the starting condition's steady solution.
+    let o = model.outputs();
+    let s = steady(&model, &first);
+    assert!(
+        (o.heading_difference - s.heading_difference)
+            .to_degrees()
+            .abs()
+            < 0.1
+    );
+    assert!((o.body_depth - s.body_depth).abs() < 0.01 * s.body_depth);
+    assert!((o.cable_payed_out - first.cable_payed_out).abs() < 1e-9);
+    // Bounded energy: kinetic below that of the whole system at 1.2 times the top speed, strain
+    // energy below three times that of the steadiest heaviest tow (20 kn, 600 ft).
+    let system = model.system().clone();
+    let line_mass: f64 = std::iter::once(system.cable_properties())
+        .chain(system.trailing_properties())
+        .map(|l| l.mass_per_length * l.length)
+        .sum();
+    let mass = line_mass + system.body_mass();
+    let top_speed = 20.0 * KNOT;
+    assert!(largest.kinetic < 0.5 * mass * (1.2 * top_speed).powi(2));
+    let heavy = start(&condition(20.0, 0.0, 600.0)).energy();
+    assert!(
+        largest.elastic < 3.0 * heavy.elastic,
+        "strain energy {} J against {} J in steady tow",
+        largest.elastic,
+        heavy.elastic
+    );
+}
+
+#[test]
+fn paying_out_and_hauling_in_reach_the_new_steady_depth() {
+    // The winch moves the scope at its speed and re-meshes the top segment; the result settles
+    // on the accurate solver at the new scope.
+    let short = condition(15.0, 0.0, 300.0);
+    let long = condition(15.0, 0.0, 500.0);
+    let mut model = start(&short);
+    run(&mut model, 10.0 * transit_time(&long), 1.0, |_| {
+        inputs(&long)
+    });
+    let s = steady(&model, &long);
+    assert!((model.cable_payed_out() - long.cable_payed_out).abs() < 1e-9);
+    assert!((model.outputs().body_depth - s.body_depth).abs() < 0.01 * s.body_depth);
+    run(&mut model, 10.0 * transit_time(&long), 1.0, |_| {
+        inputs(&short)
+    });
+    let s = steady(&model, &short);
+    assert!((model.cable_payed_out() - short.cable_payed_out).abs() < 1e-9);
+    assert!((model.outputs().body_depth - s.body_depth).abs() < 0.01 * s.body_depth);
+}
+
+#[test]
+fn state_vector_restores_the_run_exactly() {
+    let c = condition(15.0, 0.0, 400.0);
+    let mut model = start(&c);
+    run(&mut model, 20.0, 1.0, stepped_maneuver);
+    let saved = model.state_to_vec();
+    let mut restored = start(&condition(10.0, 0.5, 300.0));
+    restored.set_state_from_slice(&saved).unwrap();
+    assert_eq!(restored.state_to_vec(), saved);
+    let a = run(&mut model, 30.0, 0.5, stepped_maneuver);
+    let b = run(&mut restored, 30.0, 0.5, stepped_maneuver);
+    assert_eq!(a, b);
+    assert!(matches!(
+        restored.set_state_from_slice(&saved[..saved.len() - 1]),
+        Err(DynamicError::BadState { .. })
+    ));
+}
+
+#[test]
+fn bad_inputs_are_typed_errors() {
+    let c = condition(15.0, 0.0, 400.0);
+    let mut model = start(&c);
+    let bad = [
+        DynamicInputs {
+            ship_speed: f64::NAN,
+            ..inputs(&c)
+        },
+        DynamicInputs {
+            steering: Steering::YawRate(1.0),
+            ..inputs(&c)
+        },
+        DynamicInputs {
+            cable_payed_out: 1000.0,
+            ..inputs(&c)
+        },
+    ];
+    for b in bad {
+        assert!(matches!(
+            model.advance(&b, 1.0),
+            Err(DynamicError::InvalidInput { .. })
+        ));
+    }
+    assert!(matches!(
+        model.advance(&inputs(&c), 0.0),
+        Err(DynamicError::InvalidInput { .. })
+    ));
+    assert!(matches!(
+        DynamicModel::start(
+            &TowedSystem::default_system(),
+            DynamicOptions::default(),
+            &condition(15.0, 0.0, 12.0),
+            0.0
+        ),
+        Err(DynamicError::InvalidInput { .. })
+    ));
+}
