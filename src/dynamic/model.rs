@@ -29,9 +29,10 @@ pub struct DynamicOptions {
     pub trailing_segment_length: f64,
     /// Axial wave speed `sqrt(EA/m)` that sets a line's EA when the system gives none [m/s].
     ///
-    /// Representative: 1500 m/s gives the default system EA = 12 MN (faired cable), 2.5 MN
-    /// (tether), 12.8 MN (array) and 0.29 MN (drogue), strains below about 0.5 % at the
-    /// system's tensions (up to 20 kn), and an explicit step of about 2 ms.
+    /// Representative (a numerical choice, softer than a steel-armoured cable): 1700 m/s gives
+    /// the default system EA = 15.7 MN (faired cable), 3.2 MN (tether), 16.4 MN (array) and
+    /// 0.38 MN (drogue), strains below 0.5 % up to 20 kn with 600 ft out (largest: the tether
+    /// at the body, 0.47 %), and an internal step of about 1.9 ms with 4 m segments.
     pub default_wave_speed: f64,
     /// Damping ratio of the shortest axial mode from the segments' internal damping [-].
     pub internal_damping_ratio: f64,
@@ -53,7 +54,7 @@ impl Default for DynamicOptions {
         DynamicOptions {
             cable_segment_length: 4.0,
             trailing_segment_length: 4.0,
-            default_wave_speed: 1500.0,
+            default_wave_speed: 1700.0,
             internal_damping_ratio: 0.1,
             step_safety: 0.9,
             body_radii_of_gyration: [0.4, 1.15, 1.15],
@@ -760,6 +761,16 @@ impl DynamicModel {
     /// The system the model runs (with the EA it uses).
     pub fn system(&self) -> &TowedSystem {
         &self.dynamics.system
+    }
+
+    /// The ship's pose and tow point at the current time.
+    pub fn ship_pose(&self) -> ShipPose {
+        self.dynamics.ship.pose(self.time)
+    }
+
+    /// The centre of the ship's current turn; `None` when it goes straight [m].
+    pub fn turn_centre(&self) -> Option<Vector3<f64>> {
+        self.dynamics.ship.turn_centre(self.time)
     }
 
     /// Model time [s].

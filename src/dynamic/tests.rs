@@ -4,7 +4,7 @@
 
 use super::*;
 use crate::steady::{Condition, SteadySolution, SteadySolver};
-use crate::system::TowedSystem;
+use crate::system::{BodySpec, DriftModel, LineSpec, PointBody, TowedSystem};
 use crate::units::{FOOT, KNOT};
 
 fn condition(knots: f64, deg_per_s: f64, feet: f64) -> Condition {
@@ -394,4 +394,97 @@ fn bad_inputs_are_typed_errors() {
         ),
         Err(DynamicError::InvalidInput { .. })
     ));
+}
+
+/// A bare cylinder towing a point body without lift (physics.md Sec. 11 oracle 8), from a tow
+/// point on the ship's path (no drift, no offset).
+fn bare_cylinder_system() -> TowedSystem {
+    let mut system = TowedSystem::default_system();
+    system.ship.drift_model = DriftModel::None;
+    system.ship.towpoint_aft_of_cg = Some(0.0);
+    system.cable = LineSpec::Cylinder {
+        name: "bare cable".into(),
+        length: 200.0,
+        diameter: 0.03,
+        mass_per_length: 2.0,
+        normal_drag_coefficient: 1.2,
+        tangential_drag_coefficient: 0.01,
+        added_mass_coefficient: 1.0,
+        axial_stiffness: None,
+    };
+    system.body = BodySpec::Point(PointBody {
+        mass: 800.0,
+        displaced_volume: 0.2,
+        drag_area: 0.3,
+        added_mass_coefficient: 0.5,
+    });
+    system.trailing.clear();
+    system
+}
+
+/// Body radius, depth and lag eta [m, m, rad] of the bare-cylinder system settled in a turn at
+/// `rate` [deg/s] entered from straight tow, with cable segments of `segment` [m]; and the
+/// steady solver's.
+fn bare_cylinder_turn(rate: f64, segment: f64) -> ([f64; 3], [f64; 3]) {
+    let system = bare_cylinder_system();
+    let options = DynamicOptions {
+        cable_segment_length: segment,
+        ..DynamicOptions::default()
+    };
+    let c = Condition {
+        ship_speed: 10.0 * KNOT,
+        turn_rate: f64::to_radians(rate),
+        cable_payed_out: 150.0 + system.ship.drum_to_water,
+    };
+    let straight = Condition {
+        turn_rate: 0.0,
+        ..c
+    };
+    let mut model = DynamicModel::start(&system, options, &straight, 0.0).unwrap();
+    run(&mut model, 10.0 * 150.0 / c.ship_speed, 1.0, |_| inputs(&c));
+    let s = steady(&model, &c);
+    let centre = model.turn_centre().unwrap();
+    let (cable, _) = model.node_positions();
+    let (b, t) = (cable[0] - centre, *cable.last().unwrap() - centre);
+    let eta = (b.x * t.y - b.y * t.x).atan2(b.x * t.x + b.y * t.y);
+    (
+        [b.x.hypot(b.y), cable[0].z, eta],
+        [s.body_turn_radius.unwrap(), s.body_depth, s.body_lag],
+    )
+}
+
+#[test]
+fn bare_cylinder_turn_settles_within_oracle_8_tolerances_of_the_steady_solver_with_strain() {
+    // physics.md Sec. 11 oracle 8: a lumped-mass model's long-time limit on a bare-cylinder
+    // system agrees with the solver, both with the lines' strain, to 0.1 % in body radius and
+    // depth and 0.05 deg in the body's lag eta. This strongly curved cable needs 2 m segments
+    // for that (the faired cable's 4 m default is far inside it, see the steady-limit tests).
+    for rate in [1.0, -0.5] {
+        let ([radius, depth, eta], [radius_s, depth_s, eta_s]) = bare_cylinder_turn(rate, 2.0);
+        assert!(
+            (radius - radius_s).abs() < 1e-3 * radius_s,
+            "radius {radius} m, {radius_s} m"
+        );
+        assert!(
+            (depth - depth_s).abs() < 1e-3 * depth_s,
+            "depth {depth} m, {depth_s} m"
+        );
+        assert!(
+            (eta - eta_s).to_degrees().abs() < 0.05,
+            "eta {} deg, {} deg",
+            eta.to_degrees(),
+            eta_s.to_degrees()
+        );
+    }
+}
+
+#[test]
+fn lumped_model_converges_on_the_steady_solver_at_second_order_in_segment_length() {
+    // Lumped loads at nodes with central-chord tangents: halving the segments quarters the
+    // depth error against the continuous solution (measured 5.3 cm at 4 m, 1.6 cm at 2 m,
+    // 0.42 cm at 1 m).
+    let (coarse, steady) = bare_cylinder_turn(1.0, 4.0);
+    let (fine, _) = bare_cylinder_turn(1.0, 2.0);
+    let ratio = (coarse[1] - steady[1]).abs() / (fine[1] - steady[1]).abs();
+    assert!((2.8..5.0).contains(&ratio), "depth error ratio {ratio}");
 }
