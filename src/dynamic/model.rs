@@ -256,7 +256,7 @@ struct Dynamics {
     trailing: Vec<Segment>,
     inertia: BodyInertia,
     ship: ShipMotion,
-    /// Winch speed over the current communication step, positive paying out [m/s].
+    /// Winch speed over the last internal step, positive paying out [m/s].
     payout_rate: f64,
     // Scratch.
     positions: Vec<Vector3<f64>>,
@@ -580,6 +580,10 @@ pub struct DynamicModel {
     max_step: f64,
 }
 
+/// Cable payed out closer than this to its input is left alone [m] (rounding of the sum of
+/// segment lengths).
+const WINCH_TOLERANCE: f64 = 1e-9;
+
 /// Number of reals before `q` and `v` in [`DynamicModel::state_to_vec`].
 const STATE_HEADER: usize = 12;
 
@@ -793,9 +797,7 @@ impl DynamicModel {
         self.dynamics
             .ship
             .restart(&ship_params, self.time, speed, rate);
-        let current = self.cable_payed_out();
         let winch = self.dynamics.options.winch_speed;
-        self.dynamics.payout_rate = ((payed_out - current) / dt).clamp(-winch, winch);
         let steps = (dt / self.max_step).ceil().max(1.0) as usize;
         let h = dt / steps as f64;
         let start = self.time;
@@ -803,8 +805,15 @@ impl DynamicModel {
             let t = start + h * i as f64;
             self.scheme
                 .step(&mut self.dynamics, t, h, &mut self.q, &mut self.v);
-            if self.dynamics.payout_rate != 0.0 {
-                self.pay_out(self.dynamics.payout_rate * h, t + h);
+            // The winch runs at its speed until it reaches the input, wherever that falls in
+            // the communication step (so the run does not depend on the step).
+            let mut change = (payed_out - self.cable_payed_out()).clamp(-winch * h, winch * h);
+            if change.abs() < WINCH_TOLERANCE {
+                change = 0.0;
+            }
+            self.dynamics.payout_rate = change / h;
+            if change != 0.0 {
+                self.pay_out(change, t + h);
             }
         }
         self.time = start + dt;

@@ -226,7 +226,7 @@ fn stepped_maneuver(t: f64) -> DynamicInputs {
 #[test]
 fn communication_steps_of_a_hundredth_a_fifth_and_one_second_agree_within_a_tenth_of_a_degree() {
     // Issue 5: the same maneuver at communication steps 0.01, 0.2 and 1 s gives DH within
-    // 0.1 deg.
+    // 0.1 deg. The winch change ends inside a 1 s step.
     let c = condition(15.0, 0.0, 400.0);
     let base = start(&c);
     let mut histories = Vec::new();
@@ -247,7 +247,8 @@ fn communication_steps_of_a_hundredth_a_fifth_and_one_second_agree_within_a_tent
             .zip(other)
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
-        assert!(worst < 0.1, "DH differs by {worst} deg between steps");
+        // The issue asks for 0.1 deg; the model gives about 5e-4 deg.
+        assert!(worst < 0.01, "DH differs by {worst} deg between steps");
     }
 }
 
