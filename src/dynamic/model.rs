@@ -351,9 +351,9 @@ impl Dynamics {
     /// A segment of `line` with unstretched `length` [m].
     fn segment(&self, line: usize, length: f64) -> Segment {
         let l = &self.lines[line];
-        let ea = l
-            .axial_stiffness
-            .expect("dynamic_system fills every EA (checked in DynamicModel::start)");
+        // `dynamic_system` has filled in every EA; the same rule again keeps this total.
+        let c = self.options.default_wave_speed;
+        let ea = l.axial_stiffness.unwrap_or(l.mass_per_length * c * c);
         // Critical damping of the shortest (two-node) axial mode is sqrt(EA m) per strain
         // rate times the length.
         let shortest = if line == 0 {
@@ -610,12 +610,28 @@ impl DynamicModel {
             });
         }
         let system = dynamic_system(system, &options);
-        let solver = SteadySolver::new(system.clone());
-        let (_, shape) = solver.solve_cold_with_shape(condition)?;
         let density = system.water.density;
         let mut lines = vec![system.cable_properties()];
         lines.extend(system.trailing_properties());
+        for line in &lines {
+            if line.mass_per_length.is_nan() || line.mass_per_length <= 0.0 {
+                return Err(DynamicError::InvalidInput {
+                    name: "line mass per length [kg/m] (a lumped-mass line needs mass)",
+                    value: line.mass_per_length,
+                    allowed: "(0, inf)".into(),
+                });
+            }
+        }
         let inertia = body_inertia(&system.body, density, &options);
+        if inertia.mass.is_nan() || inertia.mass <= 0.0 {
+            return Err(DynamicError::InvalidInput {
+                name: "body mass plus added mass [kg] (the rigid body needs inertia)",
+                value: inertia.mass,
+                allowed: "(0, inf)".into(),
+            });
+        }
+        let solver = SteadySolver::new(system.clone());
+        let (_, shape) = solver.solve_cold_with_shape(condition)?;
         let ship = ShipMotion::new(
             &system.ship,
             0.0,
@@ -1090,7 +1106,7 @@ impl DynamicModel {
         let segments = state[8];
         let top = state[9];
         let nominal = self.dynamics.options.cable_segment_length;
-        if segments < 2.0 || segments.fract() != 0.0 || !(top > 0.0) {
+        if segments < 2.0 || segments.fract() != 0.0 || top.is_nan() || top <= 0.0 {
             return bad(format!(
                 "{segments} cable segments with a top segment of {top} m"
             ));

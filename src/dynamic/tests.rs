@@ -395,6 +395,23 @@ fn bad_inputs_are_typed_errors() {
         ),
         Err(DynamicError::InvalidInput { .. })
     ));
+    // A massless line cannot be lumped.
+    let mut massless = bare_cylinder_system();
+    if let LineSpec::Cylinder {
+        mass_per_length, ..
+    } = &mut massless.cable
+    {
+        *mass_per_length = 0.0;
+    }
+    assert!(matches!(
+        DynamicModel::start(
+            &massless,
+            DynamicOptions::default(),
+            &condition(10.0, 0.0, 100.0),
+            0.0
+        ),
+        Err(DynamicError::InvalidInput { .. })
+    ));
 }
 
 /// A bare cylinder towing a point body without lift (physics.md Sec. 11 oracle 8), from a tow
