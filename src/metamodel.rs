@@ -10,16 +10,25 @@
 //! ```
 //!
 //! odd in r and tapering linearly to zero below the smallest fitted turn rate.
+//!
+//! The metamodel file is JSON in the paper's units (kn, deg/s, ft, deg; every key names its
+//! unit); it also carries the two-stage turn-rate filter's constants (physics.md Sec. 8), so
+//! that a fit and the filter tuned for it travel together. Evaluation
+//! ([`Metamodel::evaluate`]) allocates nothing: it runs once per FMU communication step.
 
 use crate::error::SolveError;
 use crate::steady::{Condition, SteadySolution, SteadySolver};
 use crate::system::TowedSystem;
+use crate::turn_rate::TurnFilterConstants;
 use crate::units::{FOOT, KNOT};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-/// Version of the metamodel file format.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version of the metamodel file format (2: the turn-filter constants were added).
+pub const FORMAT_VERSION: u32 = 2;
+
+/// The `format` name every metamodel file carries.
+pub const FORMAT_NAME: &str = "towsim-metamodel";
 
 /// The conditions the solver is run at: ship speed [kn], turn rate [deg/s] and cable payed out
 /// [ft] (the units of the paper's Table 3).
@@ -241,7 +250,10 @@ impl PaperFit {
         cable_payed_out_ft: f64,
     ) -> f64 {
         let s = scope_variable(cable_payed_out_ft, self.drum_to_water_ft);
-        let c: Vec<f64> = self.coefficients.iter().map(|p| polyval(p, s)).collect();
+        let mut c = [0.0; 6];
+        for (ck, p) in c.iter_mut().zip(&self.coefficients) {
+            *ck = polyval(p, s);
+        }
         let at = |r: f64| {
             let a = c[0] + c[1] * r + c[2] * r * r;
             let b = c[3] + c[4] * r + c[5] * r * r;
@@ -297,6 +309,43 @@ fn cubic_weights(grid: &[f64], x: f64) -> (usize, [f64; 4], usize) {
 }
 
 impl Tables {
+    /// Every output (order of [`OUTPUTS`]) interpolated at speed [kn], turn rate [deg/s]
+    /// (signed), cable payed out [ft]; inputs are clamped into the grid. The weights are
+    /// computed once for all outputs.
+    pub fn values_at(
+        &self,
+        speed_kn: f64,
+        turn_rate_deg_per_s: f64,
+        cable_payed_out_ft: f64,
+    ) -> [f64; 9] {
+        let g = &self.grid;
+        let (iu, wu, nu) = cubic_weights(&g.speeds_kn, speed_kn);
+        let (ir, wr, nr) = cubic_weights(&g.turn_rates_deg_per_s, turn_rate_deg_per_s.abs());
+        let (il, wl, nl) = cubic_weights(&g.cable_payed_out_ft, cable_payed_out_ft);
+        let (su, sr) = (g.speeds_kn.len(), g.turn_rates_deg_per_s.len());
+        let mut out = [0.0; 9];
+        for a in 0..nl {
+            for b in 0..nr {
+                let row = ((il + a) * sr + ir + b) * su + iu;
+                let w = wl[a] * wr[b];
+                for c in 0..nu {
+                    let wc = w * wu[c];
+                    for (o, v) in out.iter_mut().zip(&self.values) {
+                        *o += wc * v[row + c];
+                    }
+                }
+            }
+        }
+        if turn_rate_deg_per_s < 0.0 {
+            for (o, odd) in out.iter_mut().zip(ODD_OUTPUTS) {
+                if odd {
+                    *o = -*o;
+                }
+            }
+        }
+        out
+    }
+
     /// Interpolated output `index` (of [`OUTPUTS`]) at speed [kn], turn rate [deg/s] (signed),
     /// cable payed out [ft]; inputs are clamped into the grid.
     pub fn value(
@@ -392,6 +441,135 @@ pub struct Metamodel {
     pub tables: Tables,
     /// Accuracy of each model against the solver.
     pub accuracy: Vec<Accuracy>,
+    /// The two-stage turn-rate filter's constants for fast mode (physics.md Sec. 8),
+    /// multiples of the transit time scope / speed. Provisional defaults
+    /// ([`TurnFilterConstants::default`]) until they are tuned against the time-domain model.
+    pub turn_filter: TurnFilterConstants,
+}
+
+/// Which model gives DH in fast mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HeadingDifferenceModel {
+    /// The paper's form with quadratics in scope.
+    PaperDegree2,
+    /// The paper's form with quartics in scope (the paper's QUICKTOW; the default).
+    PaperDegree4,
+    /// The tensor-product cubic table of the solver (the most accurate).
+    Table,
+}
+
+/// The region a metamodel was fitted over, in the file's units. Inputs outside it are clamped
+/// into it by the caller (physics.md Sec. 6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Envelope {
+    /// Smallest and largest ship speed [kn].
+    pub speed_kn: (f64, f64),
+    /// Largest turn-rate magnitude [deg/s] (the smallest is 0: straight tow).
+    pub turn_rate_deg_per_s: f64,
+    /// Smallest and largest cable payed out [ft].
+    pub cable_payed_out_ft: (f64, f64),
+}
+
+/// Why a metamodel file cannot be used. Every variant names the file; the parse and content
+/// errors also name the line and the key.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MetamodelError {
+    /// The file could not be read.
+    Unreadable { file: String, message: String },
+    /// The JSON is malformed or a value has the wrong type, or a key is missing.
+    Syntax {
+        file: String,
+        line: usize,
+        key: String,
+        message: String,
+    },
+    /// The JSON is well formed but a value is not usable (format, sizes, ordering, signs).
+    Content {
+        file: String,
+        line: Option<usize>,
+        key: String,
+        message: String,
+    },
+    /// The file was fitted for another system than the one in use.
+    OtherSystem {
+        file: String,
+        fitted_for: String,
+        in_use: String,
+    },
+}
+
+impl std::fmt::Display for MetamodelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            MetamodelError::Unreadable { file, message } => {
+                write!(f, "metamodel file {file} cannot be read: {message}")
+            }
+            MetamodelError::Syntax {
+                file,
+                line,
+                key,
+                message,
+            } => write!(
+                f,
+                "invalid metamodel file {file}:{line}: key '{key}': {message}"
+            ),
+            MetamodelError::Content {
+                file,
+                line,
+                key,
+                message,
+            } => {
+                let at = line.map(|l| format!(":{l}")).unwrap_or_default();
+                write!(
+                    f,
+                    "invalid metamodel file {file}{at}: key '{key}': {message}"
+                )
+            }
+            MetamodelError::OtherSystem {
+                file,
+                fitted_for,
+                in_use,
+            } => write!(
+                f,
+                "metamodel file {file} was fitted for another system (system hash {fitted_for}) \
+                 than the one in use (system hash {in_use})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for MetamodelError {}
+
+/// 1-based line of byte `offset` in `text`.
+fn line_at(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+/// Byte offset of 1-based `line`, `column` in `text`.
+fn offset_of(text: &str, line: usize, column: usize) -> usize {
+    let start: usize = text
+        .split_inclusive('\n')
+        .take(line.saturating_sub(1))
+        .map(str::len)
+        .sum();
+    (start + column.saturating_sub(1)).min(text.len())
+}
+
+/// The last JSON key (`"name":`) that starts before `offset`, if any.
+fn key_before(text: &str, offset: usize) -> Option<String> {
+    let before = &text[..offset.min(text.len())];
+    let colon = before.rfind("\":")?;
+    let open = before[..colon].rfind('"')?;
+    Some(before[open + 1..colon].to_string())
+}
+
+/// 1-based line of the first `"key":` in `text`.
+fn line_of_key(text: &str, key: &str) -> Option<usize> {
+    text.find(&format!("\"{key}\":")).map(|o| line_at(text, o))
 }
 
 /// FNV-1a 64-bit hash of a text, hex.
@@ -523,7 +701,7 @@ impl Metamodel {
             });
         }
         Ok(Metamodel {
-            format: "towsim-metamodel".into(),
+            format: FORMAT_NAME.into(),
             version: FORMAT_VERSION,
             provenance: Provenance {
                 system_hash: system_hash(system),
@@ -535,38 +713,234 @@ impl Metamodel {
             heading_difference_degree4: degree4,
             tables,
             accuracy,
+            turn_filter: TurnFilterConstants::default(),
         })
     }
 
     /// The metamodel as JSON text.
     pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).expect("a metamodel always serialises")
+        let mut text = serde_json::to_string_pretty(self).expect("a metamodel always serialises");
+        text.push('\n');
+        text
     }
 
-    /// Reads a metamodel from JSON text; `file` names it in errors.
-    pub fn from_json(text: &str, file: &str) -> Result<Metamodel, String> {
-        let m: Metamodel = serde_json::from_str(text)
-            .map_err(|e| format!("invalid metamodel file {file}:{}: {e}", e.line()))?;
-        if m.format != "towsim-metamodel" || m.version != FORMAT_VERSION {
-            return Err(format!(
-                "invalid metamodel file {file}: format {} version {} (expected towsim-metamodel version {FORMAT_VERSION})",
-                m.format, m.version
-            ));
-        }
+    /// Reads a metamodel from JSON text and checks that it is usable; `file` names it in
+    /// errors.
+    pub fn from_json(text: &str, file: &str) -> Result<Metamodel, MetamodelError> {
+        let m: Metamodel = serde_json::from_str(text).map_err(|e| {
+            let message = e.to_string();
+            // serde names a missing key in its message; otherwise the key is the one before
+            // the position it points at.
+            let key = message
+                .split_once("missing field `")
+                .and_then(|(_, rest)| rest.split_once('`'))
+                .map(|(key, _)| key.to_string())
+                .or_else(|| key_before(text, offset_of(text, e.line(), e.column())))
+                .unwrap_or_else(|| "(top level)".into());
+            MetamodelError::Syntax {
+                file: file.into(),
+                line: e.line(),
+                key,
+                message,
+            }
+        })?;
+        m.validate()
+            .map_err(|(key, message)| MetamodelError::Content {
+                file: file.into(),
+                line: line_of_key(text, key.rsplit('.').next().unwrap_or(&key)),
+                key,
+                message,
+            })?;
         Ok(m)
     }
 
-    /// Checks that the metamodel was fitted for `system`.
-    pub fn check_system(&self, system: &TowedSystem, file: &str) -> Result<(), String> {
+    /// Checks everything evaluation relies on; on failure the key (dotted path) and why.
+    fn validate(&self) -> Result<(), (String, String)> {
+        let fail = |key: &str, message: String| Err((key.to_string(), message));
+        if self.format != FORMAT_NAME {
+            return fail(
+                "format",
+                format!(
+                    "'{}' is not a metamodel file (expected '{FORMAT_NAME}')",
+                    self.format
+                ),
+            );
+        }
+        if self.version != FORMAT_VERSION {
+            return fail(
+                "version",
+                format!(
+                    "format version {} is not supported (allowed: {FORMAT_VERSION}); fit it \
+                     again with `towsim fit`",
+                    self.version
+                ),
+            );
+        }
+        let axis = |key: &str, v: &[f64], minimum: usize| -> Result<(), (String, String)> {
+            if v.len() < minimum {
+                return fail(
+                    key,
+                    format!("{} points (allowed: at least {minimum})", v.len()),
+                );
+            }
+            if v.iter().any(|x| !x.is_finite()) || v.windows(2).any(|w| w[1] <= w[0]) {
+                return fail(key, "values must be finite and strictly increasing".into());
+            }
+            Ok(())
+        };
+        let fit = &self.provenance.matrix;
+        axis("provenance.matrix.speeds_kn", &fit.speeds_kn, 2)?;
+        axis(
+            "provenance.matrix.turn_rates_deg_per_s",
+            &fit.turn_rates_deg_per_s,
+            1,
+        )?;
+        axis(
+            "provenance.matrix.cable_payed_out_ft",
+            &fit.cable_payed_out_ft,
+            2,
+        )?;
+        if fit.speeds_kn[0] <= 0.0 {
+            return fail(
+                "provenance.matrix.speeds_kn",
+                "speeds must be > 0 kn".into(),
+            );
+        }
+        let grid = &self.tables.grid;
+        axis("tables.grid.speeds_kn", &grid.speeds_kn, 2)?;
+        axis(
+            "tables.grid.turn_rates_deg_per_s",
+            &grid.turn_rates_deg_per_s,
+            2,
+        )?;
+        axis(
+            "tables.grid.cable_payed_out_ft",
+            &grid.cable_payed_out_ft,
+            2,
+        )?;
+        if grid.turn_rates_deg_per_s[0] != 0.0 {
+            return fail(
+                "tables.grid.turn_rates_deg_per_s",
+                "the table must start at 0 deg/s (straight tow)".into(),
+            );
+        }
+        let size =
+            grid.speeds_kn.len() * grid.turn_rates_deg_per_s.len() * grid.cable_payed_out_ft.len();
+        if self.tables.values.len() != OUTPUTS.len() {
+            return fail(
+                "tables.values",
+                format!(
+                    "{} outputs (expected {}: {})",
+                    self.tables.values.len(),
+                    OUTPUTS.len(),
+                    OUTPUTS.join(", ")
+                ),
+            );
+        }
+        for (k, v) in self.tables.values.iter().enumerate() {
+            if v.len() != size || v.iter().any(|x| !x.is_finite()) {
+                return fail(
+                    "tables.values",
+                    format!(
+                        "output {} has {} values (expected {size} finite ones, one per grid point)",
+                        OUTPUTS[k],
+                        v.len()
+                    ),
+                );
+            }
+        }
+        for (key, p) in [
+            (
+                "heading_difference_degree2",
+                &self.heading_difference_degree2,
+            ),
+            (
+                "heading_difference_degree4",
+                &self.heading_difference_degree4,
+            ),
+        ] {
+            if p.coefficients.len() != 6
+                || p.coefficients
+                    .iter()
+                    .any(|c| c.is_empty() || c.iter().any(|x| !x.is_finite()))
+            {
+                return fail(
+                    &format!("{key}.coefficients"),
+                    "expected 6 non-empty lists of finite numbers (A0, A1, A2, B0, B1, B2)".into(),
+                );
+            }
+            if !(p.smallest_turn_rate_deg_per_s.is_finite() && p.smallest_turn_rate_deg_per_s > 0.0)
+            {
+                return fail(
+                    &format!("{key}.smallest_turn_rate_deg_per_s"),
+                    format!("{} (allowed: > 0)", p.smallest_turn_rate_deg_per_s),
+                );
+            }
+            if !p.drum_to_water_ft.is_finite() {
+                return fail(&format!("{key}.drum_to_water_ft"), "not finite".into());
+            }
+        }
+        let f = &self.turn_filter;
+        for (key, x) in [
+            ("turn_filter.stage1", f.stage1),
+            ("turn_filter.attack", f.attack),
+            ("turn_filter.release", f.release),
+        ] {
+            if !(x.is_finite() && x >= 0.0) {
+                return fail(key, format!("{x} (allowed: a finite number >= 0)"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks that the metamodel was fitted for `system` (the hash of its system file text,
+    /// [`system_hash`]).
+    pub fn check_system(&self, system: &TowedSystem, file: &str) -> Result<(), MetamodelError> {
         let hash = system_hash(system);
         if hash == self.provenance.system_hash {
             Ok(())
         } else {
-            Err(format!(
-                "metamodel file {file} was fitted for another system (system hash {}, this system {hash})",
-                self.provenance.system_hash
-            ))
+            Err(MetamodelError::OtherSystem {
+                file: file.into(),
+                fitted_for: self.provenance.system_hash.clone(),
+                in_use: hash,
+            })
         }
+    }
+
+    /// The region the metamodel was fitted over.
+    pub fn envelope(&self) -> Envelope {
+        let m = &self.provenance.matrix;
+        let ends = |v: &[f64]| (v[0], v[v.len() - 1]);
+        Envelope {
+            speed_kn: ends(&m.speeds_kn),
+            turn_rate_deg_per_s: m.turn_rates_deg_per_s[m.turn_rates_deg_per_s.len() - 1],
+            cable_payed_out_ft: ends(&m.cable_payed_out_ft),
+        }
+    }
+
+    /// Every output (order and units of [`OUTPUTS`]) at speed [kn], turn rate [deg/s]
+    /// (signed) and cable payed out [ft], with DH from `model` and the rest from the tables.
+    /// The caller clamps the inputs into [`Metamodel::envelope`] first.
+    pub fn evaluate(
+        &self,
+        model: HeadingDifferenceModel,
+        speed_kn: f64,
+        turn_rate_deg_per_s: f64,
+        cable_payed_out_ft: f64,
+    ) -> [f64; 9] {
+        let mut out = self
+            .tables
+            .values_at(speed_kn, turn_rate_deg_per_s, cable_payed_out_ft);
+        let paper = match model {
+            HeadingDifferenceModel::PaperDegree2 => Some(&self.heading_difference_degree2),
+            HeadingDifferenceModel::PaperDegree4 => Some(&self.heading_difference_degree4),
+            HeadingDifferenceModel::Table => None,
+        };
+        if let Some(p) = paper {
+            out[0] = p.heading_difference_deg(speed_kn, turn_rate_deg_per_s, cable_payed_out_ft);
+        }
+        out
     }
 }
 

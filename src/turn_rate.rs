@@ -21,8 +21,9 @@ pub enum TurnRateSource {
 /// `scope / speed` [s] (dimensionless).
 ///
 /// Provisional values: the paper gives none; they are to be fitted against the time-domain
-/// model (physics.md Secs. 8-9) in a later issue.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// model (physics.md Secs. 8-9) in a later issue. Stored in the metamodel file (keys
+/// `stage1`, `attack`, `release`), so that fast mode reads the constants tuned for its fit.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TurnFilterConstants {
     /// Stage 1, linear low-pass: `tau1 = stage1 * scope / speed` (default 0.3).
     pub stage1: f64,
@@ -58,16 +59,22 @@ pub fn rate_from_headings(earlier: f64, later: f64, dt: f64) -> f64 {
     wrap_difference(later - earlier) / dt
 }
 
-/// Fraction of the way a first-order lag with time constant `tau` [s] moves toward a held input
-/// in `dt` [s]: `1 - exp(-dt/tau)`; 1 for tau = 0, 0 for an infinite or undefined tau.
-fn lag_fraction(dt: f64, tau: f64) -> f64 {
+/// Rate constant 1/tau [1/s] of a lag with time constant `tau` [s]: infinite for tau = 0
+/// (the stage passes its input through), 0 for an infinite or undefined tau (it holds).
+fn rate_constant(tau: f64) -> f64 {
     if tau == 0.0 {
-        1.0
+        f64::INFINITY
     } else if tau.is_finite() && tau > 0.0 {
-        -(-dt / tau).exp_m1()
+        1.0 / tau
     } else {
         0.0
     }
+}
+
+/// `exp(-x)` for `x` >= 0, 0 for an infinite `x`, 1 for `x` = 0 (also 0 * inf, a held stage
+/// over no time).
+fn decay(x: f64) -> f64 {
+    if x.is_nan() { 1.0 } else { (-x).exp() }
 }
 
 /// The two filter stages' states [rad/s].
@@ -91,6 +98,12 @@ impl TwoStageFilter {
     /// Advances both stages by `dt` [s] with the raw rate `input` [rad/s] held over it;
     /// `transit_time` = scope / speed [s] scales the time constants. Returns the filtered
     /// rate [rad/s].
+    ///
+    /// Both stages are solved exactly over the step (the cascade of two first-order lags
+    /// driven by a held input has a closed form), so one step of 1 s equals any number of
+    /// shorter ones. Stage 2's time constant is chosen at the start of the step: attack when
+    /// stage 1 is ahead of it on the same side (or is about to be, the two being equal and the
+    /// input larger), release otherwise.
     pub fn update(
         &mut self,
         input: f64,
@@ -98,16 +111,39 @@ impl TwoStageFilter {
         transit_time: f64,
         constants: &TurnFilterConstants,
     ) -> f64 {
-        self.stage1 += lag_fraction(dt, constants.stage1 * transit_time) * (input - self.stage1);
+        if !(dt > 0.0) {
+            return self.stage2;
+        }
+        let (y1, y2) = (self.stage1, self.stage2);
         // Entering a turn: the stage-1 output is larger than the filtered rate and on the same
         // side; anything else (shrinking, or reversing through zero) is leaving one.
-        let entering = self.stage1 * self.stage2 >= 0.0 && self.stage1.abs() > self.stage2.abs();
-        let k = if entering {
+        let ahead = if y1 == y2 { input } else { y1 };
+        let entering = ahead * y2 >= 0.0 && ahead.abs() > y2.abs();
+        let k2 = if entering {
             constants.attack
         } else {
             constants.release
         };
-        self.stage2 += lag_fraction(dt, k * transit_time) * (self.stage1 - self.stage2);
+        let a = dt * rate_constant(constants.stage1 * transit_time);
+        let b = dt * rate_constant(k2 * transit_time);
+        let (ea, eb) = (decay(a), decay(b));
+        self.stage1 = input + (y1 - input) * ea;
+        self.stage2 = if b == f64::INFINITY {
+            // Stage 2 passes stage 1 through.
+            self.stage1
+        } else {
+            // y2(dt) = x + (y2 - x) e^-b + (y1 - x) k2/(k2 - k1) (e^-a - e^-b), written
+            // without cancellation when the two time constants are close.
+            let d = b - a;
+            let coupling = if d.abs() > 1.0 {
+                b / d * (ea - eb)
+            } else if d == 0.0 {
+                b * eb
+            } else {
+                b * eb * d.exp_m1() / d
+            };
+            input + (y2 - input) * eb + (y1 - input) * coupling
+        };
         self.stage2
     }
 }
@@ -205,7 +241,16 @@ impl TurnRateFrontEnd {
     ///
     /// With the heading source the raw rate is the wrapped difference to the previous sample
     /// over the time between them (kept from the last step when no time has passed), and the
-    /// speed is the mean of the two samples.
+    /// speed is the mean of the two samples. With the yaw-rate source the raw rate is the
+    /// sample, held until the next one.
+    ///
+    /// The filter state is kept at the time of the latest sample: each step first advances it
+    /// over the interval since the previous sample with the rate that belongs to that interval
+    /// (for headings, the difference quotient is exact there), then carries a copy on over the
+    /// step with the latest rate held, which is the rate reported at `time + dt`. So a
+    /// heading-derived rate is not delayed by one communication step, and for a ship turning
+    /// at rates that change only at sample times the output is the continuous-time filter's,
+    /// whatever the step.
     pub fn step(
         &mut self,
         time: f64,
@@ -215,31 +260,41 @@ impl TurnRateFrontEnd {
         speed: f64,
         scope: f64,
     ) -> TurnRateEstimate {
-        let model_speed = match self.source {
-            TurnRateSource::Heading => {
-                let mean_speed = match self.last_sample {
-                    Some(last) if time > last.time => {
-                        self.raw_rate = rate_from_headings(last.heading, heading, time - last.time);
-                        0.5 * (last.speed + speed)
-                    }
-                    _ => speed,
-                };
-                self.last_sample = Some(HeadingSample {
-                    time,
-                    heading,
-                    speed,
-                });
-                mean_speed
-            }
-            TurnRateSource::YawRate => {
-                self.raw_rate = yaw_rate;
-                speed
-            }
+        let elapsed = match self.last_sample {
+            Some(last) if time > last.time => time - last.time,
+            _ => 0.0,
         };
-        let rate = if self.filter_on {
-            let transit_time = scope / model_speed;
+        let model_speed = match (self.source, self.last_sample) {
+            (TurnRateSource::Heading, Some(last)) if elapsed > 0.0 => 0.5 * (last.speed + speed),
+            _ => speed,
+        };
+        let transit_time = scope / model_speed;
+        if self.filter_on && elapsed > 0.0 && self.source == TurnRateSource::YawRate {
+            // The previous yaw-rate sample held over the interval since it was taken.
             self.filter
-                .update(self.raw_rate, dt, transit_time, &self.constants)
+                .update(self.raw_rate, elapsed, transit_time, &self.constants);
+        }
+        match (self.source, self.last_sample) {
+            (TurnRateSource::Heading, Some(last)) if elapsed > 0.0 => {
+                self.raw_rate = rate_from_headings(last.heading, heading, elapsed);
+            }
+            (TurnRateSource::Heading, _) => {}
+            (TurnRateSource::YawRate, _) => self.raw_rate = yaw_rate,
+        }
+        if self.filter_on && elapsed > 0.0 && self.source == TurnRateSource::Heading {
+            // The difference quotient is the rate over exactly the interval since the last
+            // sample.
+            self.filter
+                .update(self.raw_rate, elapsed, transit_time, &self.constants);
+        }
+        self.last_sample = Some(HeadingSample {
+            time,
+            heading,
+            speed,
+        });
+        let rate = if self.filter_on {
+            let mut ahead = self.filter;
+            ahead.update(self.raw_rate, dt, transit_time, &self.constants)
         } else {
             self.filter = TwoStageFilter::settled(self.raw_rate);
             self.raw_rate
@@ -329,10 +384,12 @@ mod tests {
     fn filtered_rate_does_not_depend_on_the_communication_step() {
         let fine = filtered_rate_after_turn_entry(0.01);
         let coarse = filtered_rate_after_turn_entry(1.0);
-        // The sampling delays the heading ramp by about half a step; that is all that differs.
+        // The heading's kink at 10 s is a sample time of both step sizes, so the rate is
+        // piecewise constant between samples and the filter (advanced over each sample
+        // interval with that interval's exact rate) gives the same value to rounding.
         assert!(fine > 0.9 * DEG, "{}", fine / DEG);
         assert!(
-            (fine - coarse).abs() < 0.01 * DEG,
+            (fine - coarse).abs() < 1e-9 * DEG,
             "fine {} deg/s, coarse {} deg/s",
             fine / DEG,
             coarse / DEG
@@ -350,6 +407,45 @@ mod tests {
             many.update(DEG, 0.01, 20.0, &constants);
         }
         assert!((one.stage1 - many.stage1).abs() < 1e-15);
+    }
+
+    /// Both stages of physics.md Sec. 8 as ODEs, dy1/dt = (x - y1)/tau1,
+    /// dy2/dt = (y1 - y2)/tau2, integrated by RK4 in small steps.
+    fn cascade_by_rk4(x: f64, y: (f64, f64), tau1: f64, tau2: f64, t: f64) -> (f64, f64) {
+        let f = |(y1, y2): (f64, f64)| ((x - y1) / tau1, (y1 - y2) / tau2);
+        let n = 20_000;
+        let h = t / n as f64;
+        let mut y = y;
+        for _ in 0..n {
+            let k1 = f(y);
+            let k2 = f((y.0 + 0.5 * h * k1.0, y.1 + 0.5 * h * k1.1));
+            let k3 = f((y.0 + 0.5 * h * k2.0, y.1 + 0.5 * h * k2.1));
+            let k4 = f((y.0 + h * k3.0, y.1 + h * k3.1));
+            y.0 += h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+            y.1 += h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+        }
+        y
+    }
+
+    #[test]
+    fn cascade_update_solves_the_two_lag_odes_exactly() {
+        // Entering (attack) with stage 2 slower, equal and nearly equal to stage 1; transit
+        // time 1 s so that the multiples are the time constants.
+        for attack in [0.6, 0.3, 0.3 + 1e-9, 0.1] {
+            let constants = TurnFilterConstants {
+                stage1: 0.3,
+                attack,
+                release: 0.15,
+            };
+            let mut filter = TwoStageFilter {
+                stage1: 0.2 * DEG,
+                stage2: 0.1 * DEG,
+            };
+            filter.update(DEG, 0.7, 1.0, &constants);
+            let (y1, y2) = cascade_by_rk4(DEG, (0.2 * DEG, 0.1 * DEG), 0.3, attack, 0.7);
+            assert!((filter.stage1 - y1).abs() < 1e-12 * DEG, "{attack}");
+            assert!((filter.stage2 - y2).abs() < 1e-12 * DEG, "{attack}");
+        }
     }
 
     #[test]
