@@ -45,6 +45,14 @@ enum Command {
         /// Towed-system file (TOML); default: the built-in system.
         #[arg(long)]
         system: Option<PathBuf>,
+        /// Ship length for the drift angle, e.g. 414.5ft (the FMU's `ship.length`); default:
+        /// the system file's.
+        #[arg(long)]
+        ship_length: Option<String>,
+        /// Water temperature, e.g. 59degF, 15degC or 288.15K (the FMU's `waterTemperature`,
+        /// which scales the system's density, given at 59 degF); default 59degF.
+        #[arg(long)]
+        water_temperature: Option<String>,
         /// Fit matrix: the paper's Table 3, or a denser one over the same envelope.
         #[arg(long, value_enum, default_value = "paper")]
         matrix: MatrixChoice,
@@ -110,6 +118,8 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Fit {
             system,
+            ship_length,
+            water_temperature,
             matrix,
             output,
         } => {
@@ -117,6 +127,21 @@ fn run(cli: Cli) -> Result<(), String> {
                 Some(path) => TowedSystem::from_file(&path).map_err(|e| e.to_string())?,
                 None => TowedSystem::default_system(),
             };
+            // The same overrides the FMU applies, so that the hash matches the FMU's system.
+            let ship_length = match ship_length {
+                Some(text) => units::parse_quantity(&text, Quantity::Length)
+                    .map_err(|e| format!("--ship-length: {e}"))?,
+                None => system.ship.length,
+            };
+            let temperature = match water_temperature {
+                Some(text) => {
+                    parse_temperature(&text).map_err(|e| format!("--water-temperature: {e}"))?
+                }
+                None => towsim::fmi::seawater::REFERENCE_TEMPERATURE,
+            };
+            let system =
+                towsim::fmi::instance::system_with_parameters(system, ship_length, temperature);
+            system.validate().map_err(|e| e.to_string())?;
             let matrix = match matrix {
                 MatrixChoice::Paper => Matrix::paper(),
                 MatrixChoice::Dense => Matrix::dense(),
@@ -147,6 +172,25 @@ fn run(cli: Cli) -> Result<(), String> {
             Ok(())
         }
     }
+}
+
+/// A temperature with its unit (`K`, `degF`, `degC`) [K].
+fn parse_temperature(text: &str) -> Result<f64, String> {
+    let text = text.trim();
+    let (number, to_kelvin): (&str, fn(f64) -> f64) = if let Some(n) = text.strip_suffix("degF") {
+        (n, |f| (f + 459.67) / 1.8)
+    } else if let Some(n) = text.strip_suffix("degC") {
+        (n, |c| c + 273.15)
+    } else if let Some(n) = text.strip_suffix('K') {
+        (n, |k| k)
+    } else {
+        return Err(format!("'{text}' has no unit (allowed: K, degF, degC)"));
+    };
+    let value: f64 = number
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{text}' does not start with a number"))?;
+    Ok(to_kelvin(value))
 }
 
 /// The solution as JSON, SI units with the unit in each key.

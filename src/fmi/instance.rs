@@ -570,14 +570,17 @@ impl Instance {
         if self.solver.as_ref().is_some_and(|(k, _)| *k == key) {
             return Ok(());
         }
-        let mut system = if key.system_file.is_empty() {
+        let system = if key.system_file.is_empty() {
             TowedSystem::default_system()
         } else {
             let path = self.resolve(&key.system_file);
             TowedSystem::from_file(&path).map_err(|e| format!("systemFile: {e}"))?
         };
-        system.ship.length = self.state.real(VarId::ShipLength);
-        system.water.density *= density_ratio(self.state.real(VarId::WaterTemperature));
+        let system = system_with_parameters(
+            system,
+            self.state.real(VarId::ShipLength),
+            self.state.real(VarId::WaterTemperature),
+        );
         system.validate().map_err(|e| {
             format!(
                 "systemFile '{}' with ship.length = {} m and waterTemperature = {} K: {e}",
@@ -850,6 +853,21 @@ pub fn current_corrected(dh: f64, heading: f64, speed: f64, set: f64, difference
     let a = (difference * u.sin() / (speed + difference * u.cos())).atan();
     let corrected_body_heading = body_heading + a;
     heading - corrected_body_heading
+}
+
+/// The system the FMU uses: `system` (built-in or from `systemFile`) with the FMU's fixed
+/// parameters applied, the ship length `ship_length` [m] and the water density scaled to
+/// `water_temperature` [K]. A metamodel is valid for exactly this system: its hash
+/// ([`crate::metamodel::system_hash`]) covers the overrides, and `towsim fit` applies the same
+/// ones (`--ship-length`, `--water-temperature`).
+pub fn system_with_parameters(
+    mut system: TowedSystem,
+    ship_length: f64,
+    water_temperature: f64,
+) -> TowedSystem {
+    system.ship.length = ship_length;
+    system.water.density *= density_ratio(water_temperature);
+    system
 }
 
 /// `value` [rad] in the wrapping of `reference`: into [0, 2 pi) if `reference` is there,

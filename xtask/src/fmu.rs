@@ -73,6 +73,13 @@ fn entries(root: &Path, binary: Vec<u8>) -> Result<BTreeMap<String, Vec<u8>>> {
             .into_bytes(),
     );
     let build_dir = root.join("fmu-build");
+    // Committed resources: the default system's metamodel (fast mode), kept current by the
+    // test `shipped_default_metamodel_is_a_current_fit_of_the_default_system`.
+    let resources_dir = build_dir.join("resources");
+    for name in sorted_file_names(&resources_dir)? {
+        let bytes = std::fs::read(resources_dir.join(&name))?;
+        entries.insert(format!("resources/{name}"), bytes);
+    }
     entries.insert(
         "model.png".to_owned(),
         std::fs::read(build_dir.join("model.png")).context("reading fmu-build/model.png")?,
