@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{e95488ed-3d24-75c9-ee5b-da34a6039936}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as an FMI 2.0 Co-Simulation FMU" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{cf0664ee-269d-06b3-495c-e656c13d12dc}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as an FMI 2.0 Co-Simulation FMU" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -41,6 +41,13 @@
         <Item name="yawRate" value="2" description="the ship.yawRate input"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="FastHeadingDifference" description="Which metamodel gives the heading difference in fast mode">
+      <Enumeration>
+        <Item name="paperDegree2" value="1" description="the paper&apos;s form A + B log10 U with quadratics in scope"/>
+        <Item name="paperDegree4" value="2" description="the paper&apos;s form with quartics in scope (QUICKTOW)"/>
+        <Item name="table" value="3" description="tensor-product cubic table of the accurate solver (most accurate)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: inputs clamped, solver fallbacks"/>
@@ -53,7 +60,7 @@
   <DefaultExperiment startTime="0" stopTime="600" stepSize="0.2"/>
   <ModelVariables>
     <ScalarVariable name="mode" valueReference="1" description="fast: QUICKTOW metamodel + filter; accurate: steady-state solve each step; dynamic: time-domain model" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="TowMode" start="2"/>
+      <Enumeration declaredType="TowMode" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="turnRateSource" valueReference="2" description="turn rate from consecutive ship.heading samples or from ship.yawRate" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="TurnRateSource" start="1"/>
@@ -78,6 +85,9 @@
     </ScalarVariable>
     <ScalarVariable name="waterTemperature" valueReference="9" description="seawater temperature (scales the water density)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" displayUnit="degF" start="288.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastHeadingDifference" valueReference="10" description="fast mode&apos;s heading difference: the paper&apos;s form of degree 2 or 4 in scope (QUICKTOW), or the cubic table of the accurate solver; every other output comes from the tables" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FastHeadingDifference" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="ship.speed" valueReference="100" description="speed through the water" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="kn" start="7.716666666666667"/>
@@ -139,34 +149,34 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="16" dependencies="10 11 12 13 14 15"/>
-      <Unknown index="17" dependencies="10 11 12 13"/>
-      <Unknown index="18" dependencies="10 11 12 13 14 15"/>
-      <Unknown index="19" dependencies="10 11 12 13"/>
-      <Unknown index="20" dependencies="10 11 12 13"/>
-      <Unknown index="21" dependencies="10 11 12 13"/>
-      <Unknown index="22" dependencies="10 11 12 13"/>
-      <Unknown index="23" dependencies="10 11 12 13"/>
-      <Unknown index="24" dependencies="10 11 12 13"/>
-      <Unknown index="25" dependencies="10 11 12 13"/>
-      <Unknown index="26" dependencies="10 11 12 13"/>
-      <Unknown index="27" dependencies="10 11 12 13"/>
-      <Unknown index="28" dependencies="10 11 12 13"/>
+      <Unknown index="17" dependencies="11 12 13 14 15 16"/>
+      <Unknown index="18" dependencies="11 12 13 14"/>
+      <Unknown index="19" dependencies="11 12 13 14 15 16"/>
+      <Unknown index="20" dependencies="11 12 13 14"/>
+      <Unknown index="21" dependencies="11 12 13 14"/>
+      <Unknown index="22" dependencies="11 12 13 14"/>
+      <Unknown index="23" dependencies="11 12 13 14"/>
+      <Unknown index="24" dependencies="11 12 13 14"/>
+      <Unknown index="25" dependencies="11 12 13 14"/>
+      <Unknown index="26" dependencies="11 12 13 14"/>
+      <Unknown index="27" dependencies="11 12 13 14"/>
+      <Unknown index="28" dependencies="11 12 13 14"/>
+      <Unknown index="29" dependencies="11 12 13 14"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="16" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15"/>
-      <Unknown index="17" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="18" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15"/>
-      <Unknown index="19" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="20" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="21" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="22" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="23" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="24" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="25" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="26" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="27" dependencies="1 2 3 4 8 9 10 11 12 13"/>
-      <Unknown index="28" dependencies="1 2 3 4 8 9 10 11 12 13"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="18" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="20" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="21" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="22" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="23" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="24" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="25" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="26" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="27" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="28" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="29" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -572,14 +572,20 @@ fn line_of_key(text: &str, key: &str) -> Option<usize> {
     text.find(&format!("\"{key}\":")).map(|o| line_at(text, o))
 }
 
-/// FNV-1a 64-bit hash of a text, hex.
-pub fn system_hash(system: &TowedSystem) -> String {
+/// FNV-1a 64-bit hash of `bytes`.
+pub fn fnv1a(bytes: &[u8]) -> u64 {
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for byte in system.to_toml_string().bytes() {
+    for &byte in bytes {
         hash ^= byte as u64;
         hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
     }
-    format!("{hash:016x}")
+    hash
+}
+
+/// FNV-1a 64-bit hash of the system's description (its system-file TOML), hex. Every
+/// property the solver uses is in that text, so two systems with the same hash solve alike.
+pub fn system_hash(system: &TowedSystem) -> String {
+    format!("{:016x}", fnv1a(system.to_toml_string().as_bytes()))
 }
 
 /// Why a fit failed.

@@ -10,6 +10,8 @@
 //!           last sample option (time, heading, speed f64), raw rate f64, filter 2 x f64
 //!       warm start option (u32 count + count x f64)
 //!       flags: speed warning given u8, has solution u8, initial outputs current u8
+//!       (version 2) envelope warnings given 3 x u8 (speed, turn rate, cable payed out),
+//!           metamodel digest u64 (0: none)
 //! option = u8 0/1 then the value if 1.
 //! ```
 //!
@@ -27,7 +29,7 @@ use crate::turn_rate::{
 /// First bytes of every serialized state.
 pub const MAGIC: &[u8; 8] = b"TOWSIMFS";
 /// The format version written.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 const HEADER_LEN: usize = 8 + 4 + 8;
 
 struct Writer(Vec<u8>);
@@ -114,6 +116,10 @@ pub fn serialize(state: &ModelState) -> Vec<u8> {
     w.bool(state.speed_warning_given);
     w.bool(state.has_solution);
     w.bool(state.initial_outputs_current);
+    for given in state.envelope_warnings_given {
+        w.bool(given);
+    }
+    w.0.extend_from_slice(&state.metamodel_digest.to_le_bytes());
 
     let body = w.0;
     let mut out = Vec::with_capacity(HEADER_LEN + body.len());
@@ -295,6 +301,8 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
         speed_warning_given: r.bool()?,
         has_solution: r.bool()?,
         initial_outputs_current: r.bool()?,
+        envelope_warnings_given: [r.bool()?, r.bool()?, r.bool()?],
+        metamodel_digest: u64::from_le_bytes(r.array()?),
     };
     if r.at != r.bytes.len() {
         return Err(format!(
@@ -332,6 +340,8 @@ mod tests {
         s.warm = WarmStart::from_array(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, -1.0]);
         s.speed_warning_given = true;
         s.has_solution = true;
+        s.envelope_warnings_given = [true, false, true];
+        s.metamodel_digest = 0x0123_4567_89ab_cdef;
         s
     }
 

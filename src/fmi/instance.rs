@@ -9,16 +9,20 @@
 use super::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE, density_ratio};
 use super::state_machine::{Call, MachineState, is_allowed, may_set};
 use super::variables::{
-    self, Causality, MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST, SOURCE_HEADING, SOURCE_YAW_RATE,
-    STATUS_INPUT_OUT_OF_RANGE, STATUS_NOT_CONVERGED, STATUS_OK, Start, ValueType, VarId, Variable,
+    self, Causality, FAST_DH_PAPER_DEGREE2, FAST_DH_TABLE, MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST,
+    SOURCE_HEADING, SOURCE_YAW_RATE, STATUS_INPUT_OUT_OF_RANGE, STATUS_NOT_CONVERGED, STATUS_OK,
+    Start, ValueType, VarId, Variable,
 };
 use super::{LogCategory, Status};
 use crate::error::SolveError;
+use crate::metamodel::{HeadingDifferenceModel, Metamodel, MetamodelError};
 use crate::steady::{Condition, SteadySolution, SteadySolver, WarmStart};
 use crate::system::TowedSystem;
 use crate::turn_rate::{TurnFilterConstants, TurnRateEstimate, TurnRateFrontEnd, TurnRateSource};
+use crate::units::{FOOT, KNOT};
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// One variable's value.
 #[derive(Debug, Clone, PartialEq)]
@@ -68,7 +72,88 @@ pub struct ModelState {
     pub has_solution: bool,
     /// The initialization-mode outputs are up to date with the inputs and parameters.
     pub initial_outputs_current: bool,
+    /// Fast mode: an input is outside the metamodel's envelope and its warning was given, per
+    /// input of [`EnvelopeInput`] order (speed, turn rate, cable payed out); cleared when the
+    /// input is back inside, so that the next excursion warns again.
+    pub envelope_warnings_given: [bool; 3],
+    /// Fast mode: FNV-1a digest of the metamodel file the outputs come from (0: none yet), so
+    /// that a state restored over a different metamodel file is refused instead of continued.
+    pub metamodel_digest: u64,
 }
+
+/// The inputs fast mode clamps into the metamodel's envelope.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EnvelopeInput {
+    Speed = 0,
+    TurnRate = 1,
+    CablePayedOut = 2,
+}
+
+/// What the model gives for one condition (SI), before the Version B/C corrections.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ModelOutputs {
+    heading_difference: f64,
+    body_depth: f64,
+    body_trail: f64,
+    body_cross_trail: f64,
+    body_roll: f64,
+    body_pitch: f64,
+    body_yaw: f64,
+    body_speed: f64,
+    towpoint_tension: f64,
+}
+
+impl ModelOutputs {
+    fn from_solution(s: &SteadySolution) -> ModelOutputs {
+        ModelOutputs {
+            heading_difference: s.heading_difference,
+            body_depth: s.body_depth,
+            body_trail: s.body_trail,
+            body_cross_trail: s.body_cross_trail,
+            body_roll: s.body_roll,
+            body_pitch: s.body_pitch,
+            body_yaw: s.body_yaw,
+            body_speed: s.body_speed,
+            towpoint_tension: s.towpoint_tension,
+        }
+    }
+
+    /// From the metamodel's outputs in the file's units ([`crate::metamodel::OUTPUTS`]).
+    fn from_metamodel(v: &[f64; 9]) -> ModelOutputs {
+        ModelOutputs {
+            heading_difference: v[0].to_radians(),
+            body_depth: v[1],
+            body_trail: v[2],
+            body_cross_trail: v[3],
+            body_roll: v[4].to_radians(),
+            body_pitch: v[5].to_radians(),
+            body_yaw: v[6].to_radians(),
+            body_speed: v[7],
+            towpoint_tension: v[8],
+        }
+    }
+}
+
+/// A metamodel read for the system in use, with its envelope in SI.
+#[derive(Debug)]
+struct LoadedMetamodel {
+    /// `metamodelFile` as set ("" for the shipped one).
+    file_parameter: String,
+    /// The path it was read from, for messages.
+    path: String,
+    model: Metamodel,
+    /// FNV-1a digest of the file's bytes.
+    digest: u64,
+    /// Speed range [m/s].
+    speed: (f64, f64),
+    /// Largest turn-rate magnitude [rad/s].
+    turn_rate: f64,
+    /// Cable payed out range [m].
+    cable_payed_out: (f64, f64),
+}
+
+/// File name of the default system's metamodel in the FMU's resources.
+pub const SHIPPED_METAMODEL: &str = "default-metamodel.json";
 
 impl ModelState {
     /// The just-instantiated state: every variable at its start value.
@@ -91,6 +176,8 @@ impl ModelState {
             speed_warning_given: false,
             has_solution: false,
             initial_outputs_current: false,
+            envelope_warnings_given: [false; 3],
+            metamodel_digest: 0,
         }
     }
 
@@ -148,6 +235,9 @@ pub struct Instance {
     state: ModelState,
     /// The solver for the system built from `SystemKey`.
     solver: Option<(SystemKey, SteadySolver)>,
+    /// Fast mode's metamodel, checked against the solver's system (dropped when that is
+    /// rebuilt).
+    metamodel: Option<Arc<LoadedMetamodel>>,
     /// The built-in system, for range checks before a system file is read.
     default_system: TowedSystem,
 }
@@ -186,6 +276,7 @@ impl Instance {
             enabled: [true, true, true, debug_logging, debug_logging, false],
             state: ModelState::start(),
             solver: None,
+            metamodel: None,
             default_system: TowedSystem::default_system(),
         }
     }
@@ -205,10 +296,16 @@ impl Instance {
         self.state.time
     }
 
+    /// Whether a message under `category` would reach the logger (so that a message is only
+    /// formatted when it will be read).
+    pub fn logs(&self, category: LogCategory) -> bool {
+        self.logger.is_some()
+            && (self.enabled[category as usize] || self.enabled[LogCategory::All as usize])
+    }
+
     /// Logs `message` under `category` if that category (or logAll) is enabled.
     pub fn log(&self, status: Status, category: LogCategory, message: &str) {
-        let on = self.enabled[category as usize] || self.enabled[LogCategory::All as usize];
-        if let (true, Some(logger)) = (on, &self.logger) {
+        if let (true, Some(logger)) = (self.logs(category), &self.logger) {
             logger(status, category.name(), message);
         }
     }
@@ -321,8 +418,9 @@ impl Instance {
     /// fmi2Reset: back to the just-instantiated state with the start values.
     pub fn reset(&mut self) -> Status {
         self.state = ModelState::start();
-        // A system file may have changed on disk: read it again.
+        // A system or metamodel file may have changed on disk: read it again.
         self.solver = None;
+        self.metamodel = None;
         Status::Ok
     }
 
@@ -437,6 +535,7 @@ impl Instance {
         let allowed = match v.id {
             VarId::Mode => MODE_FAST..=MODE_DYNAMIC,
             VarId::TurnRateSource => SOURCE_HEADING..=SOURCE_YAW_RATE,
+            VarId::FastHeadingDifference => FAST_DH_PAPER_DEGREE2..=FAST_DH_TABLE,
             _ => i32::MIN..=i32::MAX,
         };
         if !allowed.contains(&value) {
@@ -562,6 +661,18 @@ impl Instance {
 
     /// Builds the solver for the current fixed parameters unless it is built already.
     fn ensure_solver(&mut self) -> Result<(), String> {
+        let (file, length, temperature) = (
+            self.state.string(VarId::SystemFile),
+            self.state.real(VarId::ShipLength).to_bits(),
+            self.state.real(VarId::WaterTemperature).to_bits(),
+        );
+        // Checked every step: compare in place, without building a key.
+        if self.solver.as_ref().is_some_and(|(k, _)| {
+            k.system_file == file && k.ship_length == length && k.water_temperature == temperature
+        }) {
+            return Ok(());
+        }
+        self.metamodel = None;
         let key = SystemKey {
             system_file: self.state.string(VarId::SystemFile).to_string(),
             ship_length: self.state.real(VarId::ShipLength).to_bits(),
@@ -606,17 +717,20 @@ impl Instance {
         Ok(())
     }
 
-    /// The checks that need the system: mode, system file, inputs against the system.
+    /// The checks that need the system: mode, system file, metamodel, inputs against the
+    /// system.
     fn check_model_ready(&mut self) -> Result<(), String> {
         let mode = self.state.integer(VarId::Mode);
-        if mode != MODE_ACCURATE {
-            let name = if mode == MODE_FAST { "fast" } else { "dynamic" };
+        if mode == MODE_DYNAMIC {
             return Err(format!(
-                "mode = {name} ({mode}) is not implemented yet (allowed for now: accurate = \
-                 {MODE_ACCURATE})"
+                "mode = dynamic ({mode}) is not implemented yet (allowed for now: fast = \
+                 {MODE_FAST}, accurate = {MODE_ACCURATE})"
             ));
         }
         self.ensure_solver()?;
+        if mode == MODE_FAST {
+            self.ensure_metamodel()?;
+        }
         let speed = self.state.real(VarId::ShipSpeed);
         if speed < 0.0 {
             return Err(out_of_range(
@@ -628,22 +742,124 @@ impl Instance {
         self.check_cable_payed_out(self.state.real(VarId::CablePayedOut))
     }
 
+    /// Reads the metamodel `metamodelFile` names (the shipped one for "") and checks it was
+    /// fitted for the system in use, unless it is read already.
+    fn ensure_metamodel(&mut self) -> Result<(), String> {
+        let file = self.state.string(VarId::MetamodelFile);
+        let current = self.metamodel.as_ref().filter(|m| m.file_parameter == file);
+        let digest = self.state.metamodel_digest;
+        if let Some(m) = current {
+            return if digest == 0 || digest == m.digest {
+                Ok(())
+            } else {
+                Err(format!(
+                    "metamodelFile: {} has changed since this FMU state was saved (digest \
+                     {:016x}, the state's {digest:016x})",
+                    m.path, m.digest
+                ))
+            };
+        }
+        let path = if file.is_empty() {
+            match &self.resource_dir {
+                Some(dir) => dir.join(SHIPPED_METAMODEL),
+                None => {
+                    return Err(format!(
+                        "metamodelFile = \"\" stands for resources/{SHIPPED_METAMODEL}, but \
+                         fmuResourceLocation gave no usable resources directory (allowed: a \
+                         file: URI of the unpacked FMU's resources, or set metamodelFile to \
+                         an absolute path)"
+                    ));
+                }
+            }
+        } else {
+            self.resolve(file)
+        };
+        let shown = path.display().to_string();
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            format!(
+                "metamodelFile: {}",
+                MetamodelError::Unreadable {
+                    file: shown.clone(),
+                    message: e.to_string(),
+                }
+            )
+        })?;
+        let model =
+            Metamodel::from_json(&text, &shown).map_err(|e| format!("metamodelFile: {e}"))?;
+        let Some((_, solver)) = &self.solver else {
+            return Err("internal: the system is not built before the metamodel".into());
+        };
+        model.check_system(solver.system(), &shown).map_err(|e| {
+            format!(
+                "metamodelFile: {e}. The system in use is systemFile '{}' with ship.length = {} m \
+                 and waterTemperature = {} K; set those to the values the metamodel was fitted \
+                 for, or fit one for this system with `towsim fit --system FILE --ship-length \
+                 LENGTH --water-temperature TEMPERATURE -o FILE`",
+                self.state.string(VarId::SystemFile),
+                self.state.real(VarId::ShipLength),
+                self.state.real(VarId::WaterTemperature)
+            )
+        })?;
+        let digest = crate::metamodel::fnv1a(text.as_bytes());
+        if self.state.metamodel_digest != 0 && self.state.metamodel_digest != digest {
+            return Err(format!(
+                "metamodelFile: {shown} is not the metamodel this FMU state was saved with \
+                 (digest {digest:016x}, the state's {:016x})",
+                self.state.metamodel_digest
+            ));
+        }
+        let envelope = model.envelope();
+        self.log(
+            Status::Ok,
+            LogCategory::Events,
+            &format!(
+                "metamodel: {shown} (envelope {:?} kn, |r| <= {} deg/s, {:?} ft payed out)",
+                envelope.speed_kn, envelope.turn_rate_deg_per_s, envelope.cable_payed_out_ft
+            ),
+        );
+        self.metamodel = Some(Arc::new(LoadedMetamodel {
+            file_parameter: file.to_string(),
+            path: shown,
+            digest,
+            speed: (envelope.speed_kn.0 * KNOT, envelope.speed_kn.1 * KNOT),
+            turn_rate: envelope.turn_rate_deg_per_s.to_radians(),
+            cable_payed_out: (
+                envelope.cable_payed_out_ft.0 * FOOT,
+                envelope.cable_payed_out_ft.1 * FOOT,
+            ),
+            model,
+        }));
+        Ok(())
+    }
+
     fn front_end_settings(&self) -> TurnRateFrontEnd {
         let source = if self.state.integer(VarId::TurnRateSource) == SOURCE_YAW_RATE {
             TurnRateSource::YawRate
         } else {
             TurnRateSource::Heading
         };
-        TurnRateFrontEnd::new(
-            source,
-            self.state.boolean(VarId::TurnFilter),
-            TurnFilterConstants::default(),
-        )
+        // Fast mode filters with the constants its metamodel file carries.
+        let constants = match (&self.metamodel, self.state.integer(VarId::Mode)) {
+            (Some(m), MODE_FAST) => m.model.turn_filter,
+            _ => TurnFilterConstants::default(),
+        };
+        TurnRateFrontEnd::new(source, self.state.boolean(VarId::TurnFilter), constants)
+    }
+
+    /// One model evaluation at the front end's estimate in the current mode.
+    fn evaluate(&mut self, estimate: &TurnRateEstimate) -> Status {
+        if self.state.integer(VarId::Mode) == MODE_FAST {
+            self.evaluate_metamodel(estimate)
+        } else {
+            self.solve_and_apply(estimate)
+        }
     }
 
     /// Initialization: the steady solution for the inputs and parameters as they stand
     /// (straight tow with the heading source: one sample gives no rate).
     fn initialize_outputs(&mut self) -> Status {
+        // A new initialization starts a new history: whatever metamodel is read now is the one.
+        self.state.metamodel_digest = 0;
         if let Err(message) = self.check_model_ready() {
             return self.error(&message);
         }
@@ -659,13 +875,18 @@ impl Instance {
         self.state.warm = None;
         self.state.has_solution = false;
         self.state.speed_warning_given = false;
+        self.state.envelope_warnings_given = [false; 3];
+        self.state.metamodel_digest = match (&self.metamodel, self.state.integer(VarId::Mode)) {
+            (Some(m), MODE_FAST) => m.digest,
+            _ => 0,
+        };
         for output in variables::VARIABLES
             .iter()
             .filter(|v| v.causality == Causality::Output)
         {
             self.state.values[output.id.index()] = Value::from_start(None, output.value_type);
         }
-        let status = self.solve_and_apply(&estimate);
+        let status = self.evaluate(&estimate);
         if status <= Status::Warning {
             self.state.initial_outputs_current = true;
         }
@@ -702,7 +923,7 @@ impl Instance {
             .state
             .front_end
             .step(t, h, heading, yaw_rate, speed, scope);
-        let status = self.solve_and_apply(&estimate);
+        let status = self.evaluate(&estimate);
         if status <= Status::Warning {
             self.state.time = t + h;
         }
@@ -735,37 +956,31 @@ impl Instance {
         self.state.set_real(VarId::TurnRate, estimate.rate);
         let status = match result {
             Ok(solution) => {
-                self.log(
-                    Status::Ok,
-                    LogCategory::Solver,
-                    &format!(
-                        "t = {} s: solved at {} m/s, {} rad/s, {} m in {} iterations",
-                        self.state.time,
-                        condition.ship_speed,
-                        condition.turn_rate,
-                        condition.cable_payed_out,
-                        solution.iterations
-                    ),
+                if self.logs(LogCategory::Solver) {
+                    self.log(
+                        Status::Ok,
+                        LogCategory::Solver,
+                        &format!(
+                            "t = {} s: solved at {} m/s, {} rad/s, {} m in {} iterations",
+                            self.state.time,
+                            condition.ship_speed,
+                            condition.turn_rate,
+                            condition.cable_payed_out,
+                            solution.iterations
+                        ),
+                    );
+                }
+                self.apply_outputs(
+                    &ModelOutputs::from_solution(&solution),
+                    condition.ship_speed,
                 );
-                self.apply_solution(&solution, condition.ship_speed);
                 self.state.has_solution = true;
                 self.state.speed_warning_given = false;
                 self.state.values[VarId::Status.index()] = Value::Integer(STATUS_OK);
                 Status::Ok
             }
             Err(SolveError::SpeedTooLow { speed, minimum }) => {
-                self.state.values[VarId::Status.index()] =
-                    Value::Integer(STATUS_INPUT_OUT_OF_RANGE);
-                if self.state.speed_warning_given {
-                    Status::Ok
-                } else {
-                    self.state.speed_warning_given = true;
-                    self.warning(&format!(
-                        "ship.speed = {speed} m/s is outside the allowed range [{minimum}, inf) \
-                         m/s for a towed configuration: the last valid outputs are held \
-                         (status = 1) until the speed is back in range"
-                    ))
-                }
+                self.hold_for_low_speed(speed, minimum)
             }
             Err(
                 e @ (SolveError::NonConvergence { .. } | SolveError::NoSteadyConfiguration { .. }),
@@ -783,19 +998,139 @@ impl Instance {
                 condition.ship_speed, condition.turn_rate, condition.cable_payed_out
             )),
         };
-        // The body follows the ship's heading even while the heading difference is held.
+        self.update_body_heading();
+        status
+    }
+
+    /// The body follows the ship's heading even while the heading difference is held.
+    fn update_body_heading(&mut self) {
         let ship_heading = self.state.real(VarId::ShipHeading);
         let body_heading = same_wrapping(
             ship_heading,
             ship_heading - self.state.real(VarId::HeadingDifference),
         );
         self.state.set_real(VarId::BodyHeading, body_heading);
+    }
+
+    /// Speed below the solver's minimum `minimum` [m/s] (contract, Bad input): the last valid
+    /// outputs are held with status 1, and the warning is given once per excursion.
+    fn hold_for_low_speed(&mut self, speed: f64, minimum: f64) -> Status {
+        self.state.values[VarId::Status.index()] = Value::Integer(STATUS_INPUT_OUT_OF_RANGE);
+        if self.state.speed_warning_given {
+            Status::Ok
+        } else {
+            self.state.speed_warning_given = true;
+            self.warning(&format!(
+                "ship.speed = {speed} m/s is outside the allowed range [{minimum}, inf) m/s for \
+                 a towed configuration: the last valid outputs are held (status = 1) until the \
+                 speed is back in range"
+            ))
+        }
+    }
+
+    /// Clamps `value` into `[low, high]`; warns (once per excursion) when it is outside.
+    /// Returns the clamped value and whether it was outside.
+    fn clamp_into_envelope(
+        &mut self,
+        input: EnvelopeInput,
+        value: f64,
+        (low, high): (f64, f64),
+        what: &str,
+        status: &mut Status,
+    ) -> (f64, bool) {
+        let clamped = value.clamp(low, high);
+        let outside = clamped != value;
+        let given = &mut self.state.envelope_warnings_given[input as usize];
+        if !outside {
+            *given = false;
+        } else if !*given {
+            *given = true;
+            let (name, unit, display, factor) = match input {
+                EnvelopeInput::Speed => ("ship.speed", "m/s", "kn", 1.0 / KNOT),
+                EnvelopeInput::TurnRate => {
+                    ("turnRate", "rad/s", "deg/s", 180.0 / std::f64::consts::PI)
+                }
+                EnvelopeInput::CablePayedOut => ("cablePayedOut", "m", "ft", 1.0 / FOOT),
+            };
+            *status = self.warning(&format!(
+                "{name} = {value} {unit}{what} is outside the metamodel's envelope [{low}, {high}] \
+                 {unit} ({} to {} {display}): clamped to {clamped} {unit} (status = 1) until it \
+                 is back inside",
+                low * factor,
+                high * factor
+            ));
+        }
+        (clamped, outside)
+    }
+
+    /// Fast mode: the metamodel at the front end's estimate, inputs clamped into its
+    /// envelope; sets the outputs, or holds them below the solver's minimum speed.
+    fn evaluate_metamodel(&mut self, estimate: &TurnRateEstimate) -> Status {
+        let (Some(metamodel), Some((_, solver))) = (self.metamodel.clone(), &self.solver) else {
+            return self.error("internal: the metamodel is not loaded");
+        };
+        let minimum = solver.options().minimum_speed;
+        if estimate.speed < minimum {
+            self.state.set_real(VarId::TurnRate, estimate.rate);
+            let status = self.hold_for_low_speed(estimate.speed, minimum);
+            self.update_body_heading();
+            return status;
+        }
+        self.state.speed_warning_given = false;
+        let m = &*metamodel;
+        let mut status = Status::Ok;
+        let rate_note = match (self.state.front_end.source, self.state.front_end.filter_on) {
+            (TurnRateSource::Heading, true) => " (from ship.heading, filtered)",
+            (TurnRateSource::Heading, false) => " (from ship.heading)",
+            (TurnRateSource::YawRate, true) => " (from ship.yawRate, filtered)",
+            (TurnRateSource::YawRate, false) => " (from ship.yawRate)",
+        };
+        let (speed, speed_out) = self.clamp_into_envelope(
+            EnvelopeInput::Speed,
+            estimate.speed,
+            m.speed,
+            " (the mean of the last two samples)",
+            &mut status,
+        );
+        let (rate, rate_out) = self.clamp_into_envelope(
+            EnvelopeInput::TurnRate,
+            estimate.rate,
+            (-m.turn_rate, m.turn_rate),
+            rate_note,
+            &mut status,
+        );
+        let (cable, cable_out) = self.clamp_into_envelope(
+            EnvelopeInput::CablePayedOut,
+            self.state.real(VarId::CablePayedOut),
+            m.cable_payed_out,
+            "",
+            &mut status,
+        );
+        let model = match self.state.integer(VarId::FastHeadingDifference) {
+            FAST_DH_PAPER_DEGREE2 => HeadingDifferenceModel::PaperDegree2,
+            FAST_DH_TABLE => HeadingDifferenceModel::Table,
+            _ => HeadingDifferenceModel::PaperDegree4,
+        };
+        let values = m
+            .model
+            .evaluate(model, speed / KNOT, rate.to_degrees(), cable / FOOT);
+        self.state.set_real(VarId::TurnRate, rate);
+        // Version C uses the ship's own speed: it is geometry, not the metamodel.
+        self.apply_outputs(&ModelOutputs::from_metamodel(&values), estimate.speed);
+        self.state.has_solution = true;
+        let clamped = speed_out || rate_out || cable_out;
+        self.state.values[VarId::Status.index()] = Value::Integer(if clamped {
+            STATUS_INPUT_OUT_OF_RANGE
+        } else {
+            STATUS_OK
+        });
+        self.update_body_heading();
         status
     }
 
-    /// Sets the outputs from a solution, with the Version B and C corrections (physics.md
-    /// Sec. 7) at ship speed `speed` [m/s].
-    fn apply_solution(&mut self, solution: &SteadySolution, speed: f64) {
+    /// Sets the outputs from the model's, with the Version B and C corrections (physics.md
+    /// Sec. 7) at ship speed `speed` [m/s]: the one place both modes correct.
+    fn apply_outputs(&mut self, solution: &ModelOutputs, speed: f64) {
         let s = &self.state;
         let symmetric = solution.heading_difference;
         let offset = symmetric + s.real(VarId::StaticOffset);
@@ -919,7 +1254,8 @@ mod tests {
         assert!(
             (inst.get_real_unchecked(VarId::ShipSpeed) - 15.0 * crate::units::KNOT).abs() < 1e-12
         );
-        assert_eq!(inst.state.integer(VarId::Mode), MODE_ACCURATE);
+        // fmu-interface.md, Parameters: mode starts at fast.
+        assert_eq!(inst.state.integer(VarId::Mode), MODE_FAST);
         assert_eq!(inst.state.integer(VarId::TurnRateSource), SOURCE_HEADING);
         assert!(inst.state.boolean(VarId::TurnFilter));
         assert!(!inst.state.boolean(VarId::CurrentCorrection));
@@ -1031,8 +1367,8 @@ mod tests {
     }
 
     #[test]
-    fn fast_and_dynamic_modes_fail_at_exit_initialization_as_not_implemented() {
-        for mode in [MODE_FAST, MODE_DYNAMIC] {
+    fn dynamic_mode_fails_at_exit_initialization_as_not_implemented() {
+        for mode in [MODE_DYNAMIC] {
             let (mut inst, messages) = instance();
             assert_eq!(inst.set_integer(vr(VarId::Mode), mode), Status::Ok);
             inst.enter_initialization_mode();

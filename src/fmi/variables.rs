@@ -19,6 +19,7 @@ pub enum VarId {
     TurnFilter,
     ShipLength,
     WaterTemperature,
+    FastHeadingDifference,
     ShipSpeed,
     ShipHeading,
     ShipYawRate,
@@ -257,6 +258,27 @@ pub const ENUMERATIONS: &[EnumerationType] = &[
             ("yawRate", 2, "the ship.yawRate input"),
         ],
     },
+    EnumerationType {
+        name: "FastHeadingDifference",
+        description: "Which metamodel gives the heading difference in fast mode",
+        items: &[
+            (
+                "paperDegree2",
+                1,
+                "the paper's form A + B log10 U with quadratics in scope",
+            ),
+            (
+                "paperDegree4",
+                2,
+                "the paper's form with quartics in scope (QUICKTOW)",
+            ),
+            (
+                "table",
+                3,
+                "tensor-product cubic table of the accurate solver (most accurate)",
+            ),
+        ],
+    },
 ];
 
 /// `TowMode` values.
@@ -266,6 +288,10 @@ pub const MODE_DYNAMIC: i32 = 3;
 /// `TurnRateSource` values.
 pub const SOURCE_HEADING: i32 = 1;
 pub const SOURCE_YAW_RATE: i32 = 2;
+/// `FastHeadingDifference` values.
+pub const FAST_DH_PAPER_DEGREE2: i32 = 1;
+pub const FAST_DH_PAPER_DEGREE4: i32 = 2;
+pub const FAST_DH_TABLE: i32 = 3;
 
 /// The log categories, with descriptions.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -309,6 +335,7 @@ const SOLVE_KNOWNS: &[VarId] = &[
     VarId::MetamodelFile,
     VarId::ShipLength,
     VarId::WaterTemperature,
+    VarId::FastHeadingDifference,
     VarId::ShipSpeed,
     VarId::ShipHeading,
     VarId::ShipYawRate,
@@ -325,6 +352,7 @@ const CORRECTED_KNOWNS: &[VarId] = &[
     VarId::CurrentCorrection,
     VarId::ShipLength,
     VarId::WaterTemperature,
+    VarId::FastHeadingDifference,
     VarId::ShipSpeed,
     VarId::ShipHeading,
     VarId::ShipYawRate,
@@ -435,7 +463,7 @@ pub const VARIABLES: &[Variable] = &[
             1,
             ValueType::Integer,
             Variability::Fixed,
-            Start::Integer(MODE_ACCURATE),
+            Start::Integer(MODE_FAST),
             "fast: QUICKTOW metamodel + filter; accurate: steady-state solve each step; \
              dynamic: time-domain model",
         ),
@@ -528,6 +556,20 @@ pub const VARIABLES: &[Variable] = &[
         ),
         "K",
         "degF",
+    ),
+    enumeration(
+        parameter(
+            VarId::FastHeadingDifference,
+            "fastHeadingDifference",
+            10,
+            ValueType::Integer,
+            Variability::Fixed,
+            Start::Integer(FAST_DH_PAPER_DEGREE4),
+            "fast mode's heading difference: the paper's form of degree 2 or 4 in scope \
+             (QUICKTOW), or the cubic table of the accurate solver; every other output comes \
+             from the tables",
+        ),
+        "FastHeadingDifference",
     ),
     input(
         VarId::ShipSpeed,
@@ -772,6 +814,7 @@ mod tests {
             ("turnFilter", 7),
             ("ship.length", 8),
             ("waterTemperature", 9),
+            ("fastHeadingDifference", 10),
             ("ship.speed", 100),
             ("ship.heading", 101),
             ("ship.yawRate", 102),
