@@ -95,45 +95,33 @@ impl TwoStageFilter {
         }
     }
 
-    /// Advances both stages by `dt` [s] with the raw rate `input` [rad/s] held over it;
-    /// `transit_time` = scope / speed [s] scales the time constants. Returns the filtered
-    /// rate [rad/s].
-    ///
-    /// Both stages are solved exactly over the step (the cascade of two first-order lags
-    /// driven by a held input has a closed form), so one step of 1 s equals any number of
-    /// shorter ones. Stage 2's time constant is chosen at the start of the step: attack when
-    /// stage 1 is ahead of it on the same side (or is about to be, the two being equal and the
-    /// input larger), release otherwise.
-    pub fn update(
-        &mut self,
-        input: f64,
-        dt: f64,
-        transit_time: f64,
-        constants: &TurnFilterConstants,
-    ) -> f64 {
-        if !(dt > 0.0) {
-            return self.stage2;
-        }
-        let (y1, y2) = (self.stage1, self.stage2);
-        // Entering a turn: the stage-1 output is larger than the filtered rate and on the same
-        // side; anything else (shrinking, or reversing through zero) is leaving one.
-        let ahead = if y1 == y2 { input } else { y1 };
-        let entering = ahead * y2 >= 0.0 && ahead.abs() > y2.abs();
-        let k2 = if entering {
-            constants.attack
+    /// Whether stage 2 is in attack (entering a turn): stage 1 ahead of it on the same side,
+    /// or, the two being equal, about to be (the input beyond them); otherwise release.
+    fn entering(&self, input: f64) -> bool {
+        let ahead = if self.stage1 == self.stage2 {
+            input
         } else {
-            constants.release
-        };
-        let a = dt * rate_constant(constants.stage1 * transit_time);
-        let b = dt * rate_constant(k2 * transit_time);
-        let (ea, eb) = (decay(a), decay(b));
-        self.stage1 = input + (y1 - input) * ea;
-        self.stage2 = if b == f64::INFINITY {
-            // Stage 2 passes stage 1 through.
             self.stage1
+        };
+        ahead * self.stage2 >= 0.0 && ahead.abs() > self.stage2.abs()
+    }
+
+    /// Both stages over `dt` [s] with `input` held, stage 1 at rate constant `k1` and stage 2
+    /// at `k2` [1/s], exactly: the cascade of two first-order lags driven by a constant has
+    /// the closed form
+    /// `y1(t) = x + (y1 - x) e^-a`,
+    /// `y2(t) = x + (y2 - x) e^-b + (y1 - x) k2/(k2 - k1) (e^-a - e^-b)`, a = k1 t, b = k2 t,
+    /// written without cancellation when the two are close.
+    fn advanced(&self, input: f64, dt: f64, k1: f64, k2: f64) -> TwoStageFilter {
+        let (y1, y2) = (self.stage1, self.stage2);
+        let a = dt * k1;
+        let b = dt * k2;
+        let (ea, eb) = (decay(a), decay(b));
+        let stage1 = input + (y1 - input) * ea;
+        let stage2 = if b == f64::INFINITY {
+            // Stage 2 passes stage 1 through.
+            stage1
         } else {
-            // y2(dt) = x + (y2 - x) e^-b + (y1 - x) k2/(k2 - k1) (e^-a - e^-b), written
-            // without cancellation when the two time constants are close.
             let d = b - a;
             let coupling = if d.abs() > 1.0 {
                 b / d * (ea - eb)
@@ -144,6 +132,51 @@ impl TwoStageFilter {
             };
             input + (y2 - input) * eb + (y1 - input) * coupling
         };
+        TwoStageFilter { stage1, stage2 }
+    }
+
+    /// Advances both stages by `dt` [s] with the raw rate `input` [rad/s] held over it;
+    /// `transit_time` = scope / speed [s] scales the time constants. Returns the filtered
+    /// rate [rad/s].
+    ///
+    /// Both stages are solved exactly over the step ([`TwoStageFilter::advanced`]); when
+    /// stage 2 switches between attack and release inside the step, the switching time is
+    /// found by bisection and the rest of the step is solved with the other time constant. So
+    /// one step of 1 s equals any number of shorter ones.
+    pub fn update(
+        &mut self,
+        input: f64,
+        dt: f64,
+        transit_time: f64,
+        constants: &TurnFilterConstants,
+    ) -> f64 {
+        if !(dt > 0.0) {
+            return self.stage2;
+        }
+        let k1 = rate_constant(constants.stage1 * transit_time);
+        let k_attack = rate_constant(constants.attack * transit_time);
+        let k_release = rate_constant(constants.release * transit_time);
+        let k2 = |entering: bool| if entering { k_attack } else { k_release };
+        let entering = self.entering(input);
+        let end = self.advanced(input, dt, k1, k2(entering));
+        if end.entering(input) == entering || k_attack == k_release {
+            *self = end;
+            return self.stage2;
+        }
+        // Stage 1 crossed stage 2 inside the step: find when (to a 1e-12 fraction of the
+        // step), then carry on with the other time constant. A second switch within one step
+        // would need the input to change, which it does not.
+        let (mut inside, mut beyond) = (0.0, dt);
+        for _ in 0..40 {
+            let mid = 0.5 * (inside + beyond);
+            if self.advanced(input, mid, k1, k2(entering)).entering(input) == entering {
+                inside = mid;
+            } else {
+                beyond = mid;
+            }
+        }
+        let at_switch = self.advanced(input, beyond, k1, k2(entering));
+        *self = at_switch.advanced(input, dt - beyond, k1, k2(!entering));
         self.stage2
     }
 }
