@@ -1,7 +1,7 @@
 //! FMU speed through the C ABI: the cdylib (`target/release/libtowsim.so`, built by
 //! `cargo bench` itself) loaded with libloading and driven as an importer would.
-//! Targets: accurate-mode `fmi2DoStep`, warm, at most 0.5 ms median; instantiate + initialise at
-//! most 20 ms.
+//! Targets: accurate-mode `fmi2DoStep`, warm, at most 0.5 ms median; fast-mode `fmi2DoStep`
+//! at most 2 us median; instantiate + initialise at most 20 ms.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use libloading::{Library, Symbol};
@@ -38,8 +38,11 @@ type DoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
 
 const MODE: c_uint = 1;
 const TURN_RATE_SOURCE: c_uint = 2;
+const SHIP_HEADING: c_uint = 101;
 const SHIP_YAW_RATE: c_uint = 102;
+const FAST: c_int = 1;
 const ACCURATE: c_int = 2;
+const HEADING_SOURCE: c_int = 1;
 const YAW_RATE_SOURCE: c_int = 2;
 const CO_SIMULATION: c_int = 1;
 
@@ -79,7 +82,12 @@ impl Fmu {
             library,
             guid: guid(),
             name: CString::new("bench").unwrap(),
-            resources: CString::new("file:///tmp/").unwrap(),
+            // The committed resources: fast mode reads default-metamodel.json there.
+            resources: CString::new(format!(
+                "file://{}/fmu-build/resources/",
+                env!("CARGO_MANIFEST_DIR")
+            ))
+            .unwrap(),
             callbacks: CallbackFunctions {
                 logger: std::ptr::null(),
                 allocate_memory: std::ptr::null(),
@@ -98,6 +106,12 @@ impl Fmu {
     /// Instantiates and initialises an accurate-mode instance with the yaw-rate source at
     /// `yaw_rate` [rad/s].
     fn initialised(&self, yaw_rate: f64) -> Component {
+        self.initialised_in(ACCURATE, YAW_RATE_SOURCE, yaw_rate)
+    }
+
+    /// Instantiates and initialises an instance in `mode` with turn-rate `source`, at
+    /// `yaw_rate` [rad/s]; the turn filter is on (its start value).
+    fn initialised_in(&self, mode: c_int, source: c_int, yaw_rate: f64) -> Component {
         let instantiate: Symbol<Instantiate> = self.symbol(b"fmi2Instantiate");
         let setup: Symbol<SetupExperiment> = self.symbol(b"fmi2SetupExperiment");
         let enter: Symbol<ComponentCall> = self.symbol(b"fmi2EnterInitializationMode");
@@ -121,7 +135,7 @@ impl Fmu {
                     c,
                     [MODE, TURN_RATE_SOURCE].as_ptr(),
                     2,
-                    [ACCURATE, YAW_RATE_SOURCE].as_ptr()
+                    [mode, source].as_ptr()
                 ),
                 0
             );
@@ -164,6 +178,26 @@ fn fmu_abi(c: &mut Criterion) {
             time += step;
         })
     });
+    fmu.free(instance);
+
+    // Fast mode as the paper's production system ran it: headings in, filter on, a ship
+    // turning slowly at about 0.5 deg/s.
+    let instance = fmu.initialised_in(FAST, HEADING_SOURCE, 0.0);
+    let (mut time, mut heading) = (0.0, 0.0f64);
+    c.bench_function(
+        "fmi2DoStep fast, heading source, filter on, 0.5 deg/s turn",
+        |b| {
+            b.iter(|| {
+                heading += (0.5 + 0.1 * (time * 0.05f64).sin()).to_radians() * step;
+                // SAFETY: a live component; one value for one reference.
+                unsafe {
+                    assert_eq!(set_real(instance, &SHIP_HEADING, 1, &heading), 0);
+                    assert_eq!(do_step(instance, time, step, 1), 0);
+                }
+                time += step;
+            })
+        },
+    );
     fmu.free(instance);
 }
 
