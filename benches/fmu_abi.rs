@@ -48,8 +48,10 @@ fn library_path() -> PathBuf {
 }
 
 fn guid() -> CString {
-    let xml = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml"))
-        .expect("modelDescription/modelDescription.xml");
+    let xml = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml"),
+    )
+    .expect("modelDescription/modelDescription.xml");
     let start = xml.find("guid=\"").expect("a guid attribute") + 6;
     let end = start + xml[start..].find('"').expect("closing quote");
     CString::new(&xml[start..end]).expect("no NUL in a guid")
@@ -67,8 +69,12 @@ impl Fmu {
     fn load() -> Fmu {
         let path = library_path();
         // SAFETY: the library is this crate's own cdylib; loading runs no initialisers of note.
-        let library = unsafe { Library::new(&path) }
-            .unwrap_or_else(|e| panic!("cannot load {} (run cargo bench, which builds it): {e}", path.display()));
+        let library = unsafe { Library::new(&path) }.unwrap_or_else(|e| {
+            panic!(
+                "cannot load {} (run cargo bench, which builds it): {e}",
+                path.display()
+            )
+        });
         Fmu {
             library,
             guid: guid(),
@@ -110,7 +116,15 @@ impl Fmu {
                 0,
             );
             assert!(!c.is_null(), "fmi2Instantiate failed");
-            assert_eq!(set_integer(c, [MODE, TURN_RATE_SOURCE].as_ptr(), 2, [ACCURATE, YAW_RATE_SOURCE].as_ptr()), 0);
+            assert_eq!(
+                set_integer(
+                    c,
+                    [MODE, TURN_RATE_SOURCE].as_ptr(),
+                    2,
+                    [ACCURATE, YAW_RATE_SOURCE].as_ptr()
+                ),
+                0
+            );
             assert_eq!(set_real(c, &SHIP_YAW_RATE, 1, &yaw_rate), 0);
             assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), 0);
             assert_eq!(enter(c), 0);

@@ -384,3 +384,70 @@ fn scope_too_long_for_the_turn_is_no_steady_configuration() {
         "{err}"
     );
 }
+
+#[test]
+fn whole_system_started_at_the_critical_angle_tows_its_cable_straight() {
+    // physics.md Sec. 11 oracle 2 on the full solver: a point body whose weight and drag pull
+    // at the critical angle keeps the cable straight at that angle, with
+    // T(s) = T0 + (w sin(phi_c) + Ft cos^2(phi_c)) s.
+    let (density, gravity, speed, d, cn, ct, w) = (1025.0, 9.80665, 6.0, 0.05, 1.4, 0.01, 30.0);
+    let r = 0.5 * density * d * cn * speed * speed;
+    let ft = 0.5 * density * std::f64::consts::PI * d * ct * speed * speed;
+    // Critical angle from w cos(phi) = R sin^2(phi), by bisection.
+    let (mut lo, mut hi) = (0.0f64, std::f64::consts::FRAC_PI_2);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if w * mid.cos() > r * mid.sin().powi(2) {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    let phi_c = 0.5 * (lo + hi);
+    let drag_area = 0.4;
+    let drag = 0.5 * density * drag_area * speed * speed;
+    let wet_weight = drag * phi_c.tan();
+    let mut system = tractrix_system(200.0);
+    system.cable = LineSpec::General {
+        name: "cable".into(),
+        length: 200.0,
+        mass_per_length: 8.0,
+        wet_weight_per_length: w,
+        normal_drag_width: d,
+        normal_drag_coefficient: cn,
+        tangential_drag_diameter: d,
+        tangential_drag_coefficient: ct,
+        normal_added_mass: 2.0,
+        axial_stiffness: None,
+    };
+    system.body = BodySpec::Point(PointBody {
+        mass: wet_weight / gravity,
+        displaced_volume: 0.0,
+        drag_area,
+        added_mass_coefficient: 0.0,
+    });
+    let s = SteadySolver::new(system)
+        .solve_cold(&Condition {
+            ship_speed: speed,
+            turn_rate: 0.0,
+            cable_payed_out: 200.0,
+        })
+        .unwrap();
+    assert!(
+        (s.body_depth - 200.0 * phi_c.sin()).abs() < 1e-6,
+        "depth {}",
+        s.body_depth
+    );
+    assert!(
+        (s.body_trail - 200.0 * phi_c.cos()).abs() < 1e-6,
+        "trail {}",
+        s.body_trail
+    );
+    let t0 = drag.hypot(wet_weight);
+    let expected = t0 + (w * phi_c.sin() + ft * phi_c.cos().powi(2)) * 200.0;
+    assert!(
+        (s.towpoint_tension - expected).abs() < 1e-6 * expected,
+        "{} vs {expected}",
+        s.towpoint_tension
+    );
+}
