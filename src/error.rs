@@ -61,6 +61,9 @@ impl fmt::Display for SolveError {
                 f,
                 "{what} did not converge after {iterations} iterations (residual {residual:e})"
             ),
+            SolveError::NoSteadyConfiguration { reason, residual } if residual.is_nan() => {
+                write!(f, "no steady configuration: {reason}")
+            }
             SolveError::NoSteadyConfiguration { reason, residual } => {
                 write!(
                     f,
