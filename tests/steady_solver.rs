@@ -267,7 +267,7 @@ fn heading_difference_grows_with_turn_rate_and_falls_with_speed() {
 }
 
 #[test]
-fn body_runs_inside_the_tow_points_path_in_a_turn() {
+fn body_runs_inside_the_ship_and_tow_point_paths_in_a_turn() {
     // Physical sense at the trial conditions: the body is pulled inside the circle the stern
     // (tow point) runs on, to the turn's side of the ship's centreline.
     for rate in [0.25, 0.5, 1.0, 1.2] {
