@@ -324,12 +324,12 @@ impl Tables {
         let (il, wl, nl) = cubic_weights(&g.cable_payed_out_ft, cable_payed_out_ft);
         let (su, sr) = (g.speeds_kn.len(), g.turn_rates_deg_per_s.len());
         let mut out = [0.0; 9];
-        for a in 0..nl {
-            for b in 0..nr {
+        for (a, wa) in wl.iter().enumerate().take(nl) {
+            for (b, wb) in wr.iter().enumerate().take(nr) {
                 let row = ((il + a) * sr + ir + b) * su + iu;
-                let w = wl[a] * wr[b];
-                for c in 0..nu {
-                    let wc = w * wu[c];
+                let w = wa * wb;
+                for (c, wuc) in wu.iter().enumerate().take(nu) {
+                    let wc = w * wuc;
                     for (o, v) in out.iter_mut().zip(&self.values) {
                         *o += wc * v[row + c];
                     }
@@ -1065,7 +1065,7 @@ mod tests {
                         recorded.model
                     );
                     if model == HeadingDifferenceModel::Table {
-                        for k in 1..OUTPUTS.len() {
+                        for (k, (value, solved)) in out.iter().zip(&s.values).enumerate().skip(1) {
                             let recorded = &m.accuracy[2 + k];
                             let bound = if is_fit_grid {
                                 recorded.fit_grid.max
@@ -1073,7 +1073,7 @@ mod tests {
                                 recorded.validation.max
                             };
                             assert!(
-                                (out[k] - s.values[k]).abs() <= bound * (1.0 + 1e-12) + 1e-15,
+                                (value - solved).abs() <= bound * (1.0 + 1e-12) + 1e-15,
                                 "{}: {s:?}",
                                 recorded.model
                             );

@@ -150,7 +150,8 @@ impl TwoStageFilter {
         transit_time: f64,
         constants: &TurnFilterConstants,
     ) -> f64 {
-        if !(dt > 0.0) {
+        // No time (or an undefined one): nothing moves.
+        if dt.is_nan() || dt <= 0.0 {
             return self.stage2;
         }
         let k1 = rate_constant(constants.stage1 * transit_time);
@@ -479,6 +480,29 @@ mod tests {
             assert!((filter.stage1 - y1).abs() < 1e-12 * DEG, "{attack}");
             assert!((filter.stage2 - y2).abs() < 1e-12 * DEG, "{attack}");
         }
+    }
+
+    #[test]
+    fn switch_from_attack_to_release_inside_a_step_is_found() {
+        // Nearly settled in a turn (stage 1 just ahead: attack), then the ship straightens:
+        // stage 1 falls below stage 2 a moment into the step and stage 2 switches to release.
+        let constants = TurnFilterConstants::default();
+        let start = TwoStageFilter {
+            stage1: DEG,
+            stage2: 0.999 * DEG,
+        };
+        let mut one = start;
+        one.update(0.0, 1.0, 20.0, &constants);
+        let mut many = start;
+        for _ in 0..1000 {
+            many.update(0.0, 0.001, 20.0, &constants);
+        }
+        // The fine steps switch within 1 ms of the true time; the one step at it.
+        assert!(
+            (one.stage2 - many.stage2).abs() < 1e-6 * DEG,
+            "{one:?} {many:?}"
+        );
+        assert!(one.stage2 < 0.999 * DEG);
     }
 
     #[test]

@@ -1368,14 +1368,12 @@ mod tests {
 
     #[test]
     fn dynamic_mode_fails_at_exit_initialization_as_not_implemented() {
-        for mode in [MODE_DYNAMIC] {
-            let (mut inst, messages) = instance();
-            assert_eq!(inst.set_integer(vr(VarId::Mode), mode), Status::Ok);
-            inst.enter_initialization_mode();
-            assert_eq!(inst.exit_initialization_mode(), Status::Error);
-            assert!(last_message(&messages).contains("not implemented yet"));
-            assert_eq!(inst.machine_state(), MachineState::InitializationMode);
-        }
+        let (mut inst, messages) = instance();
+        assert_eq!(inst.set_integer(vr(VarId::Mode), MODE_DYNAMIC), Status::Ok);
+        inst.enter_initialization_mode();
+        assert_eq!(inst.exit_initialization_mode(), Status::Error);
+        assert!(last_message(&messages).contains("not implemented yet"));
+        assert_eq!(inst.machine_state(), MachineState::InitializationMode);
     }
 
     #[test]
