@@ -10,16 +10,25 @@
 //! ```
 //!
 //! odd in r and tapering linearly to zero below the smallest fitted turn rate.
+//!
+//! The metamodel file is JSON in the paper's units (kn, deg/s, ft, deg; every key names its
+//! unit); it also carries the two-stage turn-rate filter's constants (physics.md Sec. 8), so
+//! that a fit and the filter tuned for it travel together. Evaluation
+//! ([`Metamodel::evaluate`]) allocates nothing: it runs once per FMU communication step.
 
 use crate::error::SolveError;
 use crate::steady::{Condition, SteadySolution, SteadySolver};
 use crate::system::TowedSystem;
+use crate::turn_rate::TurnFilterConstants;
 use crate::units::{FOOT, KNOT};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-/// Version of the metamodel file format.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version of the metamodel file format (2: the turn-filter constants were added).
+pub const FORMAT_VERSION: u32 = 2;
+
+/// The `format` name every metamodel file carries.
+pub const FORMAT_NAME: &str = "towsim-metamodel";
 
 /// The conditions the solver is run at: ship speed [kn], turn rate [deg/s] and cable payed out
 /// [ft] (the units of the paper's Table 3).
@@ -241,7 +250,10 @@ impl PaperFit {
         cable_payed_out_ft: f64,
     ) -> f64 {
         let s = scope_variable(cable_payed_out_ft, self.drum_to_water_ft);
-        let c: Vec<f64> = self.coefficients.iter().map(|p| polyval(p, s)).collect();
+        let mut c = [0.0; 6];
+        for (ck, p) in c.iter_mut().zip(&self.coefficients) {
+            *ck = polyval(p, s);
+        }
         let at = |r: f64| {
             let a = c[0] + c[1] * r + c[2] * r * r;
             let b = c[3] + c[4] * r + c[5] * r * r;
@@ -297,6 +309,43 @@ fn cubic_weights(grid: &[f64], x: f64) -> (usize, [f64; 4], usize) {
 }
 
 impl Tables {
+    /// Every output (order of [`OUTPUTS`]) interpolated at speed [kn], turn rate [deg/s]
+    /// (signed), cable payed out [ft]; inputs are clamped into the grid. The weights are
+    /// computed once for all outputs.
+    pub fn values_at(
+        &self,
+        speed_kn: f64,
+        turn_rate_deg_per_s: f64,
+        cable_payed_out_ft: f64,
+    ) -> [f64; 9] {
+        let g = &self.grid;
+        let (iu, wu, nu) = cubic_weights(&g.speeds_kn, speed_kn);
+        let (ir, wr, nr) = cubic_weights(&g.turn_rates_deg_per_s, turn_rate_deg_per_s.abs());
+        let (il, wl, nl) = cubic_weights(&g.cable_payed_out_ft, cable_payed_out_ft);
+        let (su, sr) = (g.speeds_kn.len(), g.turn_rates_deg_per_s.len());
+        let mut out = [0.0; 9];
+        for (a, wa) in wl.iter().enumerate().take(nl) {
+            for (b, wb) in wr.iter().enumerate().take(nr) {
+                let row = ((il + a) * sr + ir + b) * su + iu;
+                let w = wa * wb;
+                for (c, wuc) in wu.iter().enumerate().take(nu) {
+                    let wc = w * wuc;
+                    for (o, v) in out.iter_mut().zip(&self.values) {
+                        *o += wc * v[row + c];
+                    }
+                }
+            }
+        }
+        if turn_rate_deg_per_s < 0.0 {
+            for (o, odd) in out.iter_mut().zip(ODD_OUTPUTS) {
+                if odd {
+                    *o = -*o;
+                }
+            }
+        }
+        out
+    }
+
     /// Interpolated output `index` (of [`OUTPUTS`]) at speed [kn], turn rate [deg/s] (signed),
     /// cable payed out [ft]; inputs are clamped into the grid.
     pub fn value(
@@ -392,16 +441,151 @@ pub struct Metamodel {
     pub tables: Tables,
     /// Accuracy of each model against the solver.
     pub accuracy: Vec<Accuracy>,
+    /// The two-stage turn-rate filter's constants for fast mode (physics.md Sec. 8),
+    /// multiples of the transit time scope / speed. Provisional defaults
+    /// ([`TurnFilterConstants::default`]) until they are tuned against the time-domain model.
+    pub turn_filter: TurnFilterConstants,
 }
 
-/// FNV-1a 64-bit hash of a text, hex.
-pub fn system_hash(system: &TowedSystem) -> String {
+/// Which model gives DH in fast mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HeadingDifferenceModel {
+    /// The paper's form with quadratics in scope.
+    PaperDegree2,
+    /// The paper's form with quartics in scope (the paper's QUICKTOW; the default).
+    PaperDegree4,
+    /// The tensor-product cubic table of the solver (the most accurate).
+    Table,
+}
+
+/// The region a metamodel was fitted over, in the file's units. Inputs outside it are clamped
+/// into it by the caller (physics.md Sec. 6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Envelope {
+    /// Smallest and largest ship speed [kn].
+    pub speed_kn: (f64, f64),
+    /// Largest turn-rate magnitude [deg/s] (the smallest is 0: straight tow).
+    pub turn_rate_deg_per_s: f64,
+    /// Smallest and largest cable payed out [ft].
+    pub cable_payed_out_ft: (f64, f64),
+}
+
+/// Why a metamodel file cannot be used. Every variant names the file; the parse and content
+/// errors also name the line and the key.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MetamodelError {
+    /// The file could not be read.
+    Unreadable { file: String, message: String },
+    /// The JSON is malformed or a value has the wrong type, or a key is missing.
+    Syntax {
+        file: String,
+        line: usize,
+        key: String,
+        message: String,
+    },
+    /// The JSON is well formed but a value is not usable (format, sizes, ordering, signs).
+    Content {
+        file: String,
+        line: Option<usize>,
+        key: String,
+        message: String,
+    },
+    /// The file was fitted for another system than the one in use.
+    OtherSystem {
+        file: String,
+        fitted_for: String,
+        in_use: String,
+    },
+}
+
+impl std::fmt::Display for MetamodelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            MetamodelError::Unreadable { file, message } => {
+                write!(f, "metamodel file {file} cannot be read: {message}")
+            }
+            MetamodelError::Syntax {
+                file,
+                line,
+                key,
+                message,
+            } => write!(
+                f,
+                "invalid metamodel file {file}:{line}: key '{key}': {message}"
+            ),
+            MetamodelError::Content {
+                file,
+                line,
+                key,
+                message,
+            } => {
+                let at = line.map(|l| format!(":{l}")).unwrap_or_default();
+                write!(
+                    f,
+                    "invalid metamodel file {file}{at}: key '{key}': {message}"
+                )
+            }
+            MetamodelError::OtherSystem {
+                file,
+                fitted_for,
+                in_use,
+            } => write!(
+                f,
+                "metamodel file {file} was fitted for another system (system hash {fitted_for}) \
+                 than the one in use (system hash {in_use})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for MetamodelError {}
+
+/// 1-based line of byte `offset` in `text`.
+fn line_at(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+/// Byte offset of 1-based `line`, `column` in `text`.
+fn offset_of(text: &str, line: usize, column: usize) -> usize {
+    let start: usize = text
+        .split_inclusive('\n')
+        .take(line.saturating_sub(1))
+        .map(str::len)
+        .sum();
+    (start + column.saturating_sub(1)).min(text.len())
+}
+
+/// The last JSON key (`"name":`) that starts before `offset`, if any.
+fn key_before(text: &str, offset: usize) -> Option<String> {
+    let before = &text[..offset.min(text.len())];
+    let colon = before.rfind("\":")?;
+    let open = before[..colon].rfind('"')?;
+    Some(before[open + 1..colon].to_string())
+}
+
+/// 1-based line of the first `"key":` in `text`.
+fn line_of_key(text: &str, key: &str) -> Option<usize> {
+    text.find(&format!("\"{key}\":")).map(|o| line_at(text, o))
+}
+
+/// FNV-1a 64-bit hash of `bytes`.
+pub fn fnv1a(bytes: &[u8]) -> u64 {
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for byte in system.to_toml_string().bytes() {
+    for &byte in bytes {
         hash ^= byte as u64;
         hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
     }
-    format!("{hash:016x}")
+    hash
+}
+
+/// FNV-1a 64-bit hash of the system's description (its system-file TOML), hex. Every
+/// property the solver uses is in that text, so two systems with the same hash solve alike.
+pub fn system_hash(system: &TowedSystem) -> String {
+    format!("{:016x}", fnv1a(system.to_toml_string().as_bytes()))
 }
 
 /// Why a fit failed.
@@ -523,7 +707,7 @@ impl Metamodel {
             });
         }
         Ok(Metamodel {
-            format: "towsim-metamodel".into(),
+            format: FORMAT_NAME.into(),
             version: FORMAT_VERSION,
             provenance: Provenance {
                 system_hash: system_hash(system),
@@ -535,38 +719,234 @@ impl Metamodel {
             heading_difference_degree4: degree4,
             tables,
             accuracy,
+            turn_filter: TurnFilterConstants::default(),
         })
     }
 
     /// The metamodel as JSON text.
     pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).expect("a metamodel always serialises")
+        let mut text = serde_json::to_string_pretty(self).expect("a metamodel always serialises");
+        text.push('\n');
+        text
     }
 
-    /// Reads a metamodel from JSON text; `file` names it in errors.
-    pub fn from_json(text: &str, file: &str) -> Result<Metamodel, String> {
-        let m: Metamodel = serde_json::from_str(text)
-            .map_err(|e| format!("invalid metamodel file {file}:{}: {e}", e.line()))?;
-        if m.format != "towsim-metamodel" || m.version != FORMAT_VERSION {
-            return Err(format!(
-                "invalid metamodel file {file}: format {} version {} (expected towsim-metamodel version {FORMAT_VERSION})",
-                m.format, m.version
-            ));
-        }
+    /// Reads a metamodel from JSON text and checks that it is usable; `file` names it in
+    /// errors.
+    pub fn from_json(text: &str, file: &str) -> Result<Metamodel, MetamodelError> {
+        let m: Metamodel = serde_json::from_str(text).map_err(|e| {
+            let message = e.to_string();
+            // serde names a missing key in its message; otherwise the key is the one before
+            // the position it points at.
+            let key = message
+                .split_once("missing field `")
+                .and_then(|(_, rest)| rest.split_once('`'))
+                .map(|(key, _)| key.to_string())
+                .or_else(|| key_before(text, offset_of(text, e.line(), e.column())))
+                .unwrap_or_else(|| "(top level)".into());
+            MetamodelError::Syntax {
+                file: file.into(),
+                line: e.line(),
+                key,
+                message,
+            }
+        })?;
+        m.validate()
+            .map_err(|(key, message)| MetamodelError::Content {
+                file: file.into(),
+                line: line_of_key(text, key.rsplit('.').next().unwrap_or(&key)),
+                key,
+                message,
+            })?;
         Ok(m)
     }
 
-    /// Checks that the metamodel was fitted for `system`.
-    pub fn check_system(&self, system: &TowedSystem, file: &str) -> Result<(), String> {
+    /// Checks everything evaluation relies on; on failure the key (dotted path) and why.
+    fn validate(&self) -> Result<(), (String, String)> {
+        let fail = |key: &str, message: String| Err((key.to_string(), message));
+        if self.format != FORMAT_NAME {
+            return fail(
+                "format",
+                format!(
+                    "'{}' is not a metamodel file (expected '{FORMAT_NAME}')",
+                    self.format
+                ),
+            );
+        }
+        if self.version != FORMAT_VERSION {
+            return fail(
+                "version",
+                format!(
+                    "format version {} is not supported (allowed: {FORMAT_VERSION}); fit it \
+                     again with `towsim fit`",
+                    self.version
+                ),
+            );
+        }
+        let axis = |key: &str, v: &[f64], minimum: usize| -> Result<(), (String, String)> {
+            if v.len() < minimum {
+                return fail(
+                    key,
+                    format!("{} points (allowed: at least {minimum})", v.len()),
+                );
+            }
+            if v.iter().any(|x| !x.is_finite()) || v.windows(2).any(|w| w[1] <= w[0]) {
+                return fail(key, "values must be finite and strictly increasing".into());
+            }
+            Ok(())
+        };
+        let fit = &self.provenance.matrix;
+        axis("provenance.matrix.speeds_kn", &fit.speeds_kn, 2)?;
+        axis(
+            "provenance.matrix.turn_rates_deg_per_s",
+            &fit.turn_rates_deg_per_s,
+            1,
+        )?;
+        axis(
+            "provenance.matrix.cable_payed_out_ft",
+            &fit.cable_payed_out_ft,
+            2,
+        )?;
+        if fit.speeds_kn[0] <= 0.0 {
+            return fail(
+                "provenance.matrix.speeds_kn",
+                "speeds must be > 0 kn".into(),
+            );
+        }
+        let grid = &self.tables.grid;
+        axis("tables.grid.speeds_kn", &grid.speeds_kn, 2)?;
+        axis(
+            "tables.grid.turn_rates_deg_per_s",
+            &grid.turn_rates_deg_per_s,
+            2,
+        )?;
+        axis(
+            "tables.grid.cable_payed_out_ft",
+            &grid.cable_payed_out_ft,
+            2,
+        )?;
+        if grid.turn_rates_deg_per_s[0] != 0.0 {
+            return fail(
+                "tables.grid.turn_rates_deg_per_s",
+                "the table must start at 0 deg/s (straight tow)".into(),
+            );
+        }
+        let size =
+            grid.speeds_kn.len() * grid.turn_rates_deg_per_s.len() * grid.cable_payed_out_ft.len();
+        if self.tables.values.len() != OUTPUTS.len() {
+            return fail(
+                "tables.values",
+                format!(
+                    "{} outputs (expected {}: {})",
+                    self.tables.values.len(),
+                    OUTPUTS.len(),
+                    OUTPUTS.join(", ")
+                ),
+            );
+        }
+        for (k, v) in self.tables.values.iter().enumerate() {
+            if v.len() != size || v.iter().any(|x| !x.is_finite()) {
+                return fail(
+                    "tables.values",
+                    format!(
+                        "output {} has {} values (expected {size} finite ones, one per grid point)",
+                        OUTPUTS[k],
+                        v.len()
+                    ),
+                );
+            }
+        }
+        for (key, p) in [
+            (
+                "heading_difference_degree2",
+                &self.heading_difference_degree2,
+            ),
+            (
+                "heading_difference_degree4",
+                &self.heading_difference_degree4,
+            ),
+        ] {
+            if p.coefficients.len() != 6
+                || p.coefficients
+                    .iter()
+                    .any(|c| c.is_empty() || c.iter().any(|x| !x.is_finite()))
+            {
+                return fail(
+                    &format!("{key}.coefficients"),
+                    "expected 6 non-empty lists of finite numbers (A0, A1, A2, B0, B1, B2)".into(),
+                );
+            }
+            if !(p.smallest_turn_rate_deg_per_s.is_finite() && p.smallest_turn_rate_deg_per_s > 0.0)
+            {
+                return fail(
+                    &format!("{key}.smallest_turn_rate_deg_per_s"),
+                    format!("{} (allowed: > 0)", p.smallest_turn_rate_deg_per_s),
+                );
+            }
+            if !p.drum_to_water_ft.is_finite() {
+                return fail(&format!("{key}.drum_to_water_ft"), "not finite".into());
+            }
+        }
+        let f = &self.turn_filter;
+        for (key, x) in [
+            ("turn_filter.stage1", f.stage1),
+            ("turn_filter.attack", f.attack),
+            ("turn_filter.release", f.release),
+        ] {
+            if !(x.is_finite() && x >= 0.0) {
+                return fail(key, format!("{x} (allowed: a finite number >= 0)"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks that the metamodel was fitted for `system` (the hash of its system file text,
+    /// [`system_hash`]).
+    pub fn check_system(&self, system: &TowedSystem, file: &str) -> Result<(), MetamodelError> {
         let hash = system_hash(system);
         if hash == self.provenance.system_hash {
             Ok(())
         } else {
-            Err(format!(
-                "metamodel file {file} was fitted for another system (system hash {}, this system {hash})",
-                self.provenance.system_hash
-            ))
+            Err(MetamodelError::OtherSystem {
+                file: file.into(),
+                fitted_for: self.provenance.system_hash.clone(),
+                in_use: hash,
+            })
         }
+    }
+
+    /// The region the metamodel was fitted over.
+    pub fn envelope(&self) -> Envelope {
+        let m = &self.provenance.matrix;
+        let ends = |v: &[f64]| (v[0], v[v.len() - 1]);
+        Envelope {
+            speed_kn: ends(&m.speeds_kn),
+            turn_rate_deg_per_s: m.turn_rates_deg_per_s[m.turn_rates_deg_per_s.len() - 1],
+            cable_payed_out_ft: ends(&m.cable_payed_out_ft),
+        }
+    }
+
+    /// Every output (order and units of [`OUTPUTS`]) at speed [kn], turn rate [deg/s]
+    /// (signed) and cable payed out [ft], with DH from `model` and the rest from the tables.
+    /// The caller clamps the inputs into [`Metamodel::envelope`] first.
+    pub fn evaluate(
+        &self,
+        model: HeadingDifferenceModel,
+        speed_kn: f64,
+        turn_rate_deg_per_s: f64,
+        cable_payed_out_ft: f64,
+    ) -> [f64; 9] {
+        let mut out = self
+            .tables
+            .values_at(speed_kn, turn_rate_deg_per_s, cable_payed_out_ft);
+        let paper = match model {
+            HeadingDifferenceModel::PaperDegree2 => Some(&self.heading_difference_degree2),
+            HeadingDifferenceModel::PaperDegree4 => Some(&self.heading_difference_degree4),
+            HeadingDifferenceModel::Table => None,
+        };
+        if let Some(p) = paper {
+            out[0] = p.heading_difference_deg(speed_kn, turn_rate_deg_per_s, cable_payed_out_ft);
+        }
+        out
     }
 }
 
@@ -591,6 +971,184 @@ mod tests {
             let v: f64 = (0..n).map(|k| w[k] * f(grid[i + k])).sum();
             assert!((v - f(x)).abs() < 1e-12, "{x}: {v} vs {}", f(x));
         }
+    }
+
+    /// The metamodel the FMU ships for the default system (packaged into `resources/`).
+    fn shipped_path() -> std::path::PathBuf {
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("fmu-build/resources/default-metamodel.json")
+    }
+
+    /// The default system fitted over the paper matrix, once per test process.
+    fn default_fit() -> Metamodel {
+        static FIT: std::sync::OnceLock<Metamodel> = std::sync::OnceLock::new();
+        FIT.get_or_init(|| {
+            let system = TowedSystem::default_system();
+            Metamodel::fit(&system, &Matrix::paper(), |c| {
+                solve_sequentially(&system, c)
+            })
+            .expect("the default system solves over the paper matrix")
+        })
+        .clone()
+    }
+
+    /// Regenerate with `TOWSIM_BLESS=1 cargo test -p towsim --lib metamodel` (or
+    /// `towsim fit -o fmu-build/resources/default-metamodel.json`, which writes the same bytes).
+    #[test]
+    fn shipped_default_metamodel_is_a_current_fit_of_the_default_system() {
+        let fitted = default_fit();
+        let text = fitted.to_json();
+        let path = shipped_path();
+        if std::env::var_os("TOWSIM_BLESS").is_some() {
+            std::fs::write(&path, &text).unwrap();
+        }
+        let shipped = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            shipped == text,
+            "{} is not the current fit of the default system; regenerate it with\n  \
+             TOWSIM_BLESS=1 cargo test -p towsim --lib metamodel\nand commit it.",
+            path.display()
+        );
+        // Written and read back, it evaluates to the same bits.
+        let back = Metamodel::from_json(&shipped, "default-metamodel.json").unwrap();
+        assert_eq!(back, fitted);
+        let models = [
+            HeadingDifferenceModel::PaperDegree2,
+            HeadingDifferenceModel::PaperDegree4,
+            HeadingDifferenceModel::Table,
+        ];
+        for (u, r, l) in Matrix::dense().midpoints().conditions() {
+            for model in models {
+                for rate in [r, -r, 0.03] {
+                    let a = fitted.evaluate(model, u, rate, l).map(f64::to_bits);
+                    let b = back.evaluate(model, u, rate, l).map(f64::to_bits);
+                    assert_eq!(a, b, "{model:?} at {u} kn, {rate} deg/s, {l} ft");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn fit_reproduces_the_solver_within_its_recorded_accuracy() {
+        // The accuracy the file records is what evaluation gives: recompute every error on
+        // both grids through `evaluate` and check it against the recorded max.
+        let system = TowedSystem::default_system();
+        let m = default_fit();
+        let grids = [
+            (m.provenance.matrix.clone(), true),
+            (m.provenance.validation_matrix.clone(), false),
+        ];
+        for (grid, is_fit_grid) in grids {
+            let samples = solve_sequentially(&system, &grid.conditions());
+            for sample in samples {
+                let s = sample.unwrap();
+                for (model, row) in [
+                    (HeadingDifferenceModel::PaperDegree2, 0),
+                    (HeadingDifferenceModel::PaperDegree4, 1),
+                    (HeadingDifferenceModel::Table, 2),
+                ] {
+                    let out = m.evaluate(
+                        model,
+                        s.speed_kn,
+                        s.turn_rate_deg_per_s,
+                        s.cable_payed_out_ft,
+                    );
+                    let recorded = &m.accuracy[row];
+                    let bound = if is_fit_grid {
+                        recorded.fit_grid.max
+                    } else {
+                        recorded.validation.max
+                    };
+                    assert!(
+                        (out[0] - s.values[0]).abs() <= bound * (1.0 + 1e-12),
+                        "{}: {s:?}",
+                        recorded.model
+                    );
+                    if model == HeadingDifferenceModel::Table {
+                        for (k, (value, solved)) in out.iter().zip(&s.values).enumerate().skip(1) {
+                            let recorded = &m.accuracy[2 + k];
+                            let bound = if is_fit_grid {
+                                recorded.fit_grid.max
+                            } else {
+                                recorded.validation.max
+                            };
+                            assert!(
+                                (value - solved).abs() <= bound * (1.0 + 1e-12) + 1e-15,
+                                "{}: {s:?}",
+                                recorded.model
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        // The paper form reaches the issue's 1 deg target on the validation grid.
+        assert!(m.accuracy[1].validation.max < 1.0, "{:?}", m.accuracy[1]);
+    }
+
+    #[test]
+    fn heading_difference_is_odd_and_tapers_linearly_below_the_smallest_fitted_rate() {
+        let m = default_fit();
+        for model in [
+            HeadingDifferenceModel::PaperDegree4,
+            HeadingDifferenceModel::Table,
+        ] {
+            let at = |r: f64| m.evaluate(model, 15.0, r, 520.0)[0];
+            assert_eq!(at(0.0), 0.0);
+            assert_eq!(at(-0.6), -at(0.6));
+            if model == HeadingDifferenceModel::PaperDegree4 {
+                // physics.md Sec. 6: linear to zero below 0.1 deg/s.
+                assert!((at(0.05) - 0.5 * at(0.1)).abs() < 1e-12);
+                assert!((at(0.025) - 0.25 * at(0.1)).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn syntax_and_content_errors_name_file_line_and_key() {
+        let text = default_fit().to_json();
+        // A number turned into a string: the key before it is named, with its line.
+        let bad = text.replacen("\"stage1\": 0.3", "\"stage1\": \"fast\"", 1);
+        let line = bad.lines().position(|l| l.contains("\"stage1\"")).unwrap() + 1;
+        match Metamodel::from_json(&bad, "m.json") {
+            Err(e @ MetamodelError::Syntax { .. }) => {
+                let message = e.to_string();
+                assert!(message.contains(&format!("m.json:{line}")), "{message}");
+                assert!(message.contains("stage1"), "{message}");
+            }
+            other => panic!("{other:?}"),
+        }
+        // A negative time constant is well-formed JSON but unusable.
+        let bad = text.replacen("\"release\": 0.15", "\"release\": -1.0", 1);
+        let message = Metamodel::from_json(&bad, "m.json")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            message.contains("turn_filter.release") && message.contains("m.json:"),
+            "{message}"
+        );
+        // A missing key.
+        let bad = text.replacen("\"tool_version\"", "\"tool_versio\"", 1);
+        let message = Metamodel::from_json(&bad, "m.json")
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("tool_version"), "{message}");
+        // Another system.
+        let mut other = TowedSystem::default_system();
+        other.ship.length *= 1.1;
+        let m = Metamodel::from_json(&text, "m.json").unwrap();
+        let message = m.check_system(&other, "m.json").unwrap_err().to_string();
+        assert!(message.contains("another system"), "{message}");
+        m.check_system(&TowedSystem::default_system(), "m.json")
+            .unwrap();
+    }
+
+    #[test]
+    fn system_hash_survives_the_system_file_round_trip() {
+        // The shipped resources/default-system.toml read back is the default system.
+        let system = TowedSystem::default_system();
+        let back = TowedSystem::from_toml_str(&system.to_toml_string(), "d.toml").unwrap();
+        assert_eq!(system_hash(&back), system_hash(&system));
     }
 
     #[test]
