@@ -60,6 +60,20 @@ enum Command {
         #[arg(short, long)]
         output: PathBuf,
     },
+    /// Tune fast mode's turn-rate filter against the time-domain model over the standard
+    /// maneuvers (turn entry and exit) and report the DH errors.
+    TuneFilter {
+        /// Towed-system file (TOML); default: the built-in system.
+        #[arg(long)]
+        system: Option<PathBuf>,
+        /// Metamodel file to evaluate and to write the tuned constants into; default: a fresh
+        /// fit of the system (paper matrix), constants printed only.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Largest number of objective evaluations per structure.
+        #[arg(long, default_value_t = 300)]
+        evaluations: usize,
+    },
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -171,7 +185,131 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             Ok(())
         }
+        Command::TuneFilter {
+            system,
+            output,
+            evaluations,
+        } => tune_filter(system, output, evaluations),
     }
+}
+
+/// `towsim tune-filter`: references in parallel, then the tuning, a table and the constants.
+fn tune_filter(
+    system: Option<PathBuf>,
+    output: Option<PathBuf>,
+    evaluations: usize,
+) -> Result<(), String> {
+    use rayon::prelude::*;
+    use towsim::dynamic::DynamicOptions;
+    use towsim::metamodel::HeadingDifferenceModel;
+    use towsim::tuning::{self, FilterStructure};
+    use towsim::turn_rate::{DelayLagConstants, TurnFilterConstants};
+    let system = match system {
+        Some(path) => TowedSystem::from_file(&path).map_err(|e| e.to_string())?,
+        None => TowedSystem::default_system(),
+    };
+    let start = std::time::Instant::now();
+    let mut metamodel = match &output {
+        Some(path) if path.exists() => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            let m = Metamodel::from_json(&text, &path.display().to_string())
+                .map_err(|e| e.to_string())?;
+            m.check_system(&system, &path.display().to_string())
+                .map_err(|e| e.to_string())?;
+            m
+        }
+        _ => Metamodel::fit(&system, &Matrix::paper(), |conditions| {
+            conditions
+                .par_iter()
+                .map(|&c| metamodel::sample_one(&system, c))
+                .collect()
+        })
+        .map_err(|e| e.to_string())?,
+    };
+    let maneuvers = tuning::standard_maneuvers(&system, true);
+    eprintln!(
+        "running the dynamic model through {} maneuvers (the {} port ones are their mirror \
+         images) ...",
+        maneuvers.len(),
+        maneuvers.len()
+    );
+    let references = maneuvers
+        .par_iter()
+        .map(|m| tuning::reference_run(&system, DynamicOptions::default(), m))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+    let references_done = start.elapsed().as_secs_f64();
+    let model = HeadingDifferenceModel::PaperDegree4;
+    let provisional = TurnFilterConstants {
+        stage1: 0.3,
+        attack: 0.6,
+        release: 0.15,
+    };
+    let tuned = tuning::tune_two_stage(&metamodel, model, &references, provisional, evaluations);
+    let delay_lag = tuning::tune_delay_lag(
+        &metamodel,
+        model,
+        &references,
+        DelayLagConstants {
+            delay: 0.5,
+            lag: 0.3,
+        },
+        evaluations,
+    );
+    let tuning_done = start.elapsed().as_secs_f64();
+    let rows = [
+        ("no filter".to_string(), FilterStructure::None),
+        (
+            format!(
+                "two-stage, provisional ({}, {}, {})",
+                provisional.stage1, provisional.attack, provisional.release
+            ),
+            FilterStructure::TwoStage(provisional),
+        ),
+        (
+            format!(
+                "two-stage, tuned ({:.4}, {:.4}, {:.4})",
+                tuned.stage1, tuned.attack, tuned.release
+            ),
+            FilterStructure::TwoStage(tuned),
+        ),
+        (
+            format!(
+                "delay + lag, tuned ({:.4}, {:.4})",
+                delay_lag.delay, delay_lag.lag
+            ),
+            FilterStructure::DelayLag(delay_lag),
+        ),
+    ];
+    println!("DH error of fast mode (paper degree 4) against the time-domain model, deg");
+    println!(
+        "{:<52} {:>8} {:>8}",
+        "filter (constants x scope/speed)", "worst", "RMS"
+    );
+    for (name, filter) in rows {
+        let e = tuning::heading_difference_error(&metamodel, model, &references, filter);
+        println!(
+            "{name:<52} {:>8.3} {:>8.3}",
+            e.worst.to_degrees(),
+            e.rms.to_degrees()
+        );
+    }
+    println!(
+        "references {references_done:.1} s, tuning {:.1} s",
+        tuning_done - references_done
+    );
+    println!(
+        "tuned two-stage constants: stage1 = {}, attack = {}, release = {}",
+        tuned.stage1, tuned.attack, tuned.release
+    );
+    if let Some(path) = output {
+        metamodel.turn_filter = tuned;
+        std::fs::write(&path, metamodel.to_json())
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        eprintln!("wrote the tuned constants into {}", path.display());
+    }
+    Ok(())
 }
 
 /// A temperature with its unit (`K`, `degF`, `degC`) [K].
