@@ -276,6 +276,15 @@ fn tune_filter(
         ),
         (
             format!(
+                "two-stage, shipped default ({}, {}, {})",
+                TurnFilterConstants::default().stage1,
+                TurnFilterConstants::default().attack,
+                TurnFilterConstants::default().release
+            ),
+            FilterStructure::TwoStage(TurnFilterConstants::default()),
+        ),
+        (
+            format!(
                 "delay + lag, tuned ({:.4}, {:.4})",
                 delay_lag.delay, delay_lag.lag
             ),

@@ -442,8 +442,8 @@ pub struct Metamodel {
     /// Accuracy of each model against the solver.
     pub accuracy: Vec<Accuracy>,
     /// The two-stage turn-rate filter's constants for fast mode (physics.md Sec. 8),
-    /// multiples of the transit time scope / speed. Provisional defaults
-    /// ([`TurnFilterConstants::default`]) until they are tuned against the time-domain model.
+    /// multiples of the transit time scope / speed: [`TurnFilterConstants::default`], tuned
+    /// against the time-domain model by `towsim tune-filter` (which writes tuned ones here).
     pub turn_filter: TurnFilterConstants,
 }
 

@@ -20,27 +20,33 @@ pub enum TurnRateSource {
 /// The filter's time constants, each a multiple of the towed system's transit time
 /// `scope / speed` [s] (dimensionless).
 ///
-/// Provisional values: the paper gives none; they are to be fitted against the time-domain
-/// model (physics.md Secs. 8-9) in a later issue. Stored in the metamodel file (keys
-/// `stage1`, `attack`, `release`), so that fast mode reads the constants tuned for its fit.
+/// The paper gives no values. The defaults are tuned against the time-domain model
+/// (physics.md Secs. 8-9) by `towsim tune-filter` over the standard maneuvers (turn entry and
+/// exit, 10-20 kn, 200-600 ft, 0.25-1.0 deg/s, both directions) for the default system: worst
+/// DH error 2.98 deg (2.99 rounded as below; RMS 0.63 deg), against 9.30 deg (RMS 1.34 deg) with the provisional
+/// constants (0.3, 0.6, 0.15) and 44.3 deg (RMS 5.09 deg) unfiltered. Stored in the metamodel
+/// file (keys `stage1`, `attack`, `release`), so that fast mode reads the constants tuned for
+/// its fit.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TurnFilterConstants {
-    /// Stage 1, linear low-pass: `tau1 = stage1 * scope / speed` (default 0.3).
+    /// Stage 1, linear low-pass: `tau1 = stage1 * scope / speed` (default 0.138).
     pub stage1: f64,
     /// Stage 2 while |r| grows (entering a turn, slow attack): `tau = attack * scope / speed`
-    /// (default 0.6).
+    /// (default 0.551).
     pub attack: f64,
-    /// Stage 2 while |r| shrinks (leaving a turn, fast release): `tau = release * scope / speed`
-    /// (default 0.15).
+    /// Stage 2 while |r| shrinks (leaving a turn, release): `tau = release * scope / speed`
+    /// (default 0.530: tuned, release is barely faster than attack).
     pub release: f64,
 }
 
 impl Default for TurnFilterConstants {
     fn default() -> Self {
+        // `towsim tune-filter` on the default system, rounded to three digits (the rounding
+        // moves the worst DH error by less than 0.01 deg).
         TurnFilterConstants {
-            stage1: 0.3,
-            attack: 0.6,
-            release: 0.15,
+            stage1: 0.138,
+            attack: 0.551,
+            release: 0.530,
         }
     }
 }
