@@ -23,10 +23,10 @@ pub enum TurnRateSource {
 /// The paper gives no values. The defaults are tuned against the time-domain model
 /// (physics.md Secs. 8-9) by `towsim tune-filter` over the standard maneuvers (turn entry and
 /// exit, 10-20 kn, 200-600 ft, 0.25-1.0 deg/s, both directions) for the default system: worst
-/// DH error 2.98 deg (2.99 rounded as below; RMS 0.63 deg), against 9.30 deg (RMS 1.34 deg) with the provisional
-/// constants (0.3, 0.6, 0.15) and 44.3 deg (RMS 5.09 deg) unfiltered. Stored in the metamodel
-/// file (keys `stage1`, `attack`, `release`), so that fast mode reads the constants tuned for
-/// its fit.
+/// DH error 2.98 deg (2.99 rounded as below; RMS 0.63 deg), against 9.30 deg (RMS 1.34 deg)
+/// with the provisional constants (0.3, 0.6, 0.15) and 44.3 deg (RMS 5.09 deg) unfiltered.
+/// Stored in the metamodel file (keys `stage1`, `attack`, `release`), so that fast mode reads
+/// the constants tuned for its fit.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TurnFilterConstants {
     /// Stage 1, linear low-pass: `tau1 = stage1 * scope / speed` (default 0.138).
