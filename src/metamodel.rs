@@ -1108,7 +1108,10 @@ mod tests {
     fn syntax_and_content_errors_name_file_line_and_key() {
         let text = default_fit().to_json();
         // A number turned into a string: the key before it is named, with its line.
-        let bad = text.replacen("\"stage1\": 0.3", "\"stage1\": \"fast\"", 1);
+        let defaults = TurnFilterConstants::default();
+        let stage1 = format!("\"stage1\": {}", defaults.stage1);
+        assert!(text.contains(&stage1), "{stage1}");
+        let bad = text.replacen(&stage1, "\"stage1\": \"fast\"", 1);
         let line = bad.lines().position(|l| l.contains("\"stage1\"")).unwrap() + 1;
         match Metamodel::from_json(&bad, "m.json") {
             Err(e @ MetamodelError::Syntax { .. }) => {
@@ -1119,7 +1122,9 @@ mod tests {
             other => panic!("{other:?}"),
         }
         // A negative time constant is well-formed JSON but unusable.
-        let bad = text.replacen("\"release\": 0.15", "\"release\": -1.0", 1);
+        let release = format!("\"release\": {}", defaults.release);
+        assert!(text.contains(&release), "{release}");
+        let bad = text.replacen(&release, "\"release\": -1.0", 1);
         let message = Metamodel::from_json(&bad, "m.json")
             .unwrap_err()
             .to_string();

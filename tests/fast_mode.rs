@@ -228,8 +228,9 @@ fn heading_quantised_to_1_deg_at_2_s_sampling_gives_a_smooth_dh() {
     // then, a raw rate of 0, 5 or 10 deg/s. "Smooth": after the filter has settled (60 s),
     // the largest change of DH between consecutive 0.2 s steps is under 0.75 deg and under a
     // twentieth of the unfiltered one (which jumps between straight tow and the envelope's
-    // 1 deg/s turn, about 30 deg). With the provisional filter constants the ripple left is
-    // that of stage 2's fast release (0.15 transit times, 3 s here).
+    // 1 deg/s turn, about 30 deg). The bound was set with the provisional constants (release
+    // 0.15 transit times, 3 s here); the tuned ones (stage 1 0.138, stage 2 0.551 / 0.530
+    // transit times, 2.8 s and 11 s here) pass it unchanged.
     let rate = 0.6; // deg/s
     let quantised = |t: f64| {
         let sampled_at = (t / 2.0).floor() * 2.0;
@@ -516,7 +517,12 @@ fn temporary_dir(name: &str) -> PathBuf {
 fn invalid_metamodel_file_names_file_line_and_key() {
     let dir = temporary_dir("invalid");
     let text = shipped_metamodel().to_json();
-    let bad = text.replacen("\"attack\": 0.6", "\"attack\": true", 1);
+    let attack = format!(
+        "\"attack\": {}",
+        towsim::turn_rate::TurnFilterConstants::default().attack
+    );
+    assert!(text.contains(&attack), "{attack}");
+    let bad = text.replacen(&attack, "\"attack\": true", 1);
     let line = bad.lines().position(|l| l.contains("\"attack\"")).unwrap() + 1;
     std::fs::write(dir.join("bad.json"), bad).unwrap();
     let (mut inst, messages) = instance_with(Some(dir.clone()));
