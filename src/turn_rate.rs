@@ -624,6 +624,33 @@ mod tests {
     }
 
     #[test]
+    fn delay_lag_filter_delays_a_step_then_lags_it_with_a_bounded_history() {
+        // A rate step at t = 1 s, sampled every 0.2 s, delayed by 2 s and lagged by 1 s: zero
+        // until 3 s, then 1 - exp(-(t - 3) / 1).
+        let (delay, tau) = (2.0, 1.0);
+        let mut filter = DelayLagFilter::settled(0.0, 0.0);
+        for k in 1..=100 {
+            let end = k as f64 * 0.2;
+            let rate = if end > 1.0 + 1e-9 { DEG } else { 0.0 };
+            filter.push(end, rate, delay, tau);
+            for t in [end, end + 0.1] {
+                let expected = if t <= 3.0 {
+                    0.0
+                } else {
+                    DEG * (1.0 - (-(t - 3.0) / tau).exp())
+                };
+                let got = filter.output_at(t, delay, tau);
+                assert!(
+                    (got - expected).abs() < 1e-12 * DEG,
+                    "{t}: {got} {expected}"
+                );
+            }
+            // Only the intervals the delay can reach are kept.
+            assert!(filter.history.len() <= 12, "{}", filter.history.len());
+        }
+    }
+
+    #[test]
     fn yaw_rate_source_starts_settled_and_follows_yaw_rate() {
         let mut front = TurnRateFrontEnd::new(
             TurnRateSource::YawRate,
