@@ -174,11 +174,7 @@ pub fn winged_loads_in_flow(
         at(b.hydrodynamic_centre),
         at(b.tail_attachment),
     );
-    let (x_b, y_b, z_b) = (
-        rot.column(0).into_owned(),
-        rot.column(1).into_owned(),
-        rot.column(2).into_owned(),
-    );
+    let (y_b, z_b) = (rot.column(1).into_owned(), rot.column(2).into_owned());
     let around = flow;
 
     let weight = Vector3::z() * (b.mass * around.gravity);
@@ -212,7 +208,6 @@ pub fn winged_loads_in_flow(
         hydro_moment = r_h.cross(&hydro_force)
             + y_b * (q_sl * (b.pitch_moment_coefficient + b.pitch_moment_slope * angle_of_attack))
             + z_b * (q_sl * b.yaw_moment_slope * sideslip);
-        let _ = x_b;
     }
     let force = weight + buoyancy + centrifugal + hydro_force + tail_force;
     let moment = r_g.cross(&(weight + centrifugal))

@@ -905,12 +905,10 @@ pub fn line_of_key(text: &str, key: &str) -> Option<usize> {
         let value = table.get(name)?;
         let mut value_ref = value.get_ref();
         last_span = Some(value.span());
-        if let Some(i) = index {
-            if let DeValue::Array(items) = value_ref {
-                let item = items.get(i)?;
-                last_span = Some(item.span());
-                value_ref = item.get_ref();
-            }
+        if let (Some(i), DeValue::Array(items)) = (index, value_ref) {
+            let item = items.get(i)?;
+            last_span = Some(item.span());
+            value_ref = item.get_ref();
         }
         if n + 1 < parts.len() {
             match value_ref {
