@@ -298,10 +298,28 @@ fn tune_filter(
     );
     for (name, filter) in rows {
         let e = tuning::heading_difference_error(&metamodel, model, &references, filter);
+        let (i, t, worst) = tuning::worst_case(&metamodel, model, &references, filter);
+        let m = &references[i].maneuver;
+        let phase = if t <= tuning::STRAIGHT_BEFORE + m.hold {
+            t - tuning::STRAIGHT_BEFORE
+        } else {
+            t - tuning::STRAIGHT_BEFORE - m.hold
+        };
         println!(
-            "{name:<52} {:>8.3} {:>8.3}",
+            "{name:<52} {:>8.3} {:>8.3}   worst {:+.2} at {:.0} kn, {:.0} ft, {:.2} deg/s, \
+             {:.1} s after turn {}",
             e.worst.to_degrees(),
-            e.rms.to_degrees()
+            e.rms.to_degrees(),
+            worst.to_degrees(),
+            m.speed / KNOT,
+            m.cable_payed_out / FOOT,
+            m.turn_rate.to_degrees(),
+            phase,
+            if t <= tuning::STRAIGHT_BEFORE + m.hold {
+                "entry"
+            } else {
+                "exit"
+            }
         );
     }
     println!(

@@ -269,6 +269,31 @@ pub fn heading_difference_error(
     }
 }
 
+/// Where the fast mode's DH error is largest: the reference's index, the sample time [s] and
+/// the error [rad].
+pub fn worst_case(
+    metamodel: &Metamodel,
+    model: HeadingDifferenceModel,
+    references: &[Reference],
+    filter: FilterStructure,
+) -> (usize, f64, f64) {
+    let mut worst = (0, 0.0, 0.0f64);
+    for (i, reference) in references.iter().enumerate() {
+        let fast = fast_heading_difference(metamodel, model, reference, filter);
+        for ((f, d), t) in fast
+            .iter()
+            .zip(&reference.heading_difference)
+            .zip(&reference.times)
+        {
+            let e = crate::turn_rate::wrap_difference(f - d);
+            if e.abs() > worst.2.abs() {
+                worst = (i, *t, e);
+            }
+        }
+    }
+    worst
+}
+
 /// Minimises `objective` over `start.len()` variables by the Nelder-Mead simplex (standard
 /// coefficients: reflection 1, expansion 2, contraction 1/2, shrink 1/2), from a simplex of
 /// `start` and `start` moved by `step` along each axis, for at most `evaluations` calls or
