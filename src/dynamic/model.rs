@@ -601,7 +601,6 @@ impl DynamicModel {
         condition: &Condition,
         heading: f64,
     ) -> Result<DynamicModel, DynamicError> {
-        check_options(&options)?;
         if !heading.is_finite() {
             return Err(DynamicError::InvalidInput {
                 name: "ship heading [rad]",
@@ -609,51 +608,17 @@ impl DynamicModel {
                 allowed: "a finite number".into(),
             });
         }
-        let system = dynamic_system(system, &options);
-        let density = system.water.density;
-        let mut lines = vec![system.cable_properties()];
-        lines.extend(system.trailing_properties());
-        for line in &lines {
-            if line.mass_per_length.is_nan() || line.mass_per_length <= 0.0 {
-                return Err(DynamicError::InvalidInput {
-                    name: "line mass per length [kg/m] (a lumped-mass line needs mass)",
-                    value: line.mass_per_length,
-                    allowed: "(0, inf)".into(),
-                });
-            }
-        }
-        let inertia = body_inertia(&system.body, density, &options);
-        if inertia.mass.is_nan() || inertia.mass <= 0.0 {
-            return Err(DynamicError::InvalidInput {
-                name: "body mass plus added mass [kg] (the rigid body needs inertia)",
-                value: inertia.mass,
-                allowed: "(0, inf)".into(),
-            });
-        }
-        let solver = SteadySolver::new(system.clone());
+        let mut dynamics = prepared_dynamics(system, options)?;
+        let solver = SteadySolver::new(dynamics.system.clone());
         let (_, shape) = solver.solve_cold_with_shape(condition)?;
-        let ship = ShipMotion::new(
-            &system.ship,
+        dynamics.ship = ShipMotion::new(
+            &dynamics.system.ship,
             0.0,
             Vector3::zeros(),
             heading,
             condition.ship_speed,
             condition.turn_rate,
         );
-        let mut dynamics = Dynamics {
-            system,
-            options,
-            lines,
-            cable: Vec::new(),
-            trailing: Vec::new(),
-            inertia,
-            ship,
-            payout_rate: 0.0,
-            positions: Vec::new(),
-            velocities: Vec::new(),
-            forces: Vec::new(),
-            inertias: Vec::new(),
-        };
         let scope = condition.cable_payed_out - dynamics.system.ship.drum_to_water;
         let min_scope = 2.0 * options.cable_segment_length;
         if scope < min_scope {
@@ -667,7 +632,6 @@ impl DynamicModel {
             });
         }
         dynamics.cable = cable_mesh(&dynamics, scope);
-        dynamics.trailing = trailing_mesh(&dynamics);
         let (q, v) = initial_state(&dynamics, &shape);
         let mut model = DynamicModel {
             dynamics,
@@ -771,6 +735,68 @@ impl DynamicModel {
     /// The internal step the model uses at most [s].
     pub fn max_internal_step(&self) -> f64 {
         self.max_step
+    }
+
+    /// A model of `system` with `options` in the state `state` of
+    /// [`DynamicModel::state_to_vec`], stepping with the internal step `max_internal_step` [s]
+    /// of the model it was taken from ([`DynamicModel::max_internal_step`]), without the
+    /// steady start: continuing it gives bit for bit what the original gives.
+    pub fn from_state(
+        system: &TowedSystem,
+        options: DynamicOptions,
+        state: &[f64],
+        max_internal_step: f64,
+    ) -> Result<DynamicModel, DynamicError> {
+        if !(max_internal_step.is_finite() && max_internal_step > 0.0) {
+            return Err(DynamicError::BadState {
+                reason: format!("internal step {max_internal_step} s is not in (0, inf) s"),
+            });
+        }
+        let mut model = DynamicModel {
+            dynamics: prepared_dynamics(system, options)?,
+            scheme: SemiImplicitEuler::default(),
+            time: 0.0,
+            q: Vec::new(),
+            v: Vec::new(),
+            max_step: max_internal_step,
+        };
+        model.set_state_from_slice(state)?;
+        Ok(model)
+    }
+
+    /// The ship's yaw rate over the last communication step (or the start's), positive =
+    /// starboard [rad/s].
+    pub fn ship_yaw_rate(&self) -> f64 {
+        self.dynamics.ship.yaw_rate
+    }
+
+    /// What of the state is not finite, in words (`None` if all of it is finite): the first
+    /// such node or body coordinate, for messages after [`DynamicError::NotFinite`].
+    pub fn non_finite_part(&self) -> Option<String> {
+        let layout = self.dynamics.layout();
+        let b = layout.body();
+        let name = |i: usize, what: &str| -> String {
+            let axis = ["x", "y", "z"];
+            if i < 3 * layout.cable_free {
+                format!("faired cable node {} {what} ({})", i / 3 + 1, axis[i % 3])
+            } else if i < b {
+                let j = (i - 3 * layout.cable_free) / 3;
+                format!("trailing-line node {j} {what} ({})", axis[i % 3])
+            } else if i < b + 3 {
+                format!("body tow point {what} ({})", axis[i - b])
+            } else if what == "position" {
+                "body attitude (quaternion)".to_string()
+            } else {
+                format!("body angular velocity ({})", axis[(i - b - 3).min(2)])
+            }
+        };
+        if let Some(i) = self.q.iter().position(|x| !x.is_finite()) {
+            return Some(name(i, "position"));
+        }
+        self.v
+            .iter()
+            .position(|x| !x.is_finite())
+            .map(|i| name(i, "velocity"))
     }
 
     /// Number of nodes (both chains, ends included).
@@ -1144,6 +1170,54 @@ impl DynamicModel {
         self.v = state[STATE_HEADER + nq..].to_vec();
         Ok(())
     }
+}
+
+/// The right-hand side's fixed parts for `system` and `options`, checked: the system with the
+/// model's EA, line properties, body inertia and the trailing mesh; the ship at rest at the
+/// origin and no faired cable yet.
+fn prepared_dynamics(
+    system: &TowedSystem,
+    options: DynamicOptions,
+) -> Result<Dynamics, DynamicError> {
+    check_options(&options)?;
+    let system = dynamic_system(system, &options);
+    let density = system.water.density;
+    let mut lines = vec![system.cable_properties()];
+    lines.extend(system.trailing_properties());
+    for line in &lines {
+        if line.mass_per_length.is_nan() || line.mass_per_length <= 0.0 {
+            return Err(DynamicError::InvalidInput {
+                name: "line mass per length [kg/m] (a lumped-mass line needs mass)",
+                value: line.mass_per_length,
+                allowed: "(0, inf)".into(),
+            });
+        }
+    }
+    let inertia = body_inertia(&system.body, density, &options);
+    if inertia.mass.is_nan() || inertia.mass <= 0.0 {
+        return Err(DynamicError::InvalidInput {
+            name: "body mass plus added mass [kg] (the rigid body needs inertia)",
+            value: inertia.mass,
+            allowed: "(0, inf)".into(),
+        });
+    }
+    let ship = ShipMotion::new(&system.ship, 0.0, Vector3::zeros(), 0.0, 0.0, 0.0);
+    let mut dynamics = Dynamics {
+        system,
+        options,
+        lines,
+        cable: Vec::new(),
+        trailing: Vec::new(),
+        inertia,
+        ship,
+        payout_rate: 0.0,
+        positions: Vec::new(),
+        velocities: Vec::new(),
+        forces: Vec::new(),
+        inertias: Vec::new(),
+    };
+    dynamics.trailing = trailing_mesh(&dynamics);
+    Ok(dynamics)
 }
 
 fn check_options(o: &DynamicOptions) -> Result<(), DynamicError> {

@@ -359,6 +359,36 @@ fn state_vector_restores_the_run_exactly() {
 }
 
 #[test]
+fn model_built_from_a_state_vector_continues_the_run_exactly() {
+    let c = condition(15.0, 0.0, 400.0);
+    let mut model = start(&c);
+    run(&mut model, 20.0, 1.0, stepped_maneuver);
+    let saved = model.state_to_vec();
+    let mut restored = DynamicModel::from_state(
+        &TowedSystem::default_system(),
+        DynamicOptions::default(),
+        &saved,
+        model.max_internal_step(),
+    )
+    .unwrap();
+    assert_eq!(restored.state_to_vec(), saved);
+    assert_eq!(restored.ship_yaw_rate(), model.ship_yaw_rate());
+    let a = run(&mut model, 10.0, 0.5, stepped_maneuver);
+    let b = run(&mut restored, 10.0, 0.5, stepped_maneuver);
+    assert_eq!(a, b);
+    assert_eq!(restored.non_finite_part(), None);
+    assert!(matches!(
+        DynamicModel::from_state(
+            &TowedSystem::default_system(),
+            DynamicOptions::default(),
+            &saved,
+            0.0
+        ),
+        Err(DynamicError::BadState { .. })
+    ));
+}
+
+#[test]
 fn bad_inputs_are_typed_errors() {
     let c = condition(15.0, 0.0, 400.0);
     let mut model = start(&c);

@@ -12,13 +12,15 @@
 //!       flags: speed warning given u8, has solution u8, initial outputs current u8
 //!       (version 2) envelope warnings given 3 x u8 (speed, turn rate, cable payed out),
 //!           metamodel digest u64 (0: none)
+//!       (version 3) dynamic model option (u32 count + count x f64 of its flat state, then
+//!           its internal step f64)
 //! option = u8 0/1 then the value if 1.
 //! ```
 //!
 //! f64s are stored by their bits, so a restored state steps bit-identically. A new field means
 //! a new format version; old versions are rejected with a message, not misread.
 
-use super::instance::{ModelState, Value};
+use super::instance::{DynamicSnapshot, ModelState, Value};
 use super::state_machine::MachineState;
 use super::variables::{VARIABLES, ValueType};
 use crate::steady::WarmStart;
@@ -29,7 +31,7 @@ use crate::turn_rate::{
 /// First bytes of every serialized state.
 pub const MAGIC: &[u8; 8] = b"TOWSIMFS";
 /// The format version written.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 const HEADER_LEN: usize = 8 + 4 + 8;
 
 struct Writer(Vec<u8>);
@@ -120,6 +122,14 @@ pub fn serialize(state: &ModelState) -> Vec<u8> {
         w.bool(given);
     }
     w.0.extend_from_slice(&state.metamodel_digest.to_le_bytes());
+    w.bool(state.dynamic.is_some());
+    if let Some(dynamic) = &state.dynamic {
+        w.u32(dynamic.state.len() as u32);
+        for x in &dynamic.state {
+            w.f64(*x);
+        }
+        w.f64(dynamic.max_internal_step);
+    }
 
     let body = w.0;
     let mut out = Vec::with_capacity(HEADER_LEN + body.len());
@@ -188,6 +198,12 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
         return Err("not a towsim FMU state (wrong magic number)".into());
     }
     let version = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]);
+    if version < FORMAT_VERSION {
+        return Err(format!(
+            "FMU state format version {version} was written by an older towsim and is not \
+             supported (allowed: {FORMAT_VERSION}); save the state again with this FMU"
+        ));
+    }
     if version != FORMAT_VERSION {
         return Err(format!(
             "FMU state format version {version} is not supported (allowed: {FORMAT_VERSION})"
@@ -303,6 +319,27 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
         initial_outputs_current: r.bool()?,
         envelope_warnings_given: [r.bool()?, r.bool()?, r.bool()?],
         metamodel_digest: u64::from_le_bytes(r.array()?),
+        dynamic: if r.bool()? {
+            let n = r.u32()? as usize;
+            // Each real takes 8 bytes: a count the bytes cannot hold is refused before
+            // anything is allocated for it.
+            if n.saturating_mul(8) > r.bytes.len() - r.at {
+                return Err(format!(
+                    "dynamic model state of {n} reals is longer than the bytes left ({})",
+                    r.bytes.len() - r.at
+                ));
+            }
+            let mut values = Vec::with_capacity(n);
+            for _ in 0..n {
+                values.push(r.f64()?);
+            }
+            Some(DynamicSnapshot {
+                state: values,
+                max_internal_step: r.f64()?,
+            })
+        } else {
+            None
+        },
     };
     if r.at != r.bytes.len() {
         return Err(format!(
@@ -342,6 +379,10 @@ mod tests {
         s.has_solution = true;
         s.envelope_warnings_given = [true, false, true];
         s.metamodel_digest = 0x0123_4567_89ab_cdef;
+        s.dynamic = Some(DynamicSnapshot {
+            state: vec![1.5, -0.0, 3e300, 7.25],
+            max_internal_step: 1.86e-3,
+        });
         s
     }
 
@@ -371,6 +412,13 @@ mod tests {
         let mut bad = bytes.clone();
         bad[8] = 99;
         assert!(deserialize(&bad).unwrap_err().contains("version 99"));
+        let mut old = bytes.clone();
+        old[8] = 2;
+        let message = deserialize(&old).unwrap_err();
+        assert!(
+            message.contains("version 2") && message.contains("older"),
+            "{message}"
+        );
         let mut bad = bytes.clone();
         bad.push(0);
         assert!(deserialize(&bad).unwrap_err().contains("length"));

@@ -9,11 +9,14 @@
 use super::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE, density_ratio};
 use super::state_machine::{Call, MachineState, is_allowed, may_set};
 use super::variables::{
-    self, Causality, FAST_DH_PAPER_DEGREE2, FAST_DH_TABLE, MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST,
-    SOURCE_HEADING, SOURCE_YAW_RATE, STATUS_INPUT_OUT_OF_RANGE, STATUS_NOT_CONVERGED, STATUS_OK,
-    Start, ValueType, VarId, Variable,
+    self, Causality, FAST_DH_PAPER_DEGREE2, FAST_DH_TABLE, MODE_DYNAMIC, MODE_FAST, SOURCE_HEADING,
+    SOURCE_YAW_RATE, STATUS_INPUT_OUT_OF_RANGE, STATUS_NOT_CONVERGED, STATUS_OK, Start, ValueType,
+    VarId, Variable,
 };
 use super::{LogCategory, Status};
+use crate::dynamic::{
+    DynamicError, DynamicInputs, DynamicModel, DynamicOptions, DynamicOutputs, Steering,
+};
 use crate::error::SolveError;
 use crate::metamodel::{HeadingDifferenceModel, Metamodel, MetamodelError};
 use crate::steady::{Condition, SteadySolution, SteadySolver, WarmStart};
@@ -79,6 +82,27 @@ pub struct ModelState {
     /// Fast mode: FNV-1a digest of the metamodel file the outputs come from (0: none yet), so
     /// that a state restored over a different metamodel file is refused instead of continued.
     pub metamodel_digest: u64,
+    /// Dynamic mode: the time-domain model's state after the last step (or the start); `None`
+    /// before it has started.
+    pub dynamic: Option<DynamicSnapshot>,
+}
+
+/// The time-domain model's whole state, as an FMU state keeps it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynamicSnapshot {
+    /// [`DynamicModel::state_to_vec`]: time, ship, winch, mesh, positions and velocities (SI).
+    pub state: Vec<f64>,
+    /// The model's internal step [s] ([`DynamicModel::max_internal_step`]).
+    pub max_internal_step: f64,
+}
+
+impl DynamicSnapshot {
+    fn of(model: &DynamicModel) -> DynamicSnapshot {
+        DynamicSnapshot {
+            state: model.state_to_vec(),
+            max_internal_step: model.max_internal_step(),
+        }
+    }
 }
 
 /// The inputs fast mode clamps into the metamodel's envelope.
@@ -115,6 +139,21 @@ impl ModelOutputs {
             body_yaw: s.body_yaw,
             body_speed: s.body_speed,
             towpoint_tension: s.towpoint_tension,
+        }
+    }
+
+    /// From the time-domain model's outputs.
+    fn from_dynamic(o: &DynamicOutputs) -> ModelOutputs {
+        ModelOutputs {
+            heading_difference: o.heading_difference,
+            body_depth: o.body_depth,
+            body_trail: o.body_trail,
+            body_cross_trail: o.body_cross_trail,
+            body_roll: o.body_roll,
+            body_pitch: o.body_pitch,
+            body_yaw: o.body_yaw,
+            body_speed: o.body_speed,
+            towpoint_tension: o.towpoint_tension,
         }
     }
 
@@ -178,6 +217,7 @@ impl ModelState {
             initial_outputs_current: false,
             envelope_warnings_given: [false; 3],
             metamodel_digest: 0,
+            dynamic: None,
         }
     }
 
@@ -238,6 +278,10 @@ pub struct Instance {
     /// Fast mode's metamodel, checked against the solver's system (dropped when that is
     /// rebuilt).
     metamodel: Option<Arc<LoadedMetamodel>>,
+    /// Dynamic mode: the running time-domain model, in step with `state.dynamic` while it is
+    /// `Some` (dropped when a state is restored or the system rebuilt, and then rebuilt from
+    /// `state.dynamic`).
+    dynamic_model: Option<DynamicModel>,
     /// The built-in system, for range checks before a system file is read.
     default_system: TowedSystem,
 }
@@ -277,6 +321,7 @@ impl Instance {
             state: ModelState::start(),
             solver: None,
             metamodel: None,
+            dynamic_model: None,
             default_system: TowedSystem::default_system(),
         }
     }
@@ -421,6 +466,7 @@ impl Instance {
         // A system or metamodel file may have changed on disk: read it again.
         self.solver = None;
         self.metamodel = None;
+        self.dynamic_model = None;
         Status::Ok
     }
 
@@ -673,6 +719,7 @@ impl Instance {
             return Ok(());
         }
         self.metamodel = None;
+        self.dynamic_model = None;
         let key = SystemKey {
             system_file: self.state.string(VarId::SystemFile).to_string(),
             ship_length: self.state.real(VarId::ShipLength).to_bits(),
@@ -721,12 +768,6 @@ impl Instance {
     /// system.
     fn check_model_ready(&mut self) -> Result<(), String> {
         let mode = self.state.integer(VarId::Mode);
-        if mode == MODE_DYNAMIC {
-            return Err(format!(
-                "mode = dynamic ({mode}) is not implemented yet (allowed for now: fast = \
-                 {MODE_FAST}, accurate = {MODE_ACCURATE})"
-            ));
-        }
         self.ensure_solver()?;
         if mode == MODE_FAST {
             self.ensure_metamodel()?;
@@ -848,8 +889,11 @@ impl Instance {
 
     /// One model evaluation at the front end's estimate in the current mode.
     fn evaluate(&mut self, estimate: &TurnRateEstimate) -> Status {
-        if self.state.integer(VarId::Mode) == MODE_FAST {
+        let mode = self.state.integer(VarId::Mode);
+        if mode == MODE_FAST {
             self.evaluate_metamodel(estimate)
+        } else if mode == MODE_DYNAMIC {
+            self.start_dynamic(estimate.raw_rate)
         } else {
             self.solve_and_apply(estimate)
         }
@@ -876,6 +920,8 @@ impl Instance {
         self.state.has_solution = false;
         self.state.speed_warning_given = false;
         self.state.envelope_warnings_given = [false; 3];
+        self.state.dynamic = None;
+        self.dynamic_model = None;
         self.state.metamodel_digest = match (&self.metamodel, self.state.integer(VarId::Mode)) {
             (Some(m), MODE_FAST) => m.digest,
             _ => 0,
@@ -911,6 +957,13 @@ impl Instance {
         }
         if let Err(message) = self.check_model_ready() {
             return self.error(&message);
+        }
+        if self.state.integer(VarId::Mode) == MODE_DYNAMIC {
+            let status = self.step_dynamic(h);
+            if status <= Status::Warning {
+                self.state.time = t + h;
+            }
+            return status;
         }
         let scope = self.scope();
         let s = &self.state;
@@ -1174,7 +1227,193 @@ impl Instance {
             return self.error("fmi2SetFMUstate: the state does not belong to this FMU");
         }
         self.state = state.clone();
+        // The running model (if any) is rebuilt from the restored state at the next step.
+        self.dynamic_model = None;
         Status::Ok
+    }
+
+    /// Dynamic mode: starts the time-domain model in the steady configuration of the inputs
+    /// as they stand, with the ship turning at `rate` [rad/s] (0 with the heading source: one
+    /// sample gives no rate), and sets the outputs from it. Below the steady solver's minimum
+    /// speed there is no steady start: the outputs are held with `status` 1 (contract, Bad
+    /// input), and every step tries again until the speed allows a start.
+    fn start_dynamic(&mut self, rate: f64) -> Status {
+        let s = &self.state;
+        let condition = Condition {
+            ship_speed: s.real(VarId::ShipSpeed),
+            turn_rate: rate,
+            cable_payed_out: s.real(VarId::CablePayedOut),
+        };
+        let heading = s.real(VarId::ShipHeading);
+        let Some((_, solver)) = &self.solver else {
+            return self.error("internal: the system is not built");
+        };
+        self.state.set_real(VarId::TurnRate, rate);
+        let minimum = solver.options().minimum_speed;
+        if condition.ship_speed < minimum {
+            let status = self.hold_for_low_speed(condition.ship_speed, minimum);
+            self.update_body_heading();
+            return status;
+        }
+        let started = DynamicModel::start(
+            solver.system(),
+            DynamicOptions::default(),
+            &condition,
+            heading,
+        );
+        match started {
+            Ok(model) => {
+                self.log(
+                    Status::Ok,
+                    LogCategory::Events,
+                    &format!(
+                        "dynamic model started at {} m/s, {} rad/s, {} m payed out: {} nodes, \
+                         internal step {} s",
+                        condition.ship_speed,
+                        condition.turn_rate,
+                        condition.cable_payed_out,
+                        model.node_count(),
+                        model.max_internal_step()
+                    ),
+                );
+                self.dynamic_model = Some(model);
+                self.apply_dynamic_outputs()
+            }
+            Err(e) => self.dynamic_failure(e),
+        }
+    }
+
+    /// Dynamic mode, fmi2DoStep over `h` [s]: advances the time-domain model with the inputs
+    /// as set (the ship steered by `ship.heading` or `ship.yawRate` per `turnRateSource`, the
+    /// winch following `cablePayedOut`), rebuilding it first from the FMU state if one was
+    /// restored. A model that could not start yet tries to start from the inputs now.
+    fn step_dynamic(&mut self, h: f64) -> Status {
+        if self.dynamic_model.is_none() {
+            let Some(snapshot) = &self.state.dynamic else {
+                let rate = if self.state.integer(VarId::TurnRateSource) == SOURCE_YAW_RATE {
+                    self.state.real(VarId::ShipYawRate)
+                } else {
+                    0.0
+                };
+                return self.start_dynamic(rate);
+            };
+            let Some((_, solver)) = &self.solver else {
+                return self.error("internal: the system is not built");
+            };
+            match DynamicModel::from_state(
+                solver.system(),
+                DynamicOptions::default(),
+                &snapshot.state,
+                snapshot.max_internal_step,
+            ) {
+                Ok(model) => self.dynamic_model = Some(model),
+                Err(e) => return self.dynamic_failure(e),
+            }
+        }
+        let s = &self.state;
+        let steering = if s.integer(VarId::TurnRateSource) == SOURCE_YAW_RATE {
+            Steering::YawRate(s.real(VarId::ShipYawRate))
+        } else {
+            Steering::Heading(s.real(VarId::ShipHeading))
+        };
+        let inputs = DynamicInputs {
+            ship_speed: s.real(VarId::ShipSpeed),
+            steering,
+            cable_payed_out: s.real(VarId::CablePayedOut),
+        };
+        let Some(model) = self.dynamic_model.as_mut() else {
+            return self.error("internal: the dynamic model is not built");
+        };
+        match model.advance(&inputs, h) {
+            Ok(()) => self.apply_dynamic_outputs(),
+            Err(e) => {
+                let part = model.non_finite_part();
+                let status = self.dynamic_failure_in(e, part);
+                // A model that failed part-way is not continued; the FMU state keeps the last
+                // good one.
+                self.dynamic_model = None;
+                status
+            }
+        }
+    }
+
+    /// Sets the outputs from the running time-domain model and keeps its state in the FMU
+    /// state; `turnRate` is the ship's yaw rate the model used.
+    fn apply_dynamic_outputs(&mut self) -> Status {
+        let Some(model) = &self.dynamic_model else {
+            return self.error("internal: the dynamic model is not built");
+        };
+        let outputs = ModelOutputs::from_dynamic(&model.outputs());
+        let rate = model.ship_yaw_rate();
+        self.state.dynamic = Some(DynamicSnapshot::of(model));
+        self.state.set_real(VarId::TurnRate, rate);
+        self.apply_outputs(&outputs, self.state.real(VarId::ShipSpeed));
+        self.state.has_solution = true;
+        self.state.speed_warning_given = false;
+        self.state.values[VarId::Status.index()] = Value::Integer(STATUS_OK);
+        self.update_body_heading();
+        Status::Ok
+    }
+
+    fn dynamic_failure(&mut self, e: DynamicError) -> Status {
+        self.dynamic_failure_in(e, None)
+    }
+
+    /// The FMU's answer to a typed error of the time-domain model (contract, Bad input);
+    /// `part` says what became non-finite, if that is known.
+    fn dynamic_failure_in(&mut self, e: DynamicError, part: Option<String>) -> Status {
+        match e {
+            DynamicError::InvalidInput {
+                name,
+                value,
+                allowed,
+            } => {
+                let heading_source = self.state.integer(VarId::TurnRateSource) != SOURCE_YAW_RATE;
+                let (variable, unit) = match name {
+                    "ship speed [m/s]" => ("ship.speed", "m/s"),
+                    "ship heading [rad]" => ("ship.heading", "rad"),
+                    "yaw rate [rad/s]" if heading_source => (
+                        "the turn rate from ship.heading over the step (the heading change \
+                         over communicationStepSize)",
+                        "rad/s",
+                    ),
+                    "yaw rate [rad/s]" => ("ship.yawRate", "rad/s"),
+                    "cable payed out [m]" => ("cablePayedOut", "m"),
+                    other => (other, ""),
+                };
+                self.error(&format!(
+                    "dynamic mode: {variable} = {value} {unit} is outside the allowed range \
+                     {allowed} {unit} of the time-domain model"
+                ))
+            }
+            DynamicError::NotFinite { time } => self.error(&format!(
+                "dynamic mode: the time-domain model's state became non-finite ({}) at model \
+                 time {time} s, in the step from t = {} s; the last good state is kept in the \
+                 FMU state",
+                part.unwrap_or_else(|| "which part is not known".into()),
+                self.state.time
+            )),
+            DynamicError::Start(SolveError::SpeedTooLow { speed, minimum }) => {
+                let status = self.hold_for_low_speed(speed, minimum);
+                self.update_body_heading();
+                status
+            }
+            DynamicError::Start(
+                e @ (SolveError::NonConvergence { .. } | SolveError::NoSteadyConfiguration { .. }),
+            ) => {
+                self.state.values[VarId::Status.index()] = Value::Integer(STATUS_NOT_CONVERGED);
+                self.update_body_heading();
+                self.warning(&format!(
+                    "dynamic mode: no steady configuration to start from at ship.speed = {} \
+                     m/s, cablePayedOut = {} m: {e}; the last good outputs are held (status = \
+                     2) and the next step tries again",
+                    self.state.real(VarId::ShipSpeed),
+                    self.state.real(VarId::CablePayedOut)
+                ))
+            }
+            e @ (DynamicError::Start(SolveError::InvalidCondition { .. })
+            | DynamicError::BadState { .. }) => self.error(&format!("dynamic mode: {e}")),
+        }
     }
 }
 
@@ -1366,14 +1605,213 @@ mod tests {
         );
     }
 
-    #[test]
-    fn dynamic_mode_fails_at_exit_initialization_as_not_implemented() {
+    /// An initialised dynamic-mode instance with turn-rate `source` at `yaw_rate` [rad/s],
+    /// default speed (15 kn) and cable (520 ft).
+    fn dynamic_instance(source: i32, yaw_rate: f64) -> (Instance, Messages) {
         let (mut inst, messages) = instance();
         assert_eq!(inst.set_integer(vr(VarId::Mode), MODE_DYNAMIC), Status::Ok);
+        assert_eq!(
+            inst.set_integer(vr(VarId::TurnRateSource), source),
+            Status::Ok
+        );
+        assert_eq!(inst.set_real(vr(VarId::ShipYawRate), yaw_rate), Status::Ok);
         inst.enter_initialization_mode();
-        assert_eq!(inst.exit_initialization_mode(), Status::Error);
-        assert!(last_message(&messages).contains("not implemented yet"));
-        assert_eq!(inst.machine_state(), MachineState::InitializationMode);
+        assert_eq!(
+            inst.exit_initialization_mode(),
+            Status::Ok,
+            "{}",
+            last_message(&messages)
+        );
+        (inst, messages)
+    }
+
+    /// Every output, by its bits.
+    fn output_bits(inst: &Instance) -> Vec<u64> {
+        variables::VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| match inst.state.values[v.id.index()] {
+                Value::Real(x) => x.to_bits(),
+                Value::Integer(i) => i as u64,
+                _ => 0,
+            })
+            .collect()
+    }
+
+    /// Steps `inst` over `duration` [s] in steps of 0.2 s, turning the heading input at
+    /// `rate` [rad/s] (heading source) and setting `ship.yawRate` to it; DH [deg] after each.
+    fn run_turn(inst: &mut Instance, duration: f64, rate: f64) -> Vec<(f64, f64)> {
+        let h = 0.2;
+        let mut out = Vec::new();
+        for _ in 0..(duration / h).round() as usize {
+            let t = inst.time();
+            let heading = inst.state.real(VarId::ShipHeading) + rate * h;
+            assert_eq!(inst.set_real(vr(VarId::ShipHeading), heading), Status::Ok);
+            assert_eq!(inst.set_real(vr(VarId::ShipYawRate), rate), Status::Ok);
+            assert_eq!(inst.do_step(t, h), Status::Ok);
+            out.push((
+                inst.time(),
+                inst.state
+                    .real(VarId::HeadingDifferenceSymmetric)
+                    .to_degrees(),
+            ));
+        }
+        out
+    }
+
+    #[test]
+    fn dynamic_mode_initialises_and_constant_inputs_keep_heading_difference_for_a_minute() {
+        let rate = 0.5f64.to_radians();
+        let (mut inst, _) = dynamic_instance(SOURCE_YAW_RATE, rate);
+        let dh0 = inst
+            .state
+            .real(VarId::HeadingDifferenceSymmetric)
+            .to_degrees();
+        assert!(dh0 > 0.5, "a starboard turn gives a positive DH, {dh0} deg");
+        assert_eq!(inst.state.integer(VarId::Status), STATUS_OK);
+        assert_eq!(inst.state.real(VarId::TurnRate), rate);
+        // Version B: the offset is added in the same place as in the other modes.
+        let offset = inst.state.real(VarId::StaticOffset);
+        let dh = inst.state.real(VarId::HeadingDifference);
+        assert!((dh - (dh0.to_radians() + offset)).abs() < 1e-15);
+        let depth = inst.state.real(VarId::BodyDepth);
+        assert!(depth > 10.0 && depth < 100.0, "depth {depth} m");
+        assert!(inst.state.real(VarId::BodyTrail) > 50.0);
+        assert!(inst.state.real(VarId::CableTowpointTension) > 1e3);
+        assert!((inst.state.real(VarId::BodySpeed) - 15.0 * KNOT).abs() < 2.0);
+        let history = run_turn(&mut inst, 60.0, rate);
+        for (t, dh) in history {
+            assert!(
+                (dh - dh0).abs() < 0.01,
+                "DH {dh} deg at {t} s, {dh0} at the start"
+            );
+        }
+        assert_eq!(inst.state.real(VarId::TurnRate), rate);
+        assert!((inst.time() - 60.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn dynamic_turn_builds_up_over_scope_over_speed_and_settles_near_accurate_mode() {
+        let (mut dynamic, _) = dynamic_instance(SOURCE_HEADING, 0.0);
+        let (mut accurate, messages) = instance();
+        accurate.set_integer(vr(VarId::Mode), variables::MODE_ACCURATE);
+        accurate.enter_initialization_mode();
+        assert_eq!(
+            accurate.exit_initialization_mode(),
+            Status::Ok,
+            "{}",
+            last_message(&messages)
+        );
+        let straight = dynamic
+            .state
+            .real(VarId::HeadingDifferenceSymmetric)
+            .to_degrees();
+        assert!(straight.abs() < 0.01, "straight tow DH {straight} deg");
+        let rate = 1f64.to_radians();
+        let history = run_turn(&mut dynamic, 150.0, rate);
+        run_turn(&mut accurate, 150.0, rate);
+        let last = history.last().unwrap().1;
+        let reference = accurate
+            .state
+            .real(VarId::HeadingDifferenceSymmetric)
+            .to_degrees();
+        assert!(
+            (last - reference).abs() < 0.5,
+            "dynamic {last} deg, accurate {reference} deg"
+        );
+        assert!((dynamic.state.real(VarId::TurnRate) - rate).abs() < 1e-9);
+        // 63 % of the change within a few times scope / speed.
+        let scope = 510.0 * FOOT;
+        let transit = scope / (15.0 * KNOT);
+        let t63 = history
+            .iter()
+            .find(|(_, dh)| *dh >= straight + 0.63 * (last - straight))
+            .unwrap()
+            .0;
+        assert!(
+            t63 > 0.2 * transit && t63 < 2.0 * transit,
+            "63 % after {t63} s, scope / speed = {transit} s"
+        );
+        let body = dynamic.state.real(VarId::BodyHeading);
+        let ship = dynamic.state.real(VarId::ShipHeading);
+        let dh = dynamic.state.real(VarId::HeadingDifference);
+        assert!((body - (ship - dh)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn dynamic_port_and_starboard_turns_mirror() {
+        let mut results = Vec::new();
+        for rate in [0.8f64.to_radians(), -0.8f64.to_radians()] {
+            let (mut inst, _) = dynamic_instance(SOURCE_YAW_RATE, 0.0);
+            let history = run_turn(&mut inst, 40.0, rate);
+            results.push((
+                history,
+                inst.state.real(VarId::BodyCrossTrail),
+                inst.state.real(VarId::BodyDepth),
+            ));
+        }
+        let (port, starboard) = (&results[1], &results[0]);
+        for (p, s) in port.0.iter().zip(&starboard.0) {
+            assert!((p.1 + s.1).abs() < 1e-5, "DH {} and {} deg", s.1, p.1);
+        }
+        assert!(starboard.0.last().unwrap().1 > 1.0);
+        assert!((port.1 + starboard.1).abs() < 1e-4);
+        assert!((port.2 - starboard.2).abs() < 1e-4);
+    }
+
+    #[test]
+    fn dynamic_state_restored_into_a_new_instance_steps_bit_identically() {
+        let (mut inst, _) = dynamic_instance(SOURCE_HEADING, 0.0);
+        run_turn(&mut inst, 10.0, 1f64.to_radians());
+        let bytes = super::super::fmu_state::serialize(&inst.get_state());
+        let saved = super::super::fmu_state::deserialize(&bytes).unwrap();
+        assert_eq!(saved, inst.get_state());
+        assert!(saved.dynamic.is_some());
+        run_turn(&mut inst, 5.0, 0.5f64.to_radians());
+        let expected = output_bits(&inst);
+        // A fresh instance that never started a model, and the same one rewound.
+        let (mut fresh, _) = instance();
+        assert_eq!(fresh.set_state(&saved), Status::Ok);
+        run_turn(&mut fresh, 5.0, 0.5f64.to_radians());
+        assert_eq!(output_bits(&fresh), expected);
+        assert_eq!(inst.set_state(&saved), Status::Ok);
+        run_turn(&mut inst, 5.0, 0.5f64.to_radians());
+        assert_eq!(output_bits(&inst), expected);
+        assert_eq!(inst.get_state(), fresh.get_state());
+    }
+
+    #[test]
+    fn dynamic_mode_rejects_a_yaw_rate_beyond_the_model_with_value_and_range() {
+        let (mut inst, messages) = dynamic_instance(SOURCE_YAW_RATE, 0.0);
+        inst.set_real(vr(VarId::ShipYawRate), 0.5);
+        assert_eq!(inst.do_step(0.0, 0.2), Status::Error);
+        let message = last_message(&messages);
+        assert!(
+            message.contains("ship.yawRate = 0.5 rad/s") && message.contains("0.1745"),
+            "{message}"
+        );
+        let (mut inst, messages) = dynamic_instance(SOURCE_HEADING, 0.0);
+        inst.set_real(vr(VarId::ShipHeading), 1.0);
+        assert_eq!(inst.do_step(0.0, 0.2), Status::Error);
+        assert!(last_message(&messages).contains("ship.heading"));
+    }
+
+    #[test]
+    fn dynamic_mode_below_the_minimum_speed_holds_then_starts_when_the_speed_allows() {
+        let (mut inst, messages) = instance();
+        inst.set_integer(vr(VarId::Mode), MODE_DYNAMIC);
+        inst.set_real(vr(VarId::ShipSpeed), 0.0);
+        inst.enter_initialization_mode();
+        assert_eq!(inst.exit_initialization_mode(), Status::Warning);
+        assert!(last_message(&messages).contains("ship.speed = 0"));
+        assert_eq!(inst.state.integer(VarId::Status), STATUS_INPUT_OUT_OF_RANGE);
+        assert_eq!(inst.do_step(0.0, 0.2), Status::Ok);
+        assert_eq!(inst.state.integer(VarId::Status), STATUS_INPUT_OUT_OF_RANGE);
+        inst.set_real(vr(VarId::ShipSpeed), 10.0 * KNOT);
+        assert_eq!(inst.do_step(0.2, 0.2), Status::Ok);
+        assert_eq!(inst.state.integer(VarId::Status), STATUS_OK);
+        assert!(inst.state.real(VarId::BodyDepth) > 10.0);
+        assert_eq!(inst.do_step(0.4, 0.2), Status::Ok);
     }
 
     #[test]
