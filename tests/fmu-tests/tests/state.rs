@@ -92,6 +92,64 @@ fn deserialized_state_continues_bit_identically_in_another_instance() {
     assert_eq!(fly(&mut restored, &maneuver, CONTINUE_STEPS), expected);
 }
 
+/// `mode = dynamic` in the modelDescription's `TowMode` enumeration.
+const MODE_DYNAMIC: i32 = 3;
+
+/// Initializes `slave` in dynamic mode at the trial operating point (15 kn, 520 ft), turn rate
+/// from the heading.
+fn start_dynamic_trial(slave: &mut Slave) {
+    slave.set_integer("mode", MODE_DYNAMIC).expect("set mode");
+    slave
+        .set_integer("turnRateSource", TURN_RATE_FROM_HEADING)
+        .expect("set turnRateSource");
+    slave.initialize();
+}
+
+#[test]
+fn dynamic_mode_state_deserialized_into_another_instance_continues_bit_identically() {
+    let fmu = Fmu::load_packaged();
+    let maneuver = turn();
+    let mut original = fmu.instantiate("dynamic-serialize-from");
+    start_dynamic_trial(&mut original);
+    // 20 s straight and 10 s into the turn: the lines are on the move.
+    fly(&mut original, &maneuver, SAVE_AFTER_STEPS);
+    let saved_at = original.time();
+    let state = original.instance.get_fmu_state().expect("fmi2GetFMUstate");
+    let bytes = original
+        .instance
+        .serialize_fmu_state(&state)
+        .expect("fmi2SerializeFMUstate");
+    let expected = fly(&mut original, &maneuver, CONTINUE_STEPS);
+    assert!(expected.iter().all(|(_, status)| *status == 0));
+
+    // Rewound in the same instance.
+    original
+        .instance
+        .set_fmu_state(&state)
+        .ok()
+        .expect("fmi2SetFMUstate");
+    original.rewind(saved_at);
+    assert_eq!(fly(&mut original, &maneuver, CONTINUE_STEPS), expected);
+
+    // Another instance, started elsewhere: the model comes from the bytes.
+    let mut restored = fmu.instantiate("dynamic-serialize-into");
+    start_dynamic_trial(&mut restored);
+    restored
+        .set_real("ship.heading", rad(123.0))
+        .expect("set ship.heading");
+    let state = restored
+        .instance
+        .deserialize_fmu_state(&bytes)
+        .expect("fmi2DeSerializeFMUstate");
+    restored
+        .instance
+        .set_fmu_state(&state)
+        .ok()
+        .expect("fmi2SetFMUstate");
+    restored.rewind(saved_at);
+    assert_eq!(fly(&mut restored, &maneuver, CONTINUE_STEPS), expected);
+}
+
 /// Parameters and inputs whose start values fmi2Reset must restore (fmu-interface.md).
 const START_VALUE_NAMES: [&str; 5] = [
     "ship.speed",
