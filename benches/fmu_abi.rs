@@ -1,7 +1,9 @@
 //! FMU speed through the C ABI: the cdylib (`target/release/libtowsim.so`, built by
 //! `cargo bench` itself) loaded with libloading and driven as an importer would.
 //! Targets: accurate-mode `fmi2DoStep`, warm, at most 0.5 ms median; fast-mode `fmi2DoStep`
-//! at most 2 us median; instantiate + initialise at most 20 ms.
+//! at most 2 us median; instantiate + initialise at most 20 ms. Dynamic-mode `fmi2DoStep` over
+//! the production system's 0.2 s step is measured and reported (no target: it is the
+//! time-domain model's cost, about 100 internal steps).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use libloading::{Library, Symbol};
@@ -42,6 +44,7 @@ const SHIP_HEADING: c_uint = 101;
 const SHIP_YAW_RATE: c_uint = 102;
 const FAST: c_int = 1;
 const ACCURATE: c_int = 2;
+const DYNAMIC: c_int = 3;
 const HEADING_SOURCE: c_int = 1;
 const YAW_RATE_SOURCE: c_int = 2;
 const CO_SIMULATION: c_int = 1;
@@ -198,6 +201,23 @@ fn fmu_abi(c: &mut Criterion) {
             })
         },
     );
+    fmu.free(instance);
+
+    // Dynamic mode over the production system's 0.2 s communication step, in a steady
+    // 1 deg/s turn with a slowly varying yaw rate.
+    let instance = fmu.initialised_in(DYNAMIC, YAW_RATE_SOURCE, 1f64.to_radians());
+    let mut time = 0.0;
+    c.bench_function("fmi2DoStep dynamic, 0.2 s step, 1 deg/s turn", |b| {
+        b.iter(|| {
+            let rate = (1.0 + 0.01 * (time * 0.1f64).sin()).to_radians();
+            // SAFETY: a live component; one value for one reference.
+            unsafe {
+                assert_eq!(set_real(instance, &SHIP_YAW_RATE, 1, &rate), 0);
+                assert_eq!(do_step(instance, time, step, 1), 0);
+            }
+            time += step;
+        })
+    });
     fmu.free(instance);
 }
 

@@ -13,6 +13,7 @@ from fmpy import simulate_fmu
 from conftest import (
     FOOT,
     MODE_ACCURATE,
+    MODE_DYNAMIC,
     STEP,
     TRIAL_CABLE_PAYED_OUT,
     TRIAL_SPEED,
@@ -162,3 +163,31 @@ def test_heading_crossing_north_gives_no_spike(fmu_path):
     difference = np.angle(np.exp(1j * (from_wrapped["body.heading"] - from_unwrapped["body.heading"])))
     np.testing.assert_allclose(difference, 0.0, atol=1e-9)
     assert np.all(from_wrapped["status"] == 0)
+
+
+def test_dynamic_mode_agrees_with_accurate_mode_in_the_steady_part_of_a_turn(fmu_path):
+    # 20 s straight, then 1 deg/s to starboard; the time-domain model settles within a few
+    # transit times (scope / speed is about 20 s) on the steady solution of its own (slightly
+    # elastic) lines, within a few hundredths of a degree of the inextensible solver.
+    rate = math.radians(1.0)
+    rows = [(0.0, 0.0), (20.0, 0.0), (20.0, rate), (200.0, rate)]
+    results = {
+        mode: simulate(
+            fmu_path, 200.0, signals(["ship.yawRate"], rows), TURN_RATE_FROM_YAW_RATE, mode=mode
+        )
+        for mode in (MODE_ACCURATE, MODE_DYNAMIC)
+    }
+    dynamic, accurate = results[MODE_DYNAMIC], results[MODE_ACCURATE]
+    assert np.all(dynamic["status"] == 0)
+    steady_part = dynamic["time"] >= 150.0
+    assert np.any(steady_part)
+    for output, tolerance in [("headingDifferenceSymmetric", math.radians(0.1)), ("headingDifference", math.radians(0.1))]:
+        difference = np.abs(dynamic[output][steady_part] - accurate[output][steady_part])
+        assert difference.max() < tolerance, output
+    depth_ratio = dynamic["body.depth"][steady_part] / accurate["body.depth"][steady_part]
+    assert np.all(np.abs(depth_ratio - 1.0) < 0.01)
+    assert dynamic["turnRate"][-1] == pytest.approx(rate, abs=1e-12)
+    # The turn builds up in the model's own time: DH is still short of its final value
+    # 5 s into the turn, where accurate mode (filter off) has it already.
+    early = np.searchsorted(dynamic["time"], 25.0)
+    assert dynamic["headingDifferenceSymmetric"][early] < 0.9 * accurate["headingDifferenceSymmetric"][early]
