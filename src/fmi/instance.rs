@@ -1815,6 +1815,28 @@ mod tests {
     }
 
     #[test]
+    fn running_dynamic_model_goes_on_through_a_stop_and_tows_again() {
+        let (mut inst, _) = dynamic_instance(SOURCE_HEADING, 0.0);
+        run_turn(&mut inst, 10.0, 0.0);
+        let towed_depth = inst.state.real(VarId::BodyDepth);
+        inst.set_real(vr(VarId::ShipSpeed), 0.0);
+        run_turn(&mut inst, 30.0, 0.0);
+        assert_eq!(inst.state.integer(VarId::Status), STATUS_OK);
+        let stopped_depth = inst.state.real(VarId::BodyDepth);
+        assert!(
+            stopped_depth > towed_depth,
+            "the body sinks when the ship stops: {towed_depth} m -> {stopped_depth} m"
+        );
+        inst.set_real(vr(VarId::ShipSpeed), 15.0 * KNOT);
+        run_turn(&mut inst, 120.0, 0.0);
+        let depth = inst.state.real(VarId::BodyDepth);
+        assert!(
+            (depth - towed_depth).abs() < 0.01 * towed_depth,
+            "{depth} m after towing again, {towed_depth} m before"
+        );
+    }
+
+    #[test]
     fn missing_system_file_fails_at_exit_initialization_naming_the_file() {
         let (mut inst, messages) = instance();
         inst.set_string(vr(VarId::SystemFile), "/nonexistent/system.toml");
