@@ -145,7 +145,8 @@ impl Fmu {
             assert_eq!(set_real(c, &SHIP_YAW_RATE, 1, &yaw_rate), 0);
             assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), 0);
             assert_eq!(enter(c), 0);
-            assert_eq!(exit(c), 0);
+            let status = exit(c);
+            assert_eq!(status, 0, "fmi2ExitInitializationMode in mode {mode}");
             c
         }
     }
