@@ -306,16 +306,7 @@ impl SteadySolver {
             };
             return Ok((solution, shape));
         }
-        let warm = WarmStart {
-            radius_offset: f64::NAN,
-            towpoint_radius: f64::NAN,
-            attitude: [0.0, straight.attitude.pitch, 0.0],
-            tail_radius_offset: f64::NAN,
-            tail_polar_angle: f64::NAN,
-            turn_sign: 0.0,
-            horizontal_scope: straight.solution.body_trail,
-            radius_slope: f64::NAN,
-        };
+        let warm = straight.cold_warm_start();
         let (solution, _, trial) = model.turn_with_trial(condition, &warm)?;
         let frame = Frame::Turn {
             yaw_rate: condition.turn_rate,
@@ -365,19 +356,9 @@ impl SteadySolver {
         let warm = match warm {
             Some(w) if w.horizontal_scope.is_finite() => w,
             // Cold: the straight-tow solution gives the first guesses.
-            _ => {
-                let straight = model.straight(condition, Attitude::default())?;
-                WarmStart {
-                    radius_offset: f64::NAN,
-                    towpoint_radius: f64::NAN,
-                    attitude: [0.0, straight.attitude.pitch, 0.0],
-                    tail_radius_offset: f64::NAN,
-                    tail_polar_angle: f64::NAN,
-                    turn_sign: 0.0,
-                    horizontal_scope: straight.solution.body_trail,
-                    radius_slope: f64::NAN,
-                }
-            }
+            _ => model
+                .straight(condition, Attitude::default())?
+                .cold_warm_start(),
         };
         if condition.turn_rate.abs() >= SLOWEST_RESOLVED_TURN_RATE {
             return model.turn(condition, &warm);
@@ -487,6 +468,22 @@ struct Model<'a> {
     cable_steps: usize,
     /// Trailing lines from the tail forward (drogue, array, tether) with their step counts.
     aft: Vec<(LineProperties, usize)>,
+}
+
+impl Straight {
+    /// The first guesses of a turn solved from cold: the straight-tow attitude and scope.
+    fn cold_warm_start(&self) -> WarmStart {
+        WarmStart {
+            radius_offset: f64::NAN,
+            towpoint_radius: f64::NAN,
+            attitude: [0.0, self.attitude.pitch, 0.0],
+            tail_radius_offset: f64::NAN,
+            tail_polar_angle: f64::NAN,
+            turn_sign: 0.0,
+            horizontal_scope: self.solution.body_trail,
+            radius_slope: f64::NAN,
+        }
+    }
 }
 
 /// A straight-tow result with the body attitude.
