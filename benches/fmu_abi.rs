@@ -167,27 +167,14 @@ fn fmu_abi(c: &mut Criterion) {
         })
     });
     // A steady 1 deg/s turn with a slowly varying yaw rate: each step is a warm-started solve.
-    let instance = fmu.initialised(1f64.to_radians());
+    bench_yaw_rate_turn(c, &fmu, "fmi2DoStep accurate, warm, 1 deg/s turn", ACCURATE);
+
     let do_step: Symbol<DoStep> = fmu.symbol(b"fmi2DoStep");
     let set_real: Symbol<SetValues<f64>> = fmu.symbol(b"fmi2SetReal");
-    let (mut time, step) = (0.0, 0.2);
-    c.bench_function("fmi2DoStep accurate, warm, 1 deg/s turn", |b| {
-        b.iter(|| {
-            let rate = (1.0 + 0.01 * (time * 0.1f64).sin()).to_radians();
-            // SAFETY: a live component; one value for one reference.
-            unsafe {
-                assert_eq!(set_real(instance, &SHIP_YAW_RATE, 1, &rate), 0);
-                assert_eq!(do_step(instance, time, step, 1), 0);
-            }
-            time += step;
-        })
-    });
-    fmu.free(instance);
-
     // Fast mode as the paper's production system ran it: headings in, filter on, a ship
     // turning slowly at about 0.5 deg/s.
     let instance = fmu.initialised_in(FAST, HEADING_SOURCE, 0.0);
-    let (mut time, mut heading) = (0.0, 0.0f64);
+    let (mut time, mut heading, step) = (0.0, 0.0f64, 0.2);
     c.bench_function(
         "fmi2DoStep fast, heading source, filter on, 0.5 deg/s turn",
         |b| {
@@ -204,11 +191,23 @@ fn fmu_abi(c: &mut Criterion) {
     );
     fmu.free(instance);
 
-    // Dynamic mode over the production system's 0.2 s communication step, in a steady
-    // 1 deg/s turn with a slowly varying yaw rate.
-    let instance = fmu.initialised_in(DYNAMIC, YAW_RATE_SOURCE, 1f64.to_radians());
-    let mut time = 0.0;
-    c.bench_function("fmi2DoStep dynamic, 0.2 s step, 1 deg/s turn", |b| {
+    // Dynamic mode over the production system's 0.2 s communication step.
+    bench_yaw_rate_turn(
+        c,
+        &fmu,
+        "fmi2DoStep dynamic, 0.2 s step, 1 deg/s turn",
+        DYNAMIC,
+    );
+}
+
+/// `fmi2DoStep` in `mode` over 0.2 s steps of a 1 deg/s turn whose yaw rate varies by 1 %, so
+/// that no step repeats the last one exactly.
+fn bench_yaw_rate_turn(c: &mut Criterion, fmu: &Fmu, name: &str, mode: c_int) {
+    let instance = fmu.initialised_in(mode, YAW_RATE_SOURCE, 1f64.to_radians());
+    let do_step: Symbol<DoStep> = fmu.symbol(b"fmi2DoStep");
+    let set_real: Symbol<SetValues<f64>> = fmu.symbol(b"fmi2SetReal");
+    let (mut time, step) = (0.0, 0.2);
+    c.bench_function(name, |b| {
         b.iter(|| {
             let rate = (1.0 + 0.01 * (time * 0.1f64).sin()).to_radians();
             // SAFETY: a live component; one value for one reference.

@@ -22,6 +22,22 @@ TRIAL_CABLE_PAYED_OUT = 520.0 * FOOT
 MODE_FAST, MODE_ACCURATE, MODE_DYNAMIC = 1, 2, 3
 TURN_RATE_FROM_HEADING, TURN_RATE_FROM_YAW_RATE = 1, 2
 STEP = 0.2
+# Every output the simulation tests record (fmu-interface.md, Outputs).
+OUTPUTS = [
+    "headingDifference",
+    "headingDifferenceSymmetric",
+    "body.heading",
+    "turnRate",
+    "body.depth",
+    "body.trail",
+    "body.crossTrail",
+    "body.roll",
+    "body.pitch",
+    "body.yaw",
+    "body.speed",
+    "cable.towpointTension",
+    "status",
+]
 
 
 @pytest.fixture(scope="session")

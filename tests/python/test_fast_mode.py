@@ -10,22 +10,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from conftest import MODE_ACCURATE, MODE_FAST, STEP, TRIAL_CABLE_PAYED_OUT, TRIAL_SPEED, TURN_RATE_FROM_HEADING
-
-OUTPUTS = [
-    "headingDifference",
-    "headingDifferenceSymmetric",
-    "turnRate",
-    "body.depth",
-    "body.trail",
-    "body.crossTrail",
-    "body.roll",
-    "body.pitch",
-    "body.yaw",
-    "body.speed",
-    "cable.towpointTension",
-    "status",
-]
+from conftest import OUTPUTS, MODE_ACCURATE, MODE_FAST, STEP, TRIAL_CABLE_PAYED_OUT, TRIAL_SPEED, TURN_RATE_FROM_HEADING
 
 # Output -> (the metamodel file's accuracy entry, factor from the file's unit to SI).
 TABLE_OUTPUTS = {

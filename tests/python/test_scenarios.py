@@ -14,6 +14,7 @@ from conftest import (
     FOOT,
     MODE_ACCURATE,
     MODE_DYNAMIC,
+    OUTPUTS,
     STEP,
     TRIAL_CABLE_PAYED_OUT,
     TRIAL_SPEED,
@@ -28,22 +29,6 @@ ANGLE_TOLERANCE = 1e-6  # rad
 LENGTH_TOLERANCE = 1e-4  # m
 RELATIVE_TOLERANCE = 1e-6
 DEFAULT_STATIC_OFFSET = math.radians(4.75)  # Version B (physics.md Sec. 7)
-
-OUTPUTS = [
-    "headingDifference",
-    "headingDifferenceSymmetric",
-    "body.heading",
-    "turnRate",
-    "body.depth",
-    "body.trail",
-    "body.crossTrail",
-    "body.roll",
-    "body.pitch",
-    "body.yaw",
-    "body.speed",
-    "cable.towpointTension",
-    "status",
-]
 
 
 def signals(columns: dict, rows: list) -> np.ndarray:

@@ -8,7 +8,7 @@ use std::sync::{Mutex, Once};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use fmi::traits::{FmiImport, FmiInstance};
+use fmi::traits::{FmiImport, FmiInstance, FmiStatus};
 
 /// Value of `mode` for the accurate steady solve each step (fmu-interface.md, Parameters).
 pub const MODE_ACCURATE: i32 = 2;
@@ -208,6 +208,30 @@ impl Slave<'_> {
                 self.name()
             )
         });
+    }
+
+    /// One communication step of `maneuver`: its heading at the current time set, then
+    /// `fmi2DoStep` over [`STEP`]; returns the outputs after it.
+    pub fn step_through(&mut self, maneuver: &Maneuver) -> Outputs {
+        let heading = maneuver.heading(self.time);
+        self.set_real("ship.heading", heading)
+            .expect("set ship.heading");
+        self.step(STEP);
+        self.outputs()
+    }
+
+    /// `fmi2DeSerializeFMUstate` of `bytes` and `fmi2SetFMUstate` of the result, then the
+    /// wrapper's time set to `saved_at` [s], the time the state was saved at.
+    pub fn restore_serialized(&mut self, bytes: &[u8], saved_at: f64) {
+        let state = self
+            .instance
+            .deserialize_fmu_state(bytes)
+            .expect("fmi2DeSerializeFMUstate");
+        self.instance
+            .set_fmu_state(&state)
+            .ok()
+            .expect("fmi2SetFMUstate");
+        self.rewind(saved_at);
     }
 
     /// The outputs the scenarios check.

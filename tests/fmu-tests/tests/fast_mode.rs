@@ -48,16 +48,7 @@ fn start(slave: &mut Slave, mode: Option<i32>) {
 }
 
 fn fly(slave: &mut Slave, maneuver: &Maneuver, steps: usize) -> Vec<Outputs> {
-    (0..steps)
-        .map(|_| {
-            let time = slave.time();
-            slave
-                .set_real("ship.heading", maneuver.heading(time))
-                .expect("set ship.heading");
-            slave.step(STEP);
-            slave.outputs()
-        })
-        .collect()
+    (0..steps).map(|_| slave.step_through(maneuver)).collect()
 }
 
 fn turn(rate_deg: f64) -> Maneuver {
@@ -127,15 +118,6 @@ fn fast_mode_state_serialized_continues_bit_identically_in_another_instance() {
 
     let mut restored = fmu.instantiate("fast-serialize-into");
     start(&mut restored, Some(MODE_FAST));
-    let state = restored
-        .instance
-        .deserialize_fmu_state(&bytes)
-        .expect("fmi2DeSerializeFMUstate");
-    restored
-        .instance
-        .set_fmu_state(&state)
-        .ok()
-        .expect("fmi2SetFMUstate");
-    restored.rewind(saved_at);
+    restored.restore_serialized(&bytes, saved_at);
     assert_eq!(bits(&fly(&mut restored, &maneuver, 100)), expected);
 }

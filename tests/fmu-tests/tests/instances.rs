@@ -35,12 +35,7 @@ fn start<'fmu>(
 
 /// One step of `maneuver`; the bit patterns of the real outputs and the status after it.
 fn step(slave: &mut Slave, maneuver: &Maneuver) -> ([u64; 12], i32) {
-    let time = slave.time();
-    slave
-        .set_real("ship.heading", maneuver.heading(time))
-        .expect("set ship.heading");
-    slave.step(STEP);
-    let outputs = slave.outputs();
+    let outputs = slave.step_through(maneuver);
     (outputs.reals().map(f64::to_bits), outputs.status)
 }
 

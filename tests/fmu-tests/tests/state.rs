@@ -12,12 +12,7 @@ use fmu_tests::{Fmu, Maneuver, STEP, Slave, TURN_RATE_FROM_HEADING, rad};
 fn fly(slave: &mut Slave, maneuver: &Maneuver, steps: usize) -> Vec<([u64; 12], i32)> {
     (0..steps)
         .map(|_| {
-            let time = slave.time();
-            slave
-                .set_real("ship.heading", maneuver.heading(time))
-                .expect("set ship.heading");
-            slave.step(STEP);
-            let outputs = slave.outputs();
+            let outputs = slave.step_through(maneuver);
             (outputs.reals().map(f64::to_bits), outputs.status)
         })
         .collect()
@@ -79,16 +74,7 @@ fn deserialized_state_continues_bit_identically_in_another_instance() {
         .set_real("ship.heading", rad(123.0))
         .expect("set ship.heading");
     restored.step(STEP);
-    let state = restored
-        .instance
-        .deserialize_fmu_state(&bytes)
-        .expect("fmi2DeSerializeFMUstate");
-    restored
-        .instance
-        .set_fmu_state(&state)
-        .ok()
-        .expect("fmi2SetFMUstate");
-    restored.rewind(saved_at);
+    restored.restore_serialized(&bytes, saved_at);
     assert_eq!(fly(&mut restored, &maneuver, CONTINUE_STEPS), expected);
 }
 
@@ -137,16 +123,7 @@ fn dynamic_mode_state_deserialized_into_another_instance_continues_bit_identical
     restored
         .set_real("ship.heading", rad(123.0))
         .expect("set ship.heading");
-    let state = restored
-        .instance
-        .deserialize_fmu_state(&bytes)
-        .expect("fmi2DeSerializeFMUstate");
-    restored
-        .instance
-        .set_fmu_state(&state)
-        .ok()
-        .expect("fmi2SetFMUstate");
-    restored.rewind(saved_at);
+    restored.restore_serialized(&bytes, saved_at);
     assert_eq!(fly(&mut restored, &maneuver, CONTINUE_STEPS), expected);
 }
 
