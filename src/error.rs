@@ -75,3 +75,13 @@ impl fmt::Display for SolveError {
 }
 
 impl std::error::Error for SolveError {}
+
+/// A number as messages show it: plain where that is short, in exponent form where plain
+/// notation would run to hundreds of digits (`5e-324`, `1e308`).
+pub fn shown(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e16).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}

@@ -9,6 +9,7 @@ pub mod body;
 pub mod dynamic;
 pub mod error;
 pub mod fmi;
+pub mod input_file;
 pub mod line;
 pub mod metamodel;
 pub mod rk4;

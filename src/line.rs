@@ -283,9 +283,20 @@ impl LineEquations<'_> {
     }
 }
 
-/// Number of RK4 steps for a line of `length` [m] with steps no longer than `max_step` [m].
+/// Most RK4 steps along one line: a line longer than `MAX_LINE_STEPS` steps of `max_step`
+/// takes longer steps, so that no length can make a solve run without bound (the system file's
+/// longest line, 10 km, takes 2500 steps of 4 m).
+pub const MAX_LINE_STEPS: usize = 4096;
+
+/// Number of RK4 steps for a line of `length` [m] with steps no longer than `max_step` [m],
+/// at least 4 and at most [`MAX_LINE_STEPS`] (also for a non-finite ratio).
 pub fn step_count(length: f64, max_step: f64) -> usize {
-    ((length / max_step).ceil() as usize).max(4)
+    let steps = (length / max_step).ceil();
+    if steps.is_finite() {
+        (steps as usize).clamp(4, MAX_LINE_STEPS)
+    } else {
+        MAX_LINE_STEPS
+    }
 }
 
 /// Integrates a line from its lower end `start` over its whole length in `steps` RK4 steps.
@@ -378,6 +389,17 @@ pub mod cylindrical {
 mod tests {
     use super::*;
     use crate::units::deg;
+
+    #[test]
+    fn step_count_is_bounded_whatever_the_length() {
+        assert_eq!(step_count(158.0, 4.0), 40);
+        assert_eq!(step_count(1.0, 4.0), 4);
+        for length in [1e6, 1e9, 9.2e18, 1e308, f64::INFINITY, f64::NAN] {
+            let n = step_count(length, 4.0);
+            assert!((4..=MAX_LINE_STEPS).contains(&n), "{length} m: {n} steps");
+        }
+        assert_eq!(step_count(5e-324, 4.0), 4);
+    }
 
     fn bare_line(length: f64, w: f64, cn: f64, ct: f64) -> LineProperties {
         LineProperties {

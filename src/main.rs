@@ -211,8 +211,7 @@ fn tune_filter(
     let start = std::time::Instant::now();
     let mut metamodel = match &output {
         Some(path) if path.exists() => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            let text = Metamodel::read_text(path).map_err(|e| e.to_string())?;
             let m = Metamodel::from_json(&text, &path.display().to_string())
                 .map_err(|e| e.to_string())?;
             m.check_system(&system, &path.display().to_string())

@@ -30,6 +30,49 @@ pub const FORMAT_VERSION: u32 = 2;
 /// The `format` name every metamodel file carries.
 pub const FORMAT_NAME: &str = "towsim-metamodel";
 
+/// Physical bounds of the metamodel file's values, in the file's units (documented in the
+/// README's metamodel section): what a fit of a real towed system can hold.
+pub mod bounds {
+    /// Largest metamodel file read [bytes] (the shipped one takes 58 kB; a 100-point cube of
+    /// tables some 200 MB, beyond what any fit needs).
+    pub const MAX_FILE_BYTES: u64 = 32 << 20;
+    /// Most points of one matrix axis (and accuracy entries).
+    pub const MAX_AXIS_POINTS: usize = 100;
+    /// Longest text of a provenance or accuracy string [characters].
+    pub const MAX_TEXT: usize = 200;
+    /// Ship speeds of a fit [kn].
+    pub const SPEED_KN: (f64, f64) = (0.5, 60.0);
+    /// Turn rates of a fit's matrix [deg/s] (the steady solver's limit is 10 deg/s).
+    pub const FIT_TURN_RATE_DEG_PER_S: (f64, f64) = (1e-3, 10.0);
+    /// Turn rates of the tables' grid, which starts at straight tow [deg/s].
+    pub const TABLE_TURN_RATE_DEG_PER_S: (f64, f64) = (0.0, 10.0);
+    /// Cable payed out [ft] (10 km of cable and 100 m of drum-to-water are 33,137 ft).
+    pub const CABLE_PAYED_OUT_FT: (f64, f64) = (1.0, 40_000.0);
+    /// Drum-to-water length [ft] (the system file's 0 to 100 m).
+    pub const DRUM_TO_WATER_FT: (f64, f64) = (0.0, 330.0);
+    /// Highest polynomial degree in scope of the paper form.
+    pub const MAX_DEGREE: usize = 8;
+    /// Largest paper-form coefficient (in deg per power of hundreds of feet; a real fit's are
+    /// below 1e3).
+    pub const MAX_COEFFICIENT: f64 = 1e6;
+    /// Turn-rate filter constants, multiples of the transit time.
+    pub const FILTER_CONSTANT: (f64, f64) = (0.0, 100.0);
+    /// Largest recorded error, in any output's unit.
+    pub const MAX_ERROR: f64 = 1e9;
+    /// The tables' value ranges and units, in [`super::OUTPUTS`] order.
+    pub const OUTPUT_RANGES: [((f64, f64), &str); 9] = [
+        ((-180.0, 180.0), "deg"),
+        ((-2e4, 2e4), "m"),
+        ((-2e4, 2e4), "m"),
+        ((-2e4, 2e4), "m"),
+        ((-180.0, 180.0), "deg"),
+        ((-180.0, 180.0), "deg"),
+        ((-180.0, 180.0), "deg"),
+        ((0.0, 100.0), "m/s"),
+        ((0.0, 1e9), "N"),
+    ];
+}
+
 /// The conditions the solver is run at: ship speed [kn], turn rate [deg/s] and cable payed out
 /// [ft] (the units of the paper's Table 3).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -567,6 +610,13 @@ fn key_before(text: &str, offset: usize) -> Option<String> {
     Some(before[open + 1..colon].to_string())
 }
 
+/// The last name of a dotted key path without its index: `coefficients` of
+/// `heading_difference_degree4.coefficients[2][0]`.
+fn last_key_name(key: &str) -> &str {
+    let last = key.rsplit('.').next().unwrap_or(key);
+    last.split('[').next().unwrap_or(last)
+}
+
 /// 1-based line of the first `"key":` in `text`.
 fn line_of_key(text: &str, key: &str) -> Option<usize> {
     text.find(&format!("\"{key}\":")).map(|o| line_at(text, o))
@@ -730,6 +780,17 @@ impl Metamodel {
         text
     }
 
+    /// The text of the metamodel file at `path`, read within [`bounds::MAX_FILE_BYTES`] (the
+    /// caller parses it with [`Metamodel::from_json`] and may hash it).
+    pub fn read_text(path: &std::path::Path) -> Result<String, MetamodelError> {
+        crate::input_file::read_bounded_text(path, bounds::MAX_FILE_BYTES).map_err(|e| {
+            MetamodelError::Unreadable {
+                file: path.display().to_string(),
+                message: e.to_string(),
+            }
+        })
+    }
+
     /// Reads a metamodel from JSON text and checks that it is usable; `file` names it in
     /// errors.
     pub fn from_json(text: &str, file: &str) -> Result<Metamodel, MetamodelError> {
@@ -753,16 +814,32 @@ impl Metamodel {
         m.validate()
             .map_err(|(key, message)| MetamodelError::Content {
                 file: file.into(),
-                line: line_of_key(text, key.rsplit('.').next().unwrap_or(&key)),
+                line: line_of_key(text, last_key_name(&key)),
                 key,
                 message,
             })?;
         Ok(m)
     }
 
-    /// Checks everything evaluation relies on; on failure the key (dotted path) and why.
+    /// Checks everything evaluation relies on, each value against the range a real towed
+    /// system's fit can have ([`bounds`]); on failure the key (dotted path) and why, with the
+    /// value and the allowed range.
     fn validate(&self) -> Result<(), (String, String)> {
+        use bounds::*;
         let fail = |key: &str, message: String| Err((key.to_string(), message));
+        let within = |key: &str, x: f64, (low, high): (f64, f64), unit: &str| {
+            if x.is_finite() && (low..=high).contains(&x) {
+                Ok(())
+            } else {
+                fail(
+                    key,
+                    format!(
+                        "{} is outside the allowed range [{low}, {high}] {unit}",
+                        crate::error::shown(x)
+                    ),
+                )
+            }
+        };
         if self.format != FORMAT_NAME {
             return fail(
                 "format",
@@ -782,48 +859,88 @@ impl Metamodel {
                 ),
             );
         }
-        let axis = |key: &str, v: &[f64], minimum: usize| -> Result<(), (String, String)> {
-            if v.len() < minimum {
+        let p = &self.provenance;
+        if !(p.system_hash.len() == 16 && p.system_hash.bytes().all(|b| b.is_ascii_hexdigit())) {
+            return fail(
+                "provenance.system_hash",
+                format!("'{}' is not 16 hexadecimal digits", p.system_hash),
+            );
+        }
+        if p.tool_version.len() > MAX_TEXT {
+            return fail(
+                "provenance.tool_version",
+                format!(
+                    "{} characters (allowed: at most {MAX_TEXT})",
+                    p.tool_version.len()
+                ),
+            );
+        }
+        let axis = |key: &str,
+                    v: &[f64],
+                    minimum: usize,
+                    range: (f64, f64),
+                    unit: &str|
+         -> Result<(), (String, String)> {
+            if !(minimum..=MAX_AXIS_POINTS).contains(&v.len()) {
                 return fail(
                     key,
-                    format!("{} points (allowed: at least {minimum})", v.len()),
+                    format!(
+                        "{} points is outside the allowed range [{minimum}, {MAX_AXIS_POINTS}]",
+                        v.len()
+                    ),
                 );
             }
-            if v.iter().any(|x| !x.is_finite()) || v.windows(2).any(|w| w[1] <= w[0]) {
-                return fail(key, "values must be finite and strictly increasing".into());
+            for (i, x) in v.iter().enumerate() {
+                within(&format!("{key}[{i}]"), *x, range, unit)?;
+            }
+            if v.windows(2).any(|w| w[1] <= w[0]) {
+                return fail(key, "values must be strictly increasing".into());
             }
             Ok(())
         };
-        let fit = &self.provenance.matrix;
-        axis("provenance.matrix.speeds_kn", &fit.speeds_kn, 2)?;
-        axis(
-            "provenance.matrix.turn_rates_deg_per_s",
-            &fit.turn_rates_deg_per_s,
-            1,
-        )?;
-        axis(
-            "provenance.matrix.cable_payed_out_ft",
-            &fit.cable_payed_out_ft,
-            2,
-        )?;
-        if fit.speeds_kn[0] <= 0.0 {
-            return fail(
-                "provenance.matrix.speeds_kn",
-                "speeds must be > 0 kn".into(),
-            );
+        for (prefix, m, rate_range, minimum) in [
+            (
+                "provenance.matrix",
+                &p.matrix,
+                FIT_TURN_RATE_DEG_PER_S,
+                (2, 1, 2),
+            ),
+            (
+                "provenance.validation_matrix",
+                &p.validation_matrix,
+                FIT_TURN_RATE_DEG_PER_S,
+                (0, 0, 0),
+            ),
+            (
+                "tables.grid",
+                &self.tables.grid,
+                TABLE_TURN_RATE_DEG_PER_S,
+                (2, 2, 2),
+            ),
+        ] {
+            axis(
+                &format!("{prefix}.speeds_kn"),
+                &m.speeds_kn,
+                minimum.0,
+                SPEED_KN,
+                "kn",
+            )?;
+            axis(
+                &format!("{prefix}.turn_rates_deg_per_s"),
+                &m.turn_rates_deg_per_s,
+                minimum.1,
+                rate_range,
+                "deg/s",
+            )?;
+            axis(
+                &format!("{prefix}.cable_payed_out_ft"),
+                &m.cable_payed_out_ft,
+                minimum.2,
+                CABLE_PAYED_OUT_FT,
+                "ft",
+            )?;
         }
         let grid = &self.tables.grid;
-        axis("tables.grid.speeds_kn", &grid.speeds_kn, 2)?;
-        axis(
-            "tables.grid.turn_rates_deg_per_s",
-            &grid.turn_rates_deg_per_s,
-            2,
-        )?;
-        axis(
-            "tables.grid.cable_payed_out_ft",
-            &grid.cable_payed_out_ft,
-            2,
-        )?;
         if grid.turn_rates_deg_per_s[0] != 0.0 {
             return fail(
                 "tables.grid.turn_rates_deg_per_s",
@@ -844,18 +961,32 @@ impl Metamodel {
             );
         }
         for (k, v) in self.tables.values.iter().enumerate() {
-            if v.len() != size || v.iter().any(|x| !x.is_finite()) {
+            if v.len() != size {
                 return fail(
                     "tables.values",
                     format!(
-                        "output {} has {} values (expected {size} finite ones, one per grid point)",
+                        "output {} has {} values (expected {size}, one per grid point)",
                         OUTPUTS[k],
                         v.len()
                     ),
                 );
             }
+            let (range, unit) = OUTPUT_RANGES[k];
+            if let Some((i, x)) = v
+                .iter()
+                .enumerate()
+                .find(|(_, x)| !(x.is_finite() && (range.0..=range.1).contains(*x)))
+            {
+                return fail(
+                    "tables.values",
+                    format!(
+                        "output {} value {i} = {x} is outside the allowed range [{}, {}] {unit}",
+                        OUTPUTS[k], range.0, range.1
+                    ),
+                );
+            }
         }
-        for (key, p) in [
+        for (key, fit) in [
             (
                 "heading_difference_degree2",
                 &self.heading_difference_degree2,
@@ -865,25 +996,63 @@ impl Metamodel {
                 &self.heading_difference_degree4,
             ),
         ] {
-            if p.coefficients.len() != 6
-                || p.coefficients
-                    .iter()
-                    .any(|c| c.is_empty() || c.iter().any(|x| !x.is_finite()))
+            within(
+                &format!("{key}.degree"),
+                fit.degree as f64,
+                (0.0, MAX_DEGREE as f64),
+                "",
+            )?;
+            if fit.coefficients.len() != 6
+                || fit.coefficients.iter().any(|c| c.len() != fit.degree + 1)
             {
                 return fail(
                     &format!("{key}.coefficients"),
-                    "expected 6 non-empty lists of finite numbers (A0, A1, A2, B0, B1, B2)".into(),
+                    format!(
+                        "expected 6 lists (A0, A1, A2, B0, B1, B2) of degree + 1 = {} numbers",
+                        fit.degree + 1
+                    ),
                 );
             }
-            if !(p.smallest_turn_rate_deg_per_s.is_finite() && p.smallest_turn_rate_deg_per_s > 0.0)
-            {
-                return fail(
-                    &format!("{key}.smallest_turn_rate_deg_per_s"),
-                    format!("{} (allowed: > 0)", p.smallest_turn_rate_deg_per_s),
-                );
+            for (i, c) in fit.coefficients.iter().enumerate() {
+                for (j, x) in c.iter().enumerate() {
+                    within(
+                        &format!("{key}.coefficients[{i}][{j}]"),
+                        *x,
+                        (-MAX_COEFFICIENT, MAX_COEFFICIENT),
+                        "",
+                    )?;
+                }
             }
-            if !p.drum_to_water_ft.is_finite() {
-                return fail(&format!("{key}.drum_to_water_ft"), "not finite".into());
+            within(
+                &format!("{key}.smallest_turn_rate_deg_per_s"),
+                fit.smallest_turn_rate_deg_per_s,
+                FIT_TURN_RATE_DEG_PER_S,
+                "deg/s",
+            )?;
+            within(
+                &format!("{key}.drum_to_water_ft"),
+                fit.drum_to_water_ft,
+                DRUM_TO_WATER_FT,
+                "ft",
+            )?;
+            // The fit evaluated where the FMU evaluates it: a heading difference beyond half a
+            // turn at a fitted point is not a fit of a towed system.
+            let m = &p.matrix;
+            for &l in &m.cable_payed_out_ft {
+                for &r in &m.turn_rates_deg_per_s {
+                    for &u in &m.speeds_kn {
+                        let dh = fit.heading_difference_deg(u, r, l);
+                        if !(dh.is_finite() && dh.abs() <= 180.0) {
+                            return fail(
+                                &format!("{key}.coefficients"),
+                                format!(
+                                    "give DH = {dh} deg at {u} kn, {r} deg/s, {l} ft (allowed: \
+                                     [-180, 180] deg at every fitted condition)"
+                                ),
+                            );
+                        }
+                    }
+                }
             }
         }
         let f = &self.turn_filter;
@@ -892,8 +1061,31 @@ impl Metamodel {
             ("turn_filter.attack", f.attack),
             ("turn_filter.release", f.release),
         ] {
-            if !(x.is_finite() && x >= 0.0) {
-                return fail(key, format!("{x} (allowed: a finite number >= 0)"));
+            within(key, x, FILTER_CONSTANT, "transit times")?;
+        }
+        if self.accuracy.len() > MAX_AXIS_POINTS {
+            return fail(
+                "accuracy",
+                format!(
+                    "{} entries (allowed: at most {MAX_AXIS_POINTS})",
+                    self.accuracy.len()
+                ),
+            );
+        }
+        for (i, a) in self.accuracy.iter().enumerate() {
+            if a.model.len() > MAX_TEXT {
+                return fail(
+                    &format!("accuracy[{i}].model"),
+                    format!("{} characters (allowed: at most {MAX_TEXT})", a.model.len()),
+                );
+            }
+            for (what, x) in [
+                ("fit_grid.max", a.fit_grid.max),
+                ("fit_grid.rms", a.fit_grid.rms),
+                ("validation.max", a.validation.max),
+                ("validation.rms", a.validation.rms),
+            ] {
+                within(&format!("accuracy[{i}].{what}"), x, (0.0, MAX_ERROR), "")?;
             }
         }
         Ok(())
@@ -904,6 +1096,29 @@ impl Metamodel {
     pub fn check_system(&self, system: &TowedSystem, file: &str) -> Result<(), MetamodelError> {
         let hash = system_hash(system);
         if hash == self.provenance.system_hash {
+            let drum_ft = system.ship.drum_to_water / FOOT;
+            for (key, fit) in [
+                (
+                    "heading_difference_degree2",
+                    &self.heading_difference_degree2,
+                ),
+                (
+                    "heading_difference_degree4",
+                    &self.heading_difference_degree4,
+                ),
+            ] {
+                if (fit.drum_to_water_ft - drum_ft).abs() > 1e-9 * drum_ft.max(1.0) {
+                    return Err(MetamodelError::Content {
+                        file: file.into(),
+                        line: None,
+                        key: format!("{key}.drum_to_water_ft"),
+                        message: format!(
+                            "{} ft is not the system's ship.drum_to_water, {drum_ft} ft",
+                            fit.drum_to_water_ft
+                        ),
+                    });
+                }
+            }
             Ok(())
         } else {
             Err(MetamodelError::OtherSystem {

@@ -353,8 +353,9 @@ impl fmt::Display for SystemError {
                 allowed,
             } => write!(
                 f,
-                "invalid system file {}: {key} = {value} is outside the allowed range {allowed}",
-                at(file, line)
+                "invalid system file {}: {key} = {} is outside the allowed range {allowed}",
+                at(file, line),
+                crate::error::shown(*value)
             ),
         }
     }
@@ -362,48 +363,113 @@ impl fmt::Display for SystemError {
 
 impl std::error::Error for SystemError {}
 
-/// One range check: the key path in the file, the value, and the range.
+/// One range check: the key path in the file, the value, and its physical range.
 struct Check {
     key: String,
     value: f64,
-    rule: Rule,
+    range: Range,
 }
 
-#[derive(Clone, Copy)]
-enum Rule {
-    Positive,
-    NonNegative,
-    Within(f64, f64),
+/// The range a real towed system's value can take: `[low, high]` in `unit` (SI). Every value
+/// of the file has one, so that nothing a file says can make the solvers allocate or loop
+/// without bound, overflow, or run outside what their physics was written for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub low: f64,
+    pub high: f64,
+    pub unit: &'static str,
 }
 
-impl Rule {
+impl Range {
+    const fn new(low: f64, high: f64, unit: &'static str) -> Range {
+        Range { low, high, unit }
+    }
+
     fn holds(self, v: f64) -> bool {
-        v.is_finite()
-            && match self {
-                Rule::Positive => v > 0.0,
-                Rule::NonNegative => v >= 0.0,
-                Rule::Within(lo, hi) => (lo..=hi).contains(&v),
-            }
+        v.is_finite() && (self.low..=self.high).contains(&v)
     }
 
     fn describe(self) -> String {
-        match self {
-            Rule::Positive => "(0, inf)".into(),
-            Rule::NonNegative => "[0, inf)".into(),
-            Rule::Within(lo, hi) => format!("[{lo}, {hi}]"),
+        if self.unit.is_empty() {
+            format!("[{}, {}]", self.low, self.high)
+        } else {
+            format!("[{}, {}] {}", self.low, self.high, self.unit)
         }
     }
 }
 
-fn check(key: impl Into<String>, value: f64, rule: Rule) -> Check {
+/// Physical bounds of the system file's values (documented in `docs/system-file.md`).
+pub mod bounds {
+    use super::Range;
+
+    /// Sea water density.
+    pub const WATER_DENSITY: Range = Range::new(900.0, 1100.0, "kg/m^3");
+    /// Gravitational acceleration anywhere at sea level.
+    pub const GRAVITY: Range = Range::new(9.7, 9.9, "m/s^2");
+    /// Ship length (a small boat to the largest ships).
+    pub const SHIP_LENGTH: Range = Range::new(1.0, 500.0, "m");
+    /// Cable between the drum and the water.
+    pub const DRUM_TO_WATER: Range = Range::new(0.0, 100.0, "m");
+    /// Faired cable on the drum (the deepest tows use some 10 km).
+    pub const CABLE_LENGTH: Range = Range::new(1.0, 10_000.0, "m");
+    /// A trailing line: a short strop to the longest arrays.
+    pub const TRAILING_LENGTH: Range = Range::new(0.1, 10_000.0, "m");
+    /// Trailing lines behind the body.
+    pub const TRAILING_COUNT: Range = Range::new(0.0, 16.0, "lines");
+    /// Mass per length in air (light rope to heavy chain).
+    pub const MASS_PER_LENGTH: Range = Range::new(0.0, 1000.0, "kg/m");
+    /// Wet weight per length (negative: buoyant).
+    pub const WET_WEIGHT_PER_LENGTH: Range = Range::new(-1e4, 1e4, "N/m");
+    /// Drag reference widths and diameters of a line.
+    pub const LINE_WIDTH: Range = Range::new(0.0, 5.0, "m");
+    /// A cylinder's diameter.
+    pub const CYLINDER_DIAMETER: Range = Range::new(1e-3, 5.0, "m");
+    /// Normal drag coefficient of a line.
+    pub const NORMAL_DRAG_COEFFICIENT: Range = Range::new(0.0, 10.0, "");
+    /// Tangential (skin-friction) drag coefficient of a line.
+    pub const TANGENTIAL_DRAG_COEFFICIENT: Range = Range::new(0.0, 1.0, "");
+    /// Normal added mass per length (a 5 m wide section moving broadside carries 2e4 kg/m).
+    pub const NORMAL_ADDED_MASS: Range = Range::new(0.0, 3e4, "kg/m");
+    /// Added-mass coefficients on the displaced mass.
+    pub const ADDED_MASS_COEFFICIENT: Range = Range::new(0.0, 10.0, "");
+    /// Axial stiffness EA (a thin synthetic rope to a thick steel cable).
+    pub const AXIAL_STIFFNESS: Range = Range::new(1e3, 1e11, "N");
+    /// Mass of a towed body in air.
+    pub const BODY_MASS: Range = Range::new(1.0, 1e5, "kg");
+    /// Mass of a point body in air (zero: a float, a drogue cone).
+    pub const POINT_BODY_MASS: Range = Range::new(0.0, 1e5, "kg");
+    /// Displaced volume of a body.
+    pub const DISPLACED_VOLUME: Range = Range::new(0.0, 100.0, "m^3");
+    /// Lateral added mass of a body.
+    pub const LATERAL_ADDED_MASS: Range = Range::new(0.0, 1e5, "kg");
+    /// A body point's offset from the tow point, per axis.
+    pub const BODY_POINT: Range = Range::new(-50.0, 50.0, "m");
+    /// Reference area of the body's force coefficients.
+    pub const REFERENCE_AREA: Range = Range::new(1e-3, 100.0, "m^2");
+    /// Reference length of the body's moment coefficients.
+    pub const REFERENCE_LENGTH: Range = Range::new(1e-2, 100.0, "m");
+    /// A point body's drag area.
+    pub const DRAG_AREA: Range = Range::new(1e-4, 100.0, "m^2");
+    /// The body's drag coefficient.
+    pub const BODY_DRAG_COEFFICIENT: Range = Range::new(0.0, 10.0, "");
+    /// Force and moment coefficients at zero incidence.
+    pub const BODY_COEFFICIENT: Range = Range::new(-5.0, 5.0, "");
+    /// Force and moment slopes against incidence.
+    pub const BODY_SLOPE: Range = Range::new(-50.0, 50.0, "1/rad");
+    /// Largest system file read [bytes] (the default system takes 3 kB).
+    pub const MAX_FILE_BYTES: u64 = 1 << 20;
+}
+
+fn check(key: impl Into<String>, value: f64, range: Range) -> Check {
     Check {
         key: key.into(),
         value,
-        rule,
+        range,
     }
 }
 
-fn line_checks(prefix: &str, line: &LineSpec, out: &mut Vec<Check>) {
+fn line_checks(prefix: &str, line: &LineSpec, length_range: Range, out: &mut Vec<Check>) {
+    use bounds::*;
     let k = |name: &str| format!("{prefix}.{name}");
     match line {
         LineSpec::General {
@@ -418,44 +484,38 @@ fn line_checks(prefix: &str, line: &LineSpec, out: &mut Vec<Check>) {
             axial_stiffness,
             ..
         } => {
-            out.push(check(k("length"), *length, Rule::Positive));
-            out.push(check(
-                k("mass_per_length"),
-                *mass_per_length,
-                Rule::NonNegative,
-            ));
-            out.push(check(
-                k("wet_weight_per_length"),
-                *wet_weight_per_length,
-                Rule::Within(-1e4, 1e4),
-            ));
-            out.push(check(
-                k("normal_drag_width"),
-                *normal_drag_width,
-                Rule::NonNegative,
-            ));
-            out.push(check(
-                k("normal_drag_coefficient"),
-                *normal_drag_coefficient,
-                Rule::Within(0.0, 10.0),
-            ));
-            out.push(check(
-                k("tangential_drag_diameter"),
-                *tangential_drag_diameter,
-                Rule::NonNegative,
-            ));
-            out.push(check(
-                k("tangential_drag_coefficient"),
-                *tangential_drag_coefficient,
-                Rule::Within(0.0, 1.0),
-            ));
-            out.push(check(
-                k("normal_added_mass"),
-                *normal_added_mass,
-                Rule::NonNegative,
-            ));
+            out.extend([
+                check(k("length"), *length, length_range),
+                check(k("mass_per_length"), *mass_per_length, MASS_PER_LENGTH),
+                check(
+                    k("wet_weight_per_length"),
+                    *wet_weight_per_length,
+                    WET_WEIGHT_PER_LENGTH,
+                ),
+                check(k("normal_drag_width"), *normal_drag_width, LINE_WIDTH),
+                check(
+                    k("normal_drag_coefficient"),
+                    *normal_drag_coefficient,
+                    NORMAL_DRAG_COEFFICIENT,
+                ),
+                check(
+                    k("tangential_drag_diameter"),
+                    *tangential_drag_diameter,
+                    LINE_WIDTH,
+                ),
+                check(
+                    k("tangential_drag_coefficient"),
+                    *tangential_drag_coefficient,
+                    TANGENTIAL_DRAG_COEFFICIENT,
+                ),
+                check(
+                    k("normal_added_mass"),
+                    *normal_added_mass,
+                    NORMAL_ADDED_MASS,
+                ),
+            ]);
             if let Some(ea) = axial_stiffness {
-                out.push(check(k("axial_stiffness"), *ea, Rule::Positive));
+                out.push(check(k("axial_stiffness"), *ea, AXIAL_STIFFNESS));
             }
         }
         LineSpec::Cylinder {
@@ -468,46 +528,44 @@ fn line_checks(prefix: &str, line: &LineSpec, out: &mut Vec<Check>) {
             axial_stiffness,
             ..
         } => {
-            out.push(check(k("length"), *length, Rule::Positive));
-            out.push(check(k("diameter"), *diameter, Rule::Positive));
-            out.push(check(
-                k("mass_per_length"),
-                *mass_per_length,
-                Rule::NonNegative,
-            ));
-            out.push(check(
-                k("normal_drag_coefficient"),
-                *normal_drag_coefficient,
-                Rule::Within(0.0, 10.0),
-            ));
-            out.push(check(
-                k("tangential_drag_coefficient"),
-                *tangential_drag_coefficient,
-                Rule::Within(0.0, 1.0),
-            ));
-            out.push(check(
-                k("added_mass_coefficient"),
-                *added_mass_coefficient,
-                Rule::Within(0.0, 10.0),
-            ));
+            out.extend([
+                check(k("length"), *length, length_range),
+                check(k("diameter"), *diameter, CYLINDER_DIAMETER),
+                check(k("mass_per_length"), *mass_per_length, MASS_PER_LENGTH),
+                check(
+                    k("normal_drag_coefficient"),
+                    *normal_drag_coefficient,
+                    NORMAL_DRAG_COEFFICIENT,
+                ),
+                check(
+                    k("tangential_drag_coefficient"),
+                    *tangential_drag_coefficient,
+                    TANGENTIAL_DRAG_COEFFICIENT,
+                ),
+                check(
+                    k("added_mass_coefficient"),
+                    *added_mass_coefficient,
+                    ADDED_MASS_COEFFICIENT,
+                ),
+            ]);
             if let Some(ea) = axial_stiffness {
-                out.push(check(k("axial_stiffness"), *ea, Rule::Positive));
+                out.push(check(k("axial_stiffness"), *ea, AXIAL_STIFFNESS));
             }
         }
     }
 }
 
-/// Largest offset of a body point from the tow point [m].
-const BODY_EXTENT: f64 = 50.0;
-
 impl TowedSystem {
     /// Reads and validates a system file.
     pub fn from_file(path: &Path) -> Result<TowedSystem, SystemError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| SystemError::Unreadable {
-            file: file.clone(),
-            reason: e.to_string(),
-        })?;
+        let text =
+            crate::input_file::read_bounded_text(path, bounds::MAX_FILE_BYTES).map_err(|e| {
+                SystemError::Unreadable {
+                    file: file.clone(),
+                    reason: e.to_string(),
+                }
+            })?;
         Self::from_toml_str(&text, &file)
     }
 
@@ -519,13 +577,17 @@ impl TowedSystem {
             key: e.span().and_then(|s| key_at_offset(text, s.start)),
             reason: e.message().to_string(),
         })?;
-        if let Some(c) = system.checks().into_iter().find(|c| !c.rule.holds(c.value)) {
+        if let Some(c) = system
+            .checks()
+            .into_iter()
+            .find(|c| !c.range.holds(c.value))
+        {
             return Err(SystemError::OutOfRange {
                 file: file.to_string(),
                 line: line_of_key(text, &c.key),
                 key: c.key,
                 value: c.value,
-                allowed: c.rule.describe(),
+                allowed: c.range.describe(),
             });
         }
         Ok(system)
@@ -533,13 +595,13 @@ impl TowedSystem {
 
     /// Validates a system built in code (the same checks as loading a file).
     pub fn validate(&self) -> Result<(), SystemError> {
-        match self.checks().into_iter().find(|c| !c.rule.holds(c.value)) {
+        match self.checks().into_iter().find(|c| !c.range.holds(c.value)) {
             Some(c) => Err(SystemError::OutOfRange {
                 file: "<built-in>".into(),
                 line: None,
                 key: c.key,
                 value: c.value,
-                allowed: c.rule.describe(),
+                allowed: c.range.describe(),
             }),
             None => Ok(()),
         }
@@ -552,41 +614,41 @@ impl TowedSystem {
 
     /// Every range check of the description, in file order.
     fn checks(&self) -> Vec<Check> {
+        use bounds::*;
         let mut out = vec![
-            check(
-                "water.density",
-                self.water.density,
-                Rule::Within(900.0, 1100.0),
-            ),
-            check("water.gravity", self.water.gravity, Rule::Within(9.7, 9.9)),
-            check("ship.length", self.ship.length, Rule::Within(1.0, 500.0)),
-            check(
-                "ship.drum_to_water",
-                self.ship.drum_to_water,
-                Rule::Within(0.0, 100.0),
-            ),
+            check("water.density", self.water.density, WATER_DENSITY),
+            check("water.gravity", self.water.gravity, GRAVITY),
+            check("ship.length", self.ship.length, SHIP_LENGTH),
+            check("ship.drum_to_water", self.ship.drum_to_water, DRUM_TO_WATER),
         ];
         if let Some(x) = self.ship.towpoint_aft_of_cg {
+            let length = if SHIP_LENGTH.holds(self.ship.length) {
+                self.ship.length
+            } else {
+                SHIP_LENGTH.high
+            };
             out.push(check(
                 "ship.towpoint_aft_of_cg",
                 x,
-                Rule::Within(0.0, self.ship.length.max(0.0)),
+                Range::new(0.0, length, "m (0 to ship.length)"),
             ));
         }
-        line_checks("cable", &self.cable, &mut out);
+        line_checks("cable", &self.cable, CABLE_LENGTH, &mut out);
         match &self.body {
             BodySpec::Winged(b) => {
-                out.push(check("body.mass", b.mass, Rule::Positive));
-                out.push(check(
-                    "body.displaced_volume",
-                    b.displaced_volume,
-                    Rule::NonNegative,
-                ));
-                out.push(check(
-                    "body.lateral_added_mass",
-                    b.lateral_added_mass,
-                    Rule::NonNegative,
-                ));
+                out.extend([
+                    check("body.mass", b.mass, BODY_MASS),
+                    check(
+                        "body.displaced_volume",
+                        b.displaced_volume,
+                        DISPLACED_VOLUME,
+                    ),
+                    check(
+                        "body.lateral_added_mass",
+                        b.lateral_added_mass,
+                        LATERAL_ADDED_MASS,
+                    ),
+                ]);
                 for (name, p) in [
                     ("centre_of_gravity", b.centre_of_gravity),
                     ("centre_of_buoyancy", b.centre_of_buoyancy),
@@ -594,76 +656,61 @@ impl TowedSystem {
                     ("tail_attachment", b.tail_attachment),
                 ] {
                     for (i, v) in p.iter().enumerate() {
-                        out.push(check(
-                            format!("body.{name}[{i}]"),
-                            *v,
-                            Rule::Within(-BODY_EXTENT, BODY_EXTENT),
-                        ));
+                        out.push(check(format!("body.{name}[{i}]"), *v, BODY_POINT));
                     }
                 }
-                out.push(check(
-                    "body.reference_area",
-                    b.reference_area,
-                    Rule::Positive,
-                ));
-                out.push(check(
-                    "body.reference_length",
-                    b.reference_length,
-                    Rule::Positive,
-                ));
-                out.push(check(
-                    "body.drag_coefficient",
-                    b.drag_coefficient,
-                    Rule::Within(0.0, 10.0),
-                ));
-                out.push(check(
-                    "body.lift_coefficient",
-                    b.lift_coefficient,
-                    Rule::Within(-5.0, 5.0),
-                ));
-                out.push(check(
-                    "body.lift_slope",
-                    b.lift_slope,
-                    Rule::Within(-50.0, 50.0),
-                ));
-                out.push(check(
-                    "body.side_force_slope",
-                    b.side_force_slope,
-                    Rule::Within(-50.0, 50.0),
-                ));
-                out.push(check(
-                    "body.pitch_moment_coefficient",
-                    b.pitch_moment_coefficient,
-                    Rule::Within(-5.0, 5.0),
-                ));
-                out.push(check(
-                    "body.pitch_moment_slope",
-                    b.pitch_moment_slope,
-                    Rule::Within(-50.0, 50.0),
-                ));
-                out.push(check(
-                    "body.yaw_moment_slope",
-                    b.yaw_moment_slope,
-                    Rule::Within(-50.0, 50.0),
-                ));
+                out.extend([
+                    check("body.reference_area", b.reference_area, REFERENCE_AREA),
+                    check(
+                        "body.reference_length",
+                        b.reference_length,
+                        REFERENCE_LENGTH,
+                    ),
+                    check(
+                        "body.drag_coefficient",
+                        b.drag_coefficient,
+                        BODY_DRAG_COEFFICIENT,
+                    ),
+                    check(
+                        "body.lift_coefficient",
+                        b.lift_coefficient,
+                        BODY_COEFFICIENT,
+                    ),
+                    check("body.lift_slope", b.lift_slope, BODY_SLOPE),
+                    check("body.side_force_slope", b.side_force_slope, BODY_SLOPE),
+                    check(
+                        "body.pitch_moment_coefficient",
+                        b.pitch_moment_coefficient,
+                        BODY_COEFFICIENT,
+                    ),
+                    check("body.pitch_moment_slope", b.pitch_moment_slope, BODY_SLOPE),
+                    check("body.yaw_moment_slope", b.yaw_moment_slope, BODY_SLOPE),
+                ]);
             }
             BodySpec::Point(b) => {
-                out.push(check("body.mass", b.mass, Rule::NonNegative));
-                out.push(check(
-                    "body.displaced_volume",
-                    b.displaced_volume,
-                    Rule::NonNegative,
-                ));
-                out.push(check("body.drag_area", b.drag_area, Rule::Positive));
-                out.push(check(
-                    "body.added_mass_coefficient",
-                    b.added_mass_coefficient,
-                    Rule::Within(0.0, 10.0),
-                ));
+                out.extend([
+                    check("body.mass", b.mass, POINT_BODY_MASS),
+                    check(
+                        "body.displaced_volume",
+                        b.displaced_volume,
+                        DISPLACED_VOLUME,
+                    ),
+                    check("body.drag_area", b.drag_area, DRAG_AREA),
+                    check(
+                        "body.added_mass_coefficient",
+                        b.added_mass_coefficient,
+                        ADDED_MASS_COEFFICIENT,
+                    ),
+                ]);
             }
         }
-        for (i, line) in self.trailing.iter().enumerate() {
-            line_checks(&format!("trailing[{i}]"), line, &mut out);
+        out.push(check(
+            "trailing",
+            self.trailing.len() as f64,
+            TRAILING_COUNT,
+        ));
+        for (i, line) in self.trailing.iter().enumerate().take(16) {
+            line_checks(&format!("trailing[{i}]"), line, TRAILING_LENGTH, &mut out);
         }
         out
     }

@@ -379,8 +379,9 @@ impl TurnRateFrontEnd {
     /// immersed `scope` [m] for the filter's time constants.
     ///
     /// With the heading source the raw rate is the wrapped difference to the previous sample
-    /// over the time between them (kept from the last step when no time has passed), and the
-    /// speed is the mean of the two samples. With the yaw-rate source the raw rate is the
+    /// over the time between them (when no time has passed, as at the first step after
+    /// initialization, a changed heading gives its difference over `dt`, and an unchanged one
+    /// keeps the last rate), and the speed is the mean of the two samples. With the yaw-rate source the raw rate is the
     /// sample, held until the next one.
     ///
     /// The filter state is kept at the time of the latest sample: each step first advances it
@@ -416,6 +417,11 @@ impl TurnRateFrontEnd {
         match (self.source, self.last_sample) {
             (TurnRateSource::Heading, Some(last)) if elapsed > 0.0 => {
                 self.raw_rate = rate_from_headings(last.heading, heading, elapsed);
+            }
+            // The first step after initialization: a heading set since then is reached over
+            // this step (as the time-domain model steers), not lost.
+            (TurnRateSource::Heading, Some(last)) if last.heading != heading => {
+                self.raw_rate = rate_from_headings(last.heading, heading, dt);
             }
             (TurnRateSource::Heading, _) => {}
             (TurnRateSource::YawRate, _) => self.raw_rate = yaw_rate,

@@ -12,7 +12,8 @@ pub mod scheme;
 pub mod ship;
 
 pub use model::{
-    DynamicInputs, DynamicModel, DynamicOptions, DynamicOutputs, Energy, Steering, dynamic_system,
+    DynamicInputs, DynamicModel, DynamicOptions, DynamicOutputs, Energy, MAX_CHAIN_SEGMENTS,
+    MAX_NODE_STEPS_PER_CALL, MIN_INTERNAL_STEP, Steering, dynamic_system,
 };
 
 use crate::error::SolveError;
@@ -51,7 +52,11 @@ impl fmt::Display for DynamicError {
                 name,
                 value,
                 allowed,
-            } => write!(f, "{name} = {value} is outside the allowed range {allowed}"),
+            } => write!(
+                f,
+                "{name} = {} is outside the allowed range {allowed}",
+                crate::error::shown(*value)
+            ),
             DynamicError::Start(e) => write!(f, "cannot start the dynamic model: {e}"),
             DynamicError::NotFinite { time } => {
                 write!(

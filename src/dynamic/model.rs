@@ -587,6 +587,25 @@ const WINCH_TOLERANCE: f64 = 1e-9;
 /// Number of reals before `q` and `v` in [`DynamicModel::state_to_vec`].
 const STATE_HEADER: usize = 12;
 
+/// Most segments of one chain (faired cable, or the trailing lines together): a longer line
+/// gets longer segments, so that the model's memory and its cost per internal step are bounded
+/// whatever the system (the default system has some 50 per chain).
+pub const MAX_CHAIN_SEGMENTS: usize = 1000;
+
+/// Shortest internal step accepted [s]: a stiffer or lighter line, or a shorter segment, would
+/// make every second of model time cost more than `1 / MIN_INTERNAL_STEP` internal steps (the
+/// default system steps at 1.86e-3 s).
+pub const MIN_INTERNAL_STEP: f64 = 1e-5;
+
+/// Most node-steps (nodes times internal steps) one call of [`DynamicModel::advance`] or the
+/// start's relaxation computes: a few seconds of computing at most (about 30 ns a node-step).
+pub const MAX_NODE_STEPS_PER_CALL: f64 = 1e8;
+
+/// Largest position coordinate of a restored state [m] and largest speed [m/s]: a state beyond
+/// them is not one the model produced.
+const MAX_STATE_POSITION: f64 = 1e9;
+const MAX_STATE_SPEED: f64 = 1e4;
+
 impl DynamicModel {
     /// Starts the model in the steady configuration of `condition` (straight tow or a steady
     /// turn) with the ship's centre of gravity at the origin heading `heading` [rad] at time 0.
@@ -642,6 +661,7 @@ impl DynamicModel {
             max_step: 0.0,
         };
         model.max_step = model.stable_step();
+        check_internal_step(model.max_step)?;
         model.relax(condition)?;
         Ok(model)
     }
@@ -652,8 +672,10 @@ impl DynamicModel {
         let trailing: f64 = self.dynamics.trailing.iter().map(|s| s.length).sum();
         let scope: f64 = self.dynamics.cable.iter().map(|s| s.length).sum();
         let speed = condition.ship_speed.max(0.5);
-        let duration = o.relaxation_transits * (scope + trailing) / speed;
-        if duration <= 0.0 {
+        // Bounded like any call: a huge system at a crawl settles for as long as the budget lets.
+        let duration = (o.relaxation_transits * (scope + trailing) / speed)
+            .min(self.max_advance() * (1.0 - 1e-9));
+        if duration.is_nan() || duration <= 0.0 {
             return Ok(());
         }
         let start = self.dynamics.ship.pose(0.0);
@@ -662,7 +684,7 @@ impl DynamicModel {
             steering: Steering::YawRate(condition.turn_rate),
             cable_payed_out: condition.cable_payed_out,
         };
-        let chunk = 1.0;
+        let chunk = self.max_advance().min(1.0);
         let mut left = duration;
         while left > 0.0 {
             let dt = left.min(chunk);
@@ -720,9 +742,11 @@ impl DynamicModel {
             .chain(d.trailing.iter())
             .map(|s| {
                 let m = d.lines[s.line].mass_per_length;
-                // The cable's top segment is never shorter than the nominal one.
+                // The cable's top segment is never shorter than the nominal one at the start,
+                // so the step depends on the system only (a restored state is checked against
+                // it).
                 let l = if s.line == 0 {
-                    o.cable_segment_length.min(s.length)
+                    o.cable_segment_length
                 } else {
                     s.length
                 };
@@ -735,6 +759,12 @@ impl DynamicModel {
     /// The internal step the model uses at most [s].
     pub fn max_internal_step(&self) -> f64 {
         self.max_step
+    }
+
+    /// Longest `dt` one [`DynamicModel::advance`] takes [s]: [`MAX_NODE_STEPS_PER_CALL`] over
+    /// the node count, in internal steps.
+    pub fn max_advance(&self) -> f64 {
+        MAX_NODE_STEPS_PER_CALL / self.node_count() as f64 * self.max_step
     }
 
     /// A model of `system` with `options` in the state `state` of
@@ -761,6 +791,14 @@ impl DynamicModel {
             max_step: max_internal_step,
         };
         model.set_state_from_slice(state)?;
+        // The internal step follows from the system alone: any other is not this model's.
+        let own = model.stable_step();
+        if (max_internal_step - own).abs() > 1e-12 * own {
+            return Err(DynamicError::BadState {
+                reason: format!("internal step {max_internal_step} s is not this system's {own} s"),
+            });
+        }
+        check_internal_step(own)?;
         Ok(model)
     }
 
@@ -827,11 +865,16 @@ impl DynamicModel {
     /// Advances by `dt` [s] with `inputs` held over it, in equal internal steps no longer than
     /// the stable step (independent of `dt`).
     pub fn advance(&mut self, inputs: &DynamicInputs, dt: f64) -> Result<(), DynamicError> {
-        if !(dt.is_finite() && dt > 0.0) {
+        let longest = self.max_advance();
+        if !(dt.is_finite() && dt > 0.0 && dt <= longest) {
             return Err(DynamicError::InvalidInput {
                 name: "communication step [s]",
                 value: dt,
-                allowed: "(0, inf)".into(),
+                allowed: format!(
+                    "(0, {longest}] ({} nodes at an internal step of {} s; split longer steps)",
+                    self.node_count(),
+                    self.max_step
+                ),
             });
         }
         let (speed, rate, payed_out) = self.check_inputs(inputs, dt)?;
@@ -1132,10 +1175,41 @@ impl DynamicModel {
         let segments = state[8];
         let top = state[9];
         let nominal = self.dynamics.options.cable_segment_length;
-        if segments < 2.0 || segments.fract() != 0.0 || top.is_nan() || top <= 0.0 {
+        let most = (self.dynamics.system.cable.length() / nominal)
+            .floor()
+            .max(2.0);
+        if !(2.0..=most).contains(&segments)
+            || segments.fract() != 0.0
+            || !(top > 0.0 && top < 2.0 * nominal)
+        {
             return bad(format!(
-                "{segments} cable segments with a top segment of {top} m"
+                "{segments} cable segments with a top segment of {top} m (allowed: 2 to {most} \
+                 segments, the top one in (0, {}) m)",
+                2.0 * nominal
             ));
+        }
+        let ship = &self.dynamics.system.ship;
+        let payed_out = (segments - 1.0) * nominal + top + ship.drum_to_water;
+        let most_payed_out = self.dynamics.system.max_cable_payed_out();
+        if payed_out > most_payed_out * (1.0 + 1e-9) {
+            return bad(format!(
+                "{payed_out} m of cable payed out, more than the {most_payed_out} m the drum \
+                 holds"
+            ));
+        }
+        let max_rate = crate::steady::MAX_TURN_RATE;
+        let winch = self.dynamics.options.winch_speed;
+        for (what, value, range) in [
+            ("ship speed [m/s]", state[5], (0.0, MAX_STATE_SPEED)),
+            ("ship yaw rate [rad/s]", state[6], (-max_rate, max_rate)),
+            ("winch speed [m/s]", state[7], (-winch, winch)),
+        ] {
+            if !(range.0..=range.1).contains(&value) {
+                return bad(format!(
+                    "{what} = {value} is outside [{}, {}]",
+                    range.0, range.1
+                ));
+            }
         }
         let layout = Layout {
             cable_free: segments as usize - 1,
@@ -1165,9 +1239,31 @@ impl DynamicModel {
         self.dynamics.cable = cable;
         self.dynamics.ship = motion;
         self.dynamics.payout_rate = state[7];
+        let (q, v) = state[STATE_HEADER..].split_at(nq);
+        if let Some(x) = q
+            .iter()
+            .chain(&state[..5])
+            .find(|x| x.abs() > MAX_STATE_POSITION)
+        {
+            return bad(format!(
+                "a time or position of {x} is beyond the {MAX_STATE_POSITION} the model reaches"
+            ));
+        }
+        if let Some(x) = v.iter().find(|x| x.abs() > MAX_STATE_SPEED) {
+            return bad(format!(
+                "a velocity of {x} is beyond the {MAX_STATE_SPEED} the model reaches"
+            ));
+        }
+        let b = layout.body() + 3;
+        let norm = q[b..b + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
+        if (norm - 1.0).abs() > 1e-6 {
+            return bad(format!(
+                "the body's attitude quaternion has norm {norm} (allowed: 1 within 1e-6)"
+            ));
+        }
         self.time = state[0];
-        self.q = state[STATE_HEADER..STATE_HEADER + nq].to_vec();
-        self.v = state[STATE_HEADER + nq..].to_vec();
+        self.q = q.to_vec();
+        self.v = v.to_vec();
         Ok(())
     }
 }
@@ -1180,6 +1276,14 @@ fn prepared_dynamics(
     options: DynamicOptions,
 ) -> Result<Dynamics, DynamicError> {
     check_options(&options)?;
+    // Longer segments for lines too long for MAX_CHAIN_SEGMENTS of the asked length.
+    let mut options = options;
+    let chain = MAX_CHAIN_SEGMENTS as f64;
+    let trailing: f64 = system.trailing.iter().map(LineSpec::length).sum();
+    options.cable_segment_length = options
+        .cable_segment_length
+        .max(system.cable.length() / chain);
+    options.trailing_segment_length = options.trailing_segment_length.max(trailing / chain);
     let system = dynamic_system(system, &options);
     let density = system.water.density;
     let mut lines = vec![system.cable_properties()];
@@ -1218,6 +1322,23 @@ fn prepared_dynamics(
     };
     dynamics.trailing = trailing_mesh(&dynamics);
     Ok(dynamics)
+}
+
+/// Refuses an internal step too short to step in bounded time.
+fn check_internal_step(step: f64) -> Result<(), DynamicError> {
+    if step >= MIN_INTERNAL_STEP {
+        Ok(())
+    } else {
+        Err(DynamicError::InvalidInput {
+            name: "internal step [s] (0.9 of the stability limit of the stiffest segment, \
+                   2 sqrt(EA / m) / segment length)",
+            value: step,
+            allowed: format!(
+                "[{MIN_INTERNAL_STEP}, inf): a stiffer or lighter line or a shorter \
+                 segment than this model steps in bounded time"
+            ),
+        })
+    }
 }
 
 fn check_options(o: &DynamicOptions) -> Result<(), DynamicError> {

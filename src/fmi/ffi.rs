@@ -70,16 +70,25 @@ struct Component {
     instance: Instance,
     /// Keeps the strings of the last fmi2GetString alive until the next call, as FMI asks.
     strings: Vec<CString>,
+    /// The FMU states this instance handed out and has not freed (leaked `Box<SavedState>`s):
+    /// a pointer is used only if it is one of them, and fmi2FreeInstance frees those left.
+    states: Vec<*mut SavedState>,
 }
 
-/// What an `fmi2FMUstate` points to; the tag catches a pointer that is not one of ours (as
-/// far as reading it can).
+impl Drop for Component {
+    fn drop(&mut self) {
+        for pointer in self.states.drain(..) {
+            // SAFETY: every pointer in `states` is a Box<SavedState> this instance leaked and
+            // has not freed (fmi2FreeFMUstate removes the ones it frees).
+            drop(unsafe { Box::from_raw(pointer) });
+        }
+    }
+}
+
+/// What an `fmi2FMUstate` points to.
 struct SavedState {
-    tag: u64,
     state: ModelState,
 }
-
-const SAVED_STATE_TAG: u64 = 0x546f_7753_696d_4653; // "TowSimFS"
 
 /// The importer's environment pointer, carried into the logger closure.
 struct Environment(fmi2ComponentEnvironment);
@@ -356,6 +365,7 @@ pub extern "C" fn fmi2Instantiate(
         let component = Box::new(Component {
             instance,
             strings: Vec::new(),
+            states: Vec::new(),
         });
         Box::into_raw(component) as fmi2Component
     });
@@ -368,7 +378,8 @@ pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         return;
     }
     // SAFETY: a non-null component is a Box<Component> from fmi2Instantiate that the importer
-    // hands back once, here, and never uses again.
+    // hands back once, here, and never uses again. Dropping it frees the FMU states it still
+    // holds.
     let component = unsafe { Box::from_raw(c as *mut Component) };
     // A panic in a destructor must not cross the C boundary.
     let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
@@ -610,26 +621,27 @@ pub extern "C" fn fmi2SetString(
 // ---------------------------------------------------------------------------------------
 // FMU state
 
-/// The saved state behind a non-null `fmi2FMUstate`, if its tag is ours.
-fn saved_state<'a>(pointer: fmi2FMUstate) -> Option<&'a mut SavedState> {
-    if pointer.is_null() {
+/// The saved state behind `pointer`, if it is one this instance handed out and has not freed
+/// (anything else, null or foreign, is never dereferenced).
+fn saved_state<'a>(comp: &Component, pointer: fmi2FMUstate) -> Option<&'a mut SavedState> {
+    let pointer = pointer as *mut SavedState;
+    if pointer.is_null() || !comp.states.contains(&pointer) {
         return None;
     }
-    // SAFETY: a non-null fmi2FMUstate is, by the FMI contract, one this FMU returned (a leaked
-    // Box<SavedState>) and has not freed; the tag check guards against some misuse.
-    let saved = unsafe { &mut *(pointer as *mut SavedState) };
-    (saved.tag == SAVED_STATE_TAG).then_some(saved)
+    // SAFETY: `pointer` is in `comp.states`: a live Box<SavedState> of this instance, used by
+    // the one thread that drives the instance.
+    Some(unsafe { &mut *pointer })
 }
 
-/// Stores `state` in `*target`: overwrites the state there, or allocates a new one.
-fn store_state(target: &mut fmi2FMUstate, state: ModelState) {
-    match saved_state(*target) {
+/// Stores `state` in `*target`: overwrites the state there if it is one of this instance's,
+/// or allocates a new one.
+fn store_state(comp: &mut Component, target: &mut fmi2FMUstate, state: ModelState) {
+    match saved_state(comp, *target) {
         Some(saved) => saved.state = state,
         None => {
-            *target = Box::into_raw(Box::new(SavedState {
-                tag: SAVED_STATE_TAG,
-                state,
-            })) as fmi2FMUstate
+            let pointer = Box::into_raw(Box::new(SavedState { state }));
+            comp.states.push(pointer);
+            *target = pointer as fmi2FMUstate;
         }
     }
 }
@@ -647,7 +659,8 @@ pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate)
         let Some(slot) = state_slot(FMUstate) else {
             return null_argument(&comp.instance, "fmi2GetFMUstate", "FMUstate");
         };
-        store_state(slot, comp.instance.get_state());
+        let state = comp.instance.get_state();
+        store_state(comp, slot, state);
         Status::Ok
     })
 }
@@ -658,7 +671,7 @@ pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> f
         c,
         Call::SetFmuState,
         "fmi2SetFMUstate",
-        |comp| match saved_state(FMUstate) {
+        |comp| match saved_state(comp, FMUstate) {
             Some(saved) => comp.instance.set_state(&saved.state),
             None => comp.instance.error(
                 "fmi2SetFMUstate: FMUstate is null or not a state of this FMU (allowed: a state \
@@ -677,14 +690,17 @@ pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate
         if slot.is_null() {
             return Status::Ok;
         }
-        if saved_state(*slot).is_none() {
-            return comp
-                .instance
-                .error("fmi2FreeFMUstate: *FMUstate is not a state of this FMU");
-        }
-        // SAFETY: `*slot` is a Box<SavedState> this FMU leaked (tag checked), freed once here;
-        // the slot is nulled so that it cannot be freed again through it.
-        drop(unsafe { Box::from_raw(*slot as *mut SavedState) });
+        let pointer = *slot as *mut SavedState;
+        let Some(index) = comp.states.iter().position(|p| *p == pointer) else {
+            return comp.instance.error(
+                "fmi2FreeFMUstate: *FMUstate is not a state of this instance (allowed: one \
+                 from its fmi2GetFMUstate or fmi2DeSerializeFMUstate, not yet freed)",
+            );
+        };
+        comp.states.swap_remove(index);
+        // SAFETY: `pointer` was in `comp.states` (a live Box<SavedState> of this instance) and
+        // is removed from it, so it is freed once; the slot is nulled as well.
+        drop(unsafe { Box::from_raw(pointer) });
         *slot = std::ptr::null_mut();
         Status::Ok
     })
@@ -701,10 +717,10 @@ pub extern "C" fn fmi2SerializedFMUstateSize(
         Call::SerializedFmuStateSize,
         "fmi2SerializedFMUstateSize",
         |comp| {
-            let Some(saved) = saved_state(FMUstate) else {
+            let Some(saved) = saved_state(comp, FMUstate) else {
                 return comp
                     .instance
-                    .error("fmi2SerializedFMUstateSize: FMUstate is null or not of this FMU");
+                    .error("fmi2SerializedFMUstateSize: FMUstate is null or not of this instance");
             };
             let Some(out) = output_slice(size, 1) else {
                 return null_argument(&comp.instance, "fmi2SerializedFMUstateSize", "size");
@@ -727,10 +743,10 @@ pub extern "C" fn fmi2SerializeFMUstate(
         Call::SerializeFmuState,
         "fmi2SerializeFMUstate",
         |comp| {
-            let Some(saved) = saved_state(FMUstate) else {
+            let Some(saved) = saved_state(comp, FMUstate) else {
                 return comp
                     .instance
-                    .error("fmi2SerializeFMUstate: FMUstate is null or not of this FMU");
+                    .error("fmi2SerializeFMUstate: FMUstate is null or not of this instance");
             };
             let bytes = serialize(&saved.state);
             if size < bytes.len() {
@@ -770,9 +786,12 @@ pub extern "C" fn fmi2DeSerializeFMUstate(
                 return null_argument(&comp.instance, "fmi2DeSerializeFMUstate", "FMUstate");
             };
             let bytes: Vec<u8> = bytes.iter().map(|b| *b as u8).collect();
-            match deserialize(&bytes) {
+            match deserialize(&bytes).and_then(|state| {
+                comp.instance.check_state(&state)?;
+                Ok(state)
+            }) {
                 Ok(state) => {
-                    store_state(slot, state);
+                    store_state(comp, slot, state);
                     Status::Ok
                 }
                 Err(e) => comp

@@ -1,7 +1,8 @@
 //! The serialized FMU state: a versioned, little-endian byte format.
 //!
 //! ```text
-//! magic "TOWSIMFS" (8 bytes) | format version u32 | body length u64 | body
+//! magic "TOWSIMFS" (8 bytes) | format version u32 | body length u64 | body | checksum u64
+//! checksum: FNV-1a 64 of every byte before it (magic, version, length and body)
 //! body: machine state u8
 //!       value count u32, then per variable (table order): type tag u8 + value
 //!           (Real f64, Integer i32, Boolean u8, String u32 length + UTF-8)
@@ -19,10 +20,16 @@
 //!
 //! f64s are stored by their bits, so a restored state steps bit-identically. A new field means
 //! a new format version; old versions are rejected with a message, not misread.
+//!
+//! A state from outside is hostile until checked: [`deserialize`] refuses a blob whose checksum
+//! does not match (any changed byte), then checks every value it reads for what needs no
+//! instance (finite numbers, known codes, bounded sizes, a positive internal step); the
+//! instance checks the rest against its system when the state is deserialized or set.
 
 use super::instance::{DynamicSnapshot, ModelState, Value};
 use super::state_machine::MachineState;
 use super::variables::{VARIABLES, ValueType};
+use crate::metamodel::fnv1a;
 use crate::steady::WarmStart;
 use crate::turn_rate::{
     HeadingSample, TurnFilterConstants, TurnRateFrontEnd, TurnRateSource, TwoStageFilter,
@@ -30,9 +37,13 @@ use crate::turn_rate::{
 
 /// First bytes of every serialized state.
 pub const MAGIC: &[u8; 8] = b"TOWSIMFS";
-/// The format version written.
-pub const FORMAT_VERSION: u32 = 3;
+/// The format version written (4: the checksum was added).
+pub const FORMAT_VERSION: u32 = 4;
 const HEADER_LEN: usize = 8 + 4 + 8;
+const CHECKSUM_LEN: usize = 8;
+
+/// Longest string variable a state may hold [bytes].
+const MAX_STRING_BYTES: usize = 4096;
 
 struct Writer(Vec<u8>);
 
@@ -132,11 +143,13 @@ pub fn serialize(state: &ModelState) -> Vec<u8> {
     }
 
     let body = w.0;
-    let mut out = Vec::with_capacity(HEADER_LEN + body.len());
+    let mut out = Vec::with_capacity(HEADER_LEN + body.len() + CHECKSUM_LEN);
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     out.extend_from_slice(&(body.len() as u64).to_le_bytes());
     out.extend_from_slice(&body);
+    let checksum = fnv1a(&out);
+    out.extend_from_slice(&checksum.to_le_bytes());
     out
 }
 
@@ -194,6 +207,13 @@ impl<'a> Reader<'a> {
 
 /// The state from bytes written by [`serialize`]; a message saying what is wrong otherwise.
 pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
+    let state = read(bytes)?;
+    check_values(&state)?;
+    Ok(state)
+}
+
+/// The state the bytes hold, checked for integrity and structure.
+fn read(bytes: &[u8]) -> Result<ModelState, String> {
     if bytes.len() < HEADER_LEN || &bytes[..8] != MAGIC {
         return Err("not a towsim FMU state (wrong magic number)".into());
     }
@@ -212,15 +232,25 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
     let mut length = [0; 8];
     length.copy_from_slice(&bytes[12..20]);
     let length = u64::from_le_bytes(length);
-    if length != (bytes.len() - HEADER_LEN) as u64 {
+    let expected = (HEADER_LEN + CHECKSUM_LEN) as u64;
+    if Some(bytes.len() as u64) != length.checked_add(expected) {
         return Err(format!(
-            "FMU state length {} bytes does not match its header ({} + {length} bytes)",
+            "FMU state length {} bytes does not match its header ({HEADER_LEN} + {length} + \
+             {CHECKSUM_LEN} bytes)",
             bytes.len(),
-            HEADER_LEN
+        ));
+    }
+    let (content, checksum) = bytes.split_at(bytes.len() - CHECKSUM_LEN);
+    let stored = u64::from_le_bytes(checksum.try_into().expect("8 bytes"));
+    let computed = fnv1a(content);
+    if stored != computed {
+        return Err(format!(
+            "FMU state checksum {stored:016x} does not match its content ({computed:016x}): \
+             the bytes were changed after fmi2SerializeFMUstate wrote them"
         ));
     }
     let mut r = Reader {
-        bytes: &bytes[HEADER_LEN..],
+        bytes: &content[HEADER_LEN..],
         at: 0,
     };
     let code = r.u8()?;
@@ -242,6 +272,12 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
             (2, ValueType::Boolean) => Value::Boolean(r.bool()?),
             (3, ValueType::String) => {
                 let n = r.u32()? as usize;
+                if n > MAX_STRING_BYTES {
+                    return Err(format!(
+                        "{} is {n} bytes long (allowed: at most {MAX_STRING_BYTES})",
+                        variable.name
+                    ));
+                }
                 let text = std::str::from_utf8(r.take(n)?)
                     .map_err(|_| format!("{} is not UTF-8", variable.name))?;
                 Value::String(text.to_string())
@@ -350,6 +386,88 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
     Ok(state)
 }
 
+/// The checks of a restored state that need no instance: every number that is not allowed to
+/// be NaN is finite, times are ordered, the filter constants are in the metamodel file's
+/// range, the machine state is one a state can be saved in, and the time-domain model's
+/// internal step is one it can step with in bounded time. (The instance checks each value
+/// against its variable's range and the dynamic state against the system.)
+pub fn check_values(state: &ModelState) -> Result<(), String> {
+    let finite = |what: &str, x: f64| {
+        if x.is_finite() {
+            Ok(())
+        } else {
+            Err(format!("{what} = {x} is not a finite number"))
+        }
+    };
+    if state.machine == MachineState::Fatal {
+        return Err("machine state fatal: no state is saved after fmi2Fatal".into());
+    }
+    for (variable, value) in VARIABLES.iter().zip(&state.values) {
+        if let Value::Real(x) = value {
+            finite(variable.name, *x)?;
+        }
+    }
+    finite("startTime", state.start_time)?;
+    finite("time", state.time)?;
+    if state.time < state.start_time {
+        return Err(format!(
+            "time = {} s is before startTime = {} s",
+            state.time, state.start_time
+        ));
+    }
+    if let Some(stop) = state.stop_time
+        && !(stop.is_finite() && stop >= state.start_time)
+    {
+        return Err(format!(
+            "stopTime = {stop} s is outside [startTime = {} s, inf)",
+            state.start_time
+        ));
+    }
+    let fe = &state.front_end;
+    let (low, high) = crate::metamodel::bounds::FILTER_CONSTANT;
+    for (what, x) in [
+        ("turn filter stage1", fe.constants.stage1),
+        ("turn filter attack", fe.constants.attack),
+        ("turn filter release", fe.constants.release),
+    ] {
+        if !(x.is_finite() && (low..=high).contains(&x)) {
+            return Err(format!(
+                "{what} = {} is outside the allowed range [{low}, {high}] transit times",
+                crate::error::shown(x)
+            ));
+        }
+    }
+    if let Some(sample) = fe.last_sample {
+        finite("last heading sample time", sample.time)?;
+        finite("last heading sample", sample.heading)?;
+        finite("last speed sample", sample.speed)?;
+    }
+    finite("raw turn rate", fe.raw_rate)?;
+    finite("turn filter stage 1", fe.filter.stage1)?;
+    finite("turn filter stage 2", fe.filter.stage2)?;
+    // Unknown parts of a warm start are NaN; an infinite one is not a warm start.
+    if let Some(warm) = state.warm
+        && warm.to_array().iter().any(|x| x.is_infinite())
+    {
+        return Err("the steady solver's warm start holds an infinite value".into());
+    }
+    if let Some(dynamic) = &state.dynamic {
+        if let Some(x) = dynamic.state.iter().find(|x| !x.is_finite()) {
+            return Err(format!("the dynamic model's state holds {x}"));
+        }
+        let step = dynamic.max_internal_step;
+        let low = crate::dynamic::MIN_INTERNAL_STEP;
+        if !(step.is_finite() && (low..=1.0).contains(&step)) {
+            return Err(format!(
+                "the dynamic model's internal step {} s is outside the allowed range [{low:e}, \
+                 1] s",
+                crate::error::shown(step)
+            ));
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -359,7 +477,7 @@ mod tests {
         let mut s = ModelState::start();
         s.machine = MachineState::StepComplete;
         s.values[VarId::ShipHeading.index()] = Value::Real(-0.0);
-        s.values[VarId::BodyDepth.index()] = Value::Real(f64::from_bits(0x7ff8_0000_dead_beef));
+        s.values[VarId::BodyDepth.index()] = Value::Real(f64::from_bits(0x0000_0000_dead_beef));
         s.values[VarId::SystemFile.index()] = Value::String("systèmes/a.toml".into());
         s.values[VarId::Status.index()] = Value::Integer(2);
         s.stop_time = Some(600.0);
@@ -388,6 +506,60 @@ mod tests {
 
     fn bits(state: &ModelState) -> Vec<u8> {
         serialize(state)
+    }
+
+    /// `bytes` with the checksum recomputed, as a forger would.
+    fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
+        let n = bytes.len() - CHECKSUM_LEN;
+        let checksum = fnv1a(&bytes[..n]);
+        bytes[n..].copy_from_slice(&checksum.to_le_bytes());
+        bytes
+    }
+
+    #[test]
+    fn any_changed_byte_is_refused_by_the_checksum() {
+        let bytes = serialize(&busy_state());
+        for i in (HEADER_LEN..bytes.len())
+            .step_by(7)
+            .chain([bytes.len() - 1])
+        {
+            let mut bad = bytes.clone();
+            bad[i] ^= 0x20;
+            let message = deserialize(&bad).unwrap_err();
+            assert!(message.contains("checksum"), "byte {i}: {message}");
+        }
+    }
+
+    #[test]
+    fn resealed_state_with_an_impossible_value_is_refused_naming_it() {
+        // A changed last byte once made the dynamic model's internal step 2.9e-297 s.
+        let mut state = busy_state();
+        state.dynamic.as_mut().unwrap().max_internal_step = 2.9e-297;
+        let message = deserialize(&serialize(&state)).unwrap_err();
+        assert!(message.contains("internal step 2.9e-297 s"), "{message}");
+        // A NaN static offset inside a state, which fmi2SetReal would refuse.
+        let mut state = busy_state();
+        state.values[VarId::StaticOffset.index()] = Value::Real(f64::NAN);
+        let message = deserialize(&serialize(&state)).unwrap_err();
+        assert!(message.contains("staticOffset = NaN"), "{message}");
+        let mut state = busy_state();
+        state.front_end.constants.release = 1e308;
+        let message = deserialize(&serialize(&state)).unwrap_err();
+        assert!(message.contains("release = 1e308"), "{message}");
+        let mut state = busy_state();
+        state.machine = MachineState::Fatal;
+        assert!(
+            deserialize(&serialize(&state))
+                .unwrap_err()
+                .contains("fatal")
+        );
+        let mut state = busy_state();
+        state.time = state.start_time - 1.0;
+        assert!(
+            deserialize(&serialize(&state))
+                .unwrap_err()
+                .contains("before")
+        );
     }
 
     #[test]
@@ -432,10 +604,11 @@ mod tests {
         // Machine state code out of range.
         let mut bad = bytes.clone();
         bad[HEADER_LEN] = 42;
+        let bad = resealed(bad);
         assert!(deserialize(&bad).unwrap_err().contains("machine state"));
         // Type tag of the first variable (mode, an Integer) changed to Real.
         let mut bad = bytes.clone();
         bad[HEADER_LEN + 1 + 4] = 0;
-        assert!(deserialize(&bad).is_err());
+        assert!(deserialize(&resealed(bad)).is_err());
     }
 }

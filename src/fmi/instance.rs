@@ -18,7 +18,7 @@ use crate::dynamic::{
     DynamicError, DynamicInputs, DynamicModel, DynamicOptions, DynamicOutputs, Steering,
 };
 use crate::error::SolveError;
-use crate::metamodel::{HeadingDifferenceModel, Metamodel, MetamodelError};
+use crate::metamodel::{HeadingDifferenceModel, Metamodel};
 use crate::steady::{Condition, SteadySolution, SteadySolver, WarmStart};
 use crate::system::TowedSystem;
 use crate::turn_rate::{TurnFilterConstants, TurnRateEstimate, TurnRateFrontEnd, TurnRateSource};
@@ -371,6 +371,16 @@ impl Instance {
     pub fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
         if is_allowed(call, self.state.machine) {
             Ok(())
+        } else if self.state.machine == MachineState::Fatal {
+            // fmi2Fatal sticks (FMI 2.0.4 Sec. 2.1.3): only fmi2FreeInstance is left.
+            self.log(
+                Status::Fatal,
+                LogCategory::StatusFatal,
+                &format!(
+                    "{function}: the instance returned fmi2Fatal before and cannot continue                      (allowed: fmi2FreeInstance)"
+                ),
+            );
+            Err(Status::Fatal)
         } else {
             Err(self.error(&format!(
                 "{function} is not allowed in state {:?}",
@@ -381,6 +391,9 @@ impl Instance {
 
     /// Moves to the error or fatal state after a call returned `status`.
     pub fn after_call(&mut self, status: Status) {
+        if self.state.machine == MachineState::Fatal {
+            return;
+        }
         match status {
             Status::Error => self.state.machine = MachineState::Error,
             Status::Fatal => self.state.machine = MachineState::Fatal,
@@ -562,6 +575,12 @@ impl Instance {
         if let Err(s) = self.check_settable(v) {
             return s;
         }
+        if v.id == VarId::CablePayedOut && self.system_for_checks().is_none() {
+            // The drum of a named system file is checked here, as the contract says: read the
+            // file now. A file that cannot be read is reported at exit-initialization, and
+            // until then the cable is checked loosely.
+            let _ = self.ensure_solver();
+        }
         if let Err(message) = self.check_real(v, value) {
             return self.error(&message);
         }
@@ -578,12 +597,7 @@ impl Instance {
         if let Err(s) = self.check_settable(v) {
             return s;
         }
-        let allowed = match v.id {
-            VarId::Mode => MODE_FAST..=MODE_DYNAMIC,
-            VarId::TurnRateSource => SOURCE_HEADING..=SOURCE_YAW_RATE,
-            VarId::FastHeadingDifference => FAST_DH_PAPER_DEGREE2..=FAST_DH_TABLE,
-            _ => i32::MIN..=i32::MAX,
-        };
+        let allowed = integer_range(v.id);
         if !allowed.contains(&value) {
             let items = variables::ENUMERATIONS
                 .iter()
@@ -816,15 +830,7 @@ impl Instance {
             self.resolve(file)
         };
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            format!(
-                "metamodelFile: {}",
-                MetamodelError::Unreadable {
-                    file: shown.clone(),
-                    message: e.to_string(),
-                }
-            )
-        })?;
+        let text = Metamodel::read_text(&path).map_err(|e| format!("metamodelFile: {e}"))?;
         let model =
             Metamodel::from_json(&text, &shown).map_err(|e| format!("metamodelFile: {e}"))?;
         let Some((_, solver)) = &self.solver else {
@@ -1023,14 +1029,18 @@ impl Instance {
                         ),
                     );
                 }
-                self.apply_outputs(
+                match self.apply_outputs(
                     &ModelOutputs::from_solution(&solution),
                     condition.ship_speed,
-                );
-                self.state.has_solution = true;
-                self.state.speed_warning_given = false;
-                self.state.values[VarId::Status.index()] = Value::Integer(STATUS_OK);
-                Status::Ok
+                ) {
+                    Ok(()) => {
+                        self.state.has_solution = true;
+                        self.state.speed_warning_given = false;
+                        self.state.values[VarId::Status.index()] = Value::Integer(STATUS_OK);
+                        Status::Ok
+                    }
+                    Err(message) => self.error(&message),
+                }
             }
             Err(SolveError::SpeedTooLow { speed, minimum }) => {
                 self.hold_for_low_speed(speed, minimum)
@@ -1169,7 +1179,11 @@ impl Instance {
             .evaluate(model, speed / KNOT, rate.to_degrees(), cable / FOOT);
         self.state.set_real(VarId::TurnRate, rate);
         // Version C uses the ship's own speed: it is geometry, not the metamodel.
-        self.apply_outputs(&ModelOutputs::from_metamodel(&values), estimate.speed);
+        if let Err(message) =
+            self.apply_outputs(&ModelOutputs::from_metamodel(&values), estimate.speed)
+        {
+            return self.error(&message);
+        }
         self.state.has_solution = true;
         let clamped = speed_out || rate_out || cable_out;
         self.state.values[VarId::Status.index()] = Value::Integer(if clamped {
@@ -1182,8 +1196,9 @@ impl Instance {
     }
 
     /// Sets the outputs from the model's, with the Version B and C corrections (physics.md
-    /// Sec. 7) at ship speed `speed` [m/s]: the one place both modes correct.
-    fn apply_outputs(&mut self, solution: &ModelOutputs, speed: f64) {
+    /// Sec. 7) at ship speed `speed` [m/s]: the one place every mode sets them. Outputs that
+    /// are not all finite are not set (the last good ones are held): the message names them.
+    fn apply_outputs(&mut self, solution: &ModelOutputs, speed: f64) -> Result<(), String> {
         let s = &self.state;
         let symmetric = solution.heading_difference;
         let offset = symmetric + s.real(VarId::StaticOffset);
@@ -1210,9 +1225,25 @@ impl Instance {
             (VarId::BodySpeed, solution.body_speed),
             (VarId::CableTowpointTension, solution.towpoint_tension),
         ];
+        let turn_rate = (VarId::TurnRate, s.real(VarId::TurnRate));
+        let bad: Vec<String> = outputs
+            .iter()
+            .chain([&turn_rate])
+            .filter(|(_, value)| !value.is_finite())
+            .map(|(id, value)| format!("{} = {value}", id.variable().name))
+            .collect();
+        if !bad.is_empty() {
+            return Err(format!(
+                "the model's outputs at t = {} s are not finite ({}); the last good outputs \
+                 are held",
+                self.state.time,
+                bad.join(", ")
+            ));
+        }
         for (id, value) in outputs {
             self.state.set_real(id, value);
         }
+        Ok(())
     }
 
     /// A copy of the state (fmi2GetFMUstate).
@@ -1226,10 +1257,72 @@ impl Instance {
         if state.values.len() != self.state.values.len() {
             return self.error("fmi2SetFMUstate: the state does not belong to this FMU");
         }
-        self.state = state.clone();
-        // The running model (if any) is rebuilt from the restored state at the next step.
-        self.dynamic_model = None;
-        Status::Ok
+        let own = std::mem::replace(&mut self.state, state.clone());
+        let running = self.dynamic_model.take();
+        match self.check_restored() {
+            Ok(model) => {
+                // The time-domain model rebuilt from the state (if it has one) runs on.
+                self.dynamic_model = model;
+                Status::Ok
+            }
+            Err(message) => {
+                self.state = own;
+                self.dynamic_model = running;
+                self.error(&format!(
+                    "fmi2SetFMUstate: the state is not usable: {message}; it was not set"
+                ))
+            }
+        }
+    }
+
+    /// The checks of fmi2SetFMUstate for a state from outside (fmi2DeSerializeFMUstate), which
+    /// leave this instance's own state as it is.
+    pub fn check_state(&mut self, state: &ModelState) -> Result<(), String> {
+        if state.values.len() != self.state.values.len() {
+            return Err("the state does not belong to this FMU".into());
+        }
+        let own = std::mem::replace(&mut self.state, state.clone());
+        let running = self.dynamic_model.take();
+        let result = self.check_restored().map(|_| ());
+        self.state = own;
+        self.dynamic_model = running;
+        result
+    }
+
+    /// Checks the state just put in `self.state` as fmi2SetXXX checks each value: every value
+    /// in its variable's range (the cable against the system, when it is known), and the
+    /// time-domain model's state against the system it is for, which gives the model rebuilt
+    /// from it.
+    fn check_restored(&mut self) -> Result<Option<DynamicModel>, String> {
+        super::fmu_state::check_values(&self.state)?;
+        for v in variables::VARIABLES {
+            match self.state.values[v.id.index()] {
+                Value::Real(x) if v.causality != Causality::Output => self.check_real(v, x)?,
+                Value::Integer(i) if !integer_range(v.id).contains(&i) => {
+                    return Err(format!(
+                        "{} = {i} is outside the allowed range {:?}",
+                        v.name,
+                        integer_range(v.id)
+                    ));
+                }
+                _ => {}
+            }
+        }
+        let Some(snapshot) = self.state.dynamic.clone() else {
+            return Ok(None);
+        };
+        self.ensure_solver()?;
+        let Some((_, solver)) = &self.solver else {
+            return Err("internal: the system is not built".into());
+        };
+        DynamicModel::from_state(
+            solver.system(),
+            DynamicOptions::default(),
+            &snapshot.state,
+            snapshot.max_internal_step,
+        )
+        .map(Some)
+        .map_err(|e| format!("dynamic mode: {e}"))
     }
 
     /// Dynamic mode: starts the time-domain model in the steady configuration of the inputs
@@ -1345,9 +1438,14 @@ impl Instance {
         };
         let outputs = ModelOutputs::from_dynamic(&model.outputs());
         let rate = model.ship_yaw_rate();
-        self.state.dynamic = Some(DynamicSnapshot::of(model));
+        let snapshot = DynamicSnapshot::of(model);
         self.state.set_real(VarId::TurnRate, rate);
-        self.apply_outputs(&outputs, self.state.real(VarId::ShipSpeed));
+        if let Err(message) = self.apply_outputs(&outputs, self.state.real(VarId::ShipSpeed)) {
+            // The model is not continued; the FMU state keeps the last good one.
+            self.dynamic_model = None;
+            return self.error(&format!("dynamic mode: {message}"));
+        }
+        self.state.dynamic = Some(snapshot);
         self.state.has_solution = true;
         self.state.speed_warning_given = false;
         self.state.values[VarId::Status.index()] = Value::Integer(STATUS_OK);
@@ -1414,6 +1512,17 @@ impl Instance {
             e @ (DynamicError::Start(SolveError::InvalidCondition { .. })
             | DynamicError::BadState { .. }) => self.error(&format!("dynamic mode: {e}")),
         }
+    }
+}
+
+/// The values an Integer variable may take.
+fn integer_range(id: VarId) -> std::ops::RangeInclusive<i32> {
+    match id {
+        VarId::Mode => MODE_FAST..=MODE_DYNAMIC,
+        VarId::TurnRateSource => SOURCE_HEADING..=SOURCE_YAW_RATE,
+        VarId::FastHeadingDifference => FAST_DH_PAPER_DEGREE2..=FAST_DH_TABLE,
+        VarId::Status => STATUS_OK..=STATUS_NOT_CONVERGED,
+        _ => i32::MIN..=i32::MAX,
     }
 }
 

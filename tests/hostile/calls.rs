@@ -1,0 +1,372 @@
+//! Random call sequences through the C ABI (the exported `fmi2*` functions, called as an
+//! importer calls them, with null and foreign pointers among the arguments), and the two runs
+//! `cargo xtask test` repeats under valgrind: a random sequence that leaves FMU states to
+//! fmi2FreeInstance, and a soak.
+
+use std::ffi::{CString, c_char};
+use std::ptr::{null, null_mut};
+
+use proptest::prelude::*;
+use towsim::fmi::ffi::*;
+use towsim::fmi::variables::{Causality, VARIABLES, ValueType};
+
+use crate::support::{CALL_LIMIT, bounded, cases, resources, scratch};
+
+const OK: fmi2Status = 0;
+const WARNING: fmi2Status = 1;
+const ERROR: fmi2Status = 3;
+const FATAL: fmi2Status = 4;
+
+/// One call an importer (or a fuzzer) can make.
+#[derive(Debug, Clone)]
+enum Call {
+    Setup(f64),
+    Enter,
+    Exit,
+    DoStep(f64),
+    SetReal(u32, f64),
+    SetInteger(u32, i32),
+    SetString(u32, usize),
+    GetAll,
+    GetState,
+    SetState(usize),
+    FreeState(usize),
+    Serialize(usize, Option<(usize, u8)>),
+    NullArguments,
+    Terminate,
+    Reset,
+}
+
+/// Strings a `systemFile` or `metamodelFile` may be set to.
+fn strings() -> Vec<String> {
+    let bad = scratch().join("calls-bad.toml");
+    std::fs::write(&bad, "[water]\ndensity = 1e308\n").unwrap();
+    vec![
+        String::new(),
+        "/dev/zero".into(),
+        "/nonexistent/system.toml".into(),
+        bad.display().to_string(),
+        "default-metamodel.json".into(),
+        "relative/../../x".into(),
+    ]
+}
+
+fn real_references() -> Vec<u32> {
+    VARIABLES
+        .iter()
+        .filter(|v| v.value_type == ValueType::Real)
+        .map(|v| v.value_reference)
+        .chain([0, 9999, u32::MAX])
+        .collect()
+}
+
+fn integer_references() -> Vec<u32> {
+    VARIABLES
+        .iter()
+        .filter(|v| v.value_type == ValueType::Integer && v.causality != Causality::Output)
+        .map(|v| v.value_reference)
+        .chain([u32::MAX])
+        .collect()
+}
+
+fn string_references() -> Vec<u32> {
+    VARIABLES
+        .iter()
+        .filter(|v| v.value_type == ValueType::String)
+        .map(|v| v.value_reference)
+        .collect()
+}
+
+fn call() -> impl Strategy<Value = Call> {
+    let reals = real_references();
+    let integers = integer_references();
+    let texts = string_references();
+    let value = prop_oneof![
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(-1.0),
+        Just(0.0),
+        Just(1e308),
+        0.0..200.0f64,
+        -0.2..0.2f64,
+    ];
+    let step = prop_oneof![
+        Just(0.2),
+        Just(1e308),
+        Just(-1.0),
+        Just(0.0),
+        Just(5e-324),
+        Just(f64::NAN),
+        0.001..5.0f64,
+    ];
+    prop_oneof![
+        1 => (-1e3..1e3f64).prop_map(Call::Setup),
+        1 => Just(Call::Enter),
+        1 => Just(Call::Exit),
+        4 => step.prop_map(Call::DoStep),
+        4 => (prop::sample::select(reals), value).prop_map(|(r, x)| Call::SetReal(r, x)),
+        1 => (prop::sample::select(integers), -1..5i32).prop_map(|(r, x)| Call::SetInteger(r, x)),
+        1 => (prop::sample::select(texts), 0..6usize).prop_map(|(r, k)| Call::SetString(r, k)),
+        1 => Just(Call::GetAll),
+        1 => Just(Call::GetState),
+        1 => (0..4usize).prop_map(Call::SetState),
+        1 => (0..4usize).prop_map(Call::FreeState),
+        1 => (0..4usize, prop::option::of((0..4096usize, 1u8..=255)))
+            .prop_map(|(k, m)| Call::Serialize(k, m)),
+        1 => Just(Call::NullArguments),
+        1 => Just(Call::Terminate),
+        1 => Just(Call::Reset),
+    ]
+}
+
+/// An instance driven through the C ABI, with the FMU states it was given.
+struct Driver {
+    component: fmi2Component,
+    states: Vec<fmi2FMUstate>,
+    strings: Vec<CString>,
+    last_step_ok: bool,
+}
+
+impl Driver {
+    fn new() -> Driver {
+        let name = CString::new("hostile").unwrap();
+        let guid = CString::new(towsim::fmi::model_description::guid()).unwrap();
+        let location = CString::new(format!("file://{}/", resources().display())).unwrap();
+        let callbacks = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: null_mut(),
+        };
+        let component = fmi2Instantiate(
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            location.as_ptr(),
+            &callbacks,
+            0,
+            0,
+        );
+        assert!(!component.is_null(), "fmi2Instantiate");
+        Driver {
+            component,
+            states: Vec::new(),
+            strings: strings()
+                .into_iter()
+                .map(|s| CString::new(s).unwrap())
+                .collect(),
+            last_step_ok: false,
+        }
+    }
+
+    /// Makes `call`; the status.
+    fn call(&mut self, call: &Call) -> fmi2Status {
+        let c = self.component;
+        let status = match *call {
+            Call::Setup(start) => fmi2SetupExperiment(c, 0, 0.0, start, 0, 0.0),
+            Call::Enter => fmi2EnterInitializationMode(c),
+            Call::Exit => fmi2ExitInitializationMode(c),
+            Call::DoStep(h) => {
+                let mut t = 0.0;
+                // The current time, as an importer keeps it.
+                fmi2GetRealStatus(c, 2, &mut t);
+                let status = fmi2DoStep(c, t, h, 0);
+                self.last_step_ok = status <= WARNING;
+                if self.last_step_ok {
+                    self.check_outputs_finite();
+                }
+                status
+            }
+            Call::SetReal(r, x) => fmi2SetReal(c, &r, 1, &x),
+            Call::SetInteger(r, x) => fmi2SetInteger(c, &r, 1, &x),
+            Call::SetString(r, k) => {
+                let text = self.strings[k].as_ptr();
+                fmi2SetString(c, &r, 1, &text)
+            }
+            Call::GetAll => {
+                let refs = real_references();
+                let mut values = vec![0.0; refs.len()];
+                let mut worst = OK;
+                for (r, v) in refs.iter().zip(values.iter_mut()) {
+                    worst = worst.max(fmi2GetReal(c, r, 1, v));
+                }
+                worst
+            }
+            Call::GetState => {
+                let mut state: fmi2FMUstate = null_mut();
+                let status = fmi2GetFMUstate(c, &mut state);
+                if status == OK {
+                    self.states.push(state);
+                }
+                status
+            }
+            Call::SetState(k) => match self.states.get(k) {
+                Some(&state) => fmi2SetFMUstate(c, state),
+                // A pointer the FMU never handed out.
+                None => fmi2SetFMUstate(c, &mut 42u64 as *mut u64 as fmi2FMUstate),
+            },
+            Call::FreeState(k) => {
+                if k < self.states.len() {
+                    let mut state = self.states.swap_remove(k);
+                    fmi2FreeFMUstate(c, &mut state)
+                } else {
+                    let mut foreign = &mut 42u64 as *mut u64 as fmi2FMUstate;
+                    fmi2FreeFMUstate(c, &mut foreign)
+                }
+            }
+            Call::Serialize(k, mutation) => {
+                let Some(&state) = self.states.get(k) else {
+                    return fmi2SerializedFMUstateSize(c, null_mut(), null_mut());
+                };
+                let mut size = 0usize;
+                let status = fmi2SerializedFMUstateSize(c, state, &mut size);
+                if status != OK {
+                    return status;
+                }
+                let mut bytes = vec![0 as c_char; size];
+                let status = fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), size);
+                if status != OK {
+                    return status;
+                }
+                if let Some((at, flip)) = mutation {
+                    let at = at % size;
+                    bytes[at] = (bytes[at] as u8 ^ flip) as c_char;
+                }
+                let mut restored: fmi2FMUstate = null_mut();
+                let status = fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut restored);
+                if mutation.is_some() {
+                    assert_eq!(status, ERROR, "a state with a changed byte was accepted");
+                }
+                if status == OK {
+                    self.states.push(restored);
+                }
+                status
+            }
+            Call::NullArguments => {
+                let r = 0u32;
+                let statuses = [
+                    fmi2SetReal(c, null(), 1, null()),
+                    fmi2GetReal(c, &r, 1, null_mut()),
+                    fmi2GetFMUstate(c, null_mut()),
+                    fmi2DeSerializeFMUstate(c, null(), 10, null_mut()),
+                    fmi2SerializeFMUstate(c, null_mut(), null_mut(), 0),
+                    fmi2SetDebugLogging(c, 1, 1, null()),
+                ];
+                *statuses.iter().max().unwrap()
+            }
+            Call::Terminate => fmi2Terminate(c),
+            Call::Reset => fmi2Reset(c),
+        };
+        assert!(status != FATAL, "{call:?} returned fmi2Fatal");
+        assert!((OK..=ERROR).contains(&status), "{call:?} returned {status}");
+        status
+    }
+
+    fn check_outputs_finite(&mut self) {
+        for v in VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Output && v.value_type == ValueType::Real)
+        {
+            let mut x = 0.0;
+            let status = fmi2GetReal(self.component, &v.value_reference, 1, &mut x);
+            assert!(
+                status <= WARNING && x.is_finite(),
+                "after an OK step {} = {x}",
+                v.name
+            );
+        }
+    }
+}
+
+impl Drop for Driver {
+    fn drop(&mut self) {
+        // The states still held are left to fmi2FreeInstance, which must free them.
+        fmi2FreeInstance(self.component);
+    }
+}
+
+/// A sequence that reaches the interesting states often: a setup, an initialization in a
+/// mode, then the random calls.
+fn sequence(length: usize) -> impl Strategy<Value = (i32, Vec<Call>)> {
+    (1..=3i32, prop::collection::vec(call(), 1..length))
+}
+
+fn run(mode: i32, calls: Vec<Call>) {
+    bounded("call sequence", CALL_LIMIT, move || {
+        let mut driver = Driver::new();
+        let mode_reference = VARIABLES
+            .iter()
+            .find(|v| v.name == "mode")
+            .unwrap()
+            .value_reference;
+        driver.call(&Call::Setup(0.0));
+        driver.call(&Call::SetInteger(mode_reference, mode));
+        driver.call(&Call::Enter);
+        driver.call(&Call::Exit);
+        for call in &calls {
+            driver.call(call);
+        }
+    });
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(24)))]
+
+    /// Any sequence of calls, legal or not, with hostile arguments: every answer within the
+    /// rules (no fmi2Fatal, bounded, finite outputs after an OK step, a changed serialized
+    /// byte refused), and fmi2FreeInstance frees whatever is left.
+    #[test]
+    fn any_call_sequence_is_answered_within_the_rules((mode, calls) in sequence(60)) {
+        run(mode, calls);
+    }
+}
+
+/// A fixed random sequence, leaving FMU states to fmi2FreeInstance: valgrind (`cargo xtask
+/// test`) checks it for memory errors and leaks.
+#[test]
+#[ignore = "run under valgrind by cargo xtask test"]
+fn valgrind_random_sequence() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[11; 32]),
+    );
+    let calls: usize = std::env::var("TOWSIM_VALGRIND_CALLS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(120);
+    for mode in 1..=3 {
+        let mut sequence: Vec<Call> = (0..calls)
+            .map(|_| call().new_tree(&mut runner).unwrap().current())
+            .collect();
+        // Keep states alive to the end.
+        sequence.extend([Call::GetState, Call::GetState, Call::Serialize(0, None)]);
+        run(mode, sequence);
+    }
+}
+
+/// A soak of fast-mode steps and a shorter one of accurate and dynamic steps, for valgrind.
+#[test]
+#[ignore = "run under valgrind by cargo xtask test"]
+fn valgrind_soak() {
+    let steps: usize = std::env::var("TOWSIM_VALGRIND_STEPS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(20_000);
+    let heading = VARIABLES.iter().find(|v| v.name == "ship.heading").unwrap();
+    for (mode, n) in [(1, steps), (2, steps / 100), (3, steps / 1000)] {
+        let mut calls = Vec::new();
+        for k in 0..n {
+            // A slow weave: turns in and out, both ways.
+            let psi = 0.3 * (k as f64 * 0.2 / 60.0).sin();
+            calls.push(Call::SetReal(heading.value_reference, psi));
+            calls.push(Call::DoStep(0.2));
+            if k % 500 == 0 {
+                calls.extend([Call::GetState, Call::Serialize(0, None), Call::FreeState(0)]);
+            }
+        }
+        run(mode, calls);
+    }
+}
