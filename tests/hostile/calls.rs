@@ -354,7 +354,7 @@ fn valgrind_soak() {
     let steps: usize = std::env::var("TOWSIM_VALGRIND_STEPS")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(20_000);
+        .unwrap_or(10_000);
     let heading = VARIABLES.iter().find(|v| v.name == "ship.heading").unwrap();
     for (mode, n) in [(1, steps), (2, steps / 100), (3, steps / 1000)] {
         let mut calls = Vec::new();

@@ -2,7 +2,9 @@
 //!
 //! - `fmu`: builds the release library and packages `target/fmu/TowedSystem.fmu`.
 //! - `demo`: packages the FMU and flies the demo maneuver through it (`target/demo/`).
-//! - `test`: every Rust test in the workspace, then the Python (fmpy) tests against the FMU.
+//! - `test`: every Rust test in the workspace, the hostile-input suite's valgrind runs, then
+//!   the Python (fmpy) tests against the FMU.
+//! - `hostile [--long]`: the hostile-input suite alone; `--long` is the release campaign.
 //! - `icon`: re-renders the committed `fmu-build/model.png`.
 //!
 //! xtask itself depends on nothing that needs system packages, so it builds on a fresh machine;
@@ -12,6 +14,7 @@
 mod apt;
 mod command;
 mod fmu;
+mod hostile;
 mod variables;
 
 use std::path::{Path, PathBuf};
@@ -32,7 +35,10 @@ commands:
   fmu                   build target/fmu/TowedSystem.fmu (release library)
   demo [--update-docs]  build the FMU and fly the demo maneuver (target/demo/demo.csv, demo.png);
                         --update-docs also copies the plot to fmu-build/documentation/demo.png
-  test                  all Rust tests of the workspace, then the Python tests against the FMU
+  test                  all Rust tests of the workspace (with two hostile-input tests under
+                        valgrind), then the Python tests against the FMU
+  hostile [--long]      the hostile-input suite and its valgrind runs; --long: the release
+                        campaign (thousands of cases, long valgrind runs, some 30 minutes)
   icon                  re-render fmu-build/model.png";
 
 fn main() -> ExitCode {
@@ -41,6 +47,7 @@ fn main() -> ExitCode {
         Some("fmu") => fmu::build(&workspace_root()).map(|_| ()),
         Some("demo") => demo(&args[1..]),
         Some("test") => test(),
+        Some("hostile") => hostile_campaign(&args[1..]),
         Some("icon") => icon(),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
@@ -114,6 +121,9 @@ fn test() -> Result<()> {
     if let Err(error) = run(cargo(&root).args(["test", "--workspace", "--no-fail-fast"])) {
         failures.push(error);
     }
+    if let Err(error) = hostile::valgrind(&root, &hostile::SHORT) {
+        failures.push(error);
+    }
     // The Python tests compare the FMU with the steady solver called through this binary.
     run(cargo(&root).args(["build", "--package", "towsim", "--bin", "towsim"]))?;
     let python = python_venv(&root)?;
@@ -133,6 +143,18 @@ fn test() -> Result<()> {
         started.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// `cargo xtask hostile [--long]`: the property tests at the campaign's size, then valgrind.
+fn hostile_campaign(args: &[String]) -> Result<()> {
+    let campaign = match args {
+        [] => hostile::SHORT,
+        [flag] if flag == "--long" => hostile::LONG,
+        _ => bail!("unexpected arguments {args:?}\n{USAGE}"),
+    };
+    let root = workspace_root();
+    hostile::properties(&root, &campaign)?;
+    hostile::valgrind(&root, &campaign)
 }
 
 /// Creates `.venv` if needed and installs the pinned requirements; returns its interpreter.
