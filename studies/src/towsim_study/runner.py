@@ -83,7 +83,7 @@ def run_study(study: Study, interface, fmu_bytes: bytes, client, out_dir, progre
         if result.status == "failed":
             failures += 1
             bar.write(f"run failed: condition {spec.condition} ({study.conditions[spec.condition].label()}), "
-                      f"sample {'nominal' if spec.sample == NOMINAL else spec.sample}: {result.error}")
+                      f"sample {'nominal' if spec.sample == NOMINAL else spec.sample}: {result.error}", file=sys.stderr)
         bar.update()
         bar.set_postfix(failed=failures, refresh=False)
         if on_result is not None:
