@@ -2,7 +2,8 @@
 //!
 //! - `fmu`: builds the release library and packages `target/fmu/TowedSystem.fmu`.
 //! - `demo`: packages the FMU and flies the demo maneuver through it (`target/demo/`).
-//! - `test`: every Rust test in the workspace, then the Python (fmpy) tests against the FMU.
+//! - `test`: every Rust test in the workspace, then the Python (fmpy) tests against the FMU and
+//!   the tests of the study package `studies/` (towsim-study on Dask).
 //! - `icon`: re-renders the committed `fmu-build/model.png`.
 //!
 //! xtask itself depends on nothing that needs system packages, so it builds on a fresh machine;
@@ -117,12 +118,16 @@ fn test() -> Result<()> {
     // The Python tests compare the FMU with the steady solver called through this binary.
     run(cargo(&root).args(["build", "--package", "towsim", "--bin", "towsim"]))?;
     let python = python_venv(&root)?;
-    if let Err(error) = run(std::process::Command::new(&python)
-        .current_dir(&root)
-        .env("TOWSIM_CLI", root.join("target/debug/towsim"))
-        .args(["-m", "pytest", "tests/python"]))
-    {
-        failures.push(error);
+    // The Python tests, then the study package's tests (their own pytest run: each suite has
+    // its own conftest).
+    for suite in ["tests/python", "studies/tests"] {
+        if let Err(error) = run(std::process::Command::new(&python)
+            .current_dir(&root)
+            .env("TOWSIM_CLI", root.join("target/debug/towsim"))
+            .args(["-m", "pytest", suite]))
+        {
+            failures.push(error);
+        }
     }
     if !failures.is_empty() {
         let list: Vec<String> = failures.iter().map(|error| format!("{error:#}")).collect();
@@ -162,6 +167,18 @@ fn python_venv(root: &Path) -> Result<PathBuf> {
         "--disable-pip-version-check",
         "-r",
         "tests/python/requirements.txt",
+        "-r",
+        "studies/requirements.txt",
+    ]))?;
+    // The study package itself (`towsim-study`), from the repository.
+    run(std::process::Command::new(&python).current_dir(root).args([
+        "-m",
+        "pip",
+        "install",
+        "--quiet",
+        "--disable-pip-version-check",
+        "--no-deps",
+        "./studies",
     ]))?;
     Ok(python)
 }

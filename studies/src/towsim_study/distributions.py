@@ -139,15 +139,15 @@ def read_report(path) -> dict:
         low, high = interval
         if not low < high:
             raise DistributionError(f"{where}.interval95: low {low!r} must be < high {high!r}")
+        if not low <= value <= high:
+            raise DistributionError(f"{where}: value {value!r} {unit} is outside its interval95 [{low!r}, {high!r}]")
         out[name] = (float(value), unit, (float(low), float(high)))
     return out
 
 
-def report_distribution(value: float, low: float, high: float, where: str) -> Normal:
+def report_distribution(value: float, low: float, high: float) -> Normal:
     """The normal distribution a 95 % interval stands for: mean `value`, sd from the interval's
     half-width (the mean of the two halves where the interval is not centred)."""
-    if not low <= value <= high:
-        raise DistributionError(f"{where}: value {value!r} is outside its interval95 [{low!r}, {high!r}]")
     return Normal(value, 0.5 * (high - low) / NORMAL_95)
 
 

@@ -282,9 +282,12 @@ def read_table(path: Path):
     times = values.pop("time")
     if len(times) < 2:
         raise ValueError(f"{path}: needs at least two rows")
+    # Two rows at one time are a jump: the later row holds from that time on.
     for line, (earlier, later) in enumerate(zip(times, times[1:]), start=3):
-        if not later > earlier:
-            raise ValueError(f"{path} line {line}: time {later!r} s does not increase")
+        if later < earlier:
+            raise ValueError(f"{path} line {line}: time {later!r} s is before the row above ({earlier!r} s)")
+    if times[-1] == times[0]:
+        raise ValueError(f"{path}: every row is at {times[0]!r} s")
     if times[0] != 0.0:
         raise ValueError(f"{path} line 2: the table starts at {times[0]!r} s, not 0 s")
     return tuple(times), {name: tuple(column) for name, column in values.items()}
@@ -405,7 +408,7 @@ def read_uncertain(table, interface: Interface, base: BaseSystem, here: Path, pr
             if source == "report":
                 value, given_unit, low, high = spec
                 convert = report_converter(given_unit, quantity_of)
-                distribution = report_distribution(convert(value), convert(low), convert(high), where)
+                distribution = report_distribution(convert(value), convert(low), convert(high))
             else:
                 distribution = parse_distribution(spec, value_converter(quantity_of), where)
         except (DistributionError, UnitError) as error:
