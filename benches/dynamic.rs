@@ -1,8 +1,8 @@
-//! Time-domain model speed (issue 5: at least 100 times faster than real time on one core with
-//! the default discretization, goal 1000): each benchmark advances the default system by 10 s
-//! of model time in 1 s communication steps, so the real-time factor is 10 s over the time
-//! shown. Default discretization: 4 m segments (faired cable and trailing lines), EA from a
-//! 1700 m/s axial wave speed, semi-implicit Euler at 0.9 of its stability limit.
+//! Time-domain model speed (target: at least 100 times faster than real time on one core with the
+//! default discretization, goal 1000; docs/dynamic-model.md, "Measured"): each benchmark advances
+//! the default system by 10 s of model time in 1 s communication steps, so the real-time factor is
+//! 10 s over the time shown. Default discretization: 4 m segments (faired cable and trailing
+//! lines), EA from a 1700 m/s axial wave speed, semi-implicit Euler at 0.9 of its stability limit.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;

@@ -1,5 +1,5 @@
-//! Steady-solver speed (issue targets on one core, default system, 15 kn, 520 ft payed out):
-//! steady turn from cold <= 1 ms median, warm-started <= 0.3 ms, straight tow <= 0.3 ms.
+//! Steady-solver speed (the project's targets on one core, default system, 15 kn, 520 ft payed
+//! out): steady turn from cold <= 1 ms median, warm-started <= 0.3 ms, straight tow <= 0.3 ms.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;

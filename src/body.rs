@@ -1,4 +1,4 @@
-//! The towed body's equilibrium (physics.md Sec. 4, paper Sec. 4).
+//! The towed body's equilibrium (docs/physics.md Sec. 4, paper Sec. 4).
 //!
 //! The body hangs from the cable by a ball joint at its tow point (no moment through it). Its
 //! attitude (roll, pitch, yaw relative to its flow) comes from the three moment equations about

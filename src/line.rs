@@ -1,6 +1,6 @@
 //! Statics of a line (faired cable, tether, array, drogue) in the frame in which the towed
 //! configuration is steady: the ship's frame in straight tow, or the frame rotating with the
-//! turn (physics.md Sec. 3).
+//! turn (docs/physics.md Sec. 3).
 //!
 //! The state along the unstretched arc length `s` (from the aft/lower end toward the ship) is
 //! the tension `T` [N], the unit tangent `t` toward the ship and the position `p` [m]:
@@ -134,7 +134,7 @@ pub enum LineFailure {
 }
 
 /// Hydrodynamic load per length [N/m] on a line with unit tangent `t` in water moving at `u`
-/// [m/s] relative to it (physics.md Sec. 3, MoorDyn's form):
+/// [m/s] relative to it (docs/physics.md Sec. 3.2, MoorDyn's form):
 /// `1/2 rho dn Cn |un| un + 1/2 rho pi dt Ct |ut| ut`. The steady equations and the
 /// time-domain model both call this.
 #[inline]
@@ -168,7 +168,8 @@ pub struct LineEquations<'a> {
 }
 
 impl LineEquations<'_> {
-    /// Hydrodynamic load per length at a point with unit tangent `t` [N/m] (physics.md Sec. 3).
+    /// Hydrodynamic load per length at a point with unit tangent `t` [N/m] (docs/physics.md
+    /// Sec. 3.2).
     #[inline]
     pub fn hydrodynamic_load(&self, t: &Vector3<f64>, p: &Vector3<f64>) -> Vector3<f64> {
         hydrodynamic_load_in_flow(self.line, self.density, t, &self.frame.water_velocity(p))
@@ -365,7 +366,7 @@ pub mod cylindrical {
         CylindricalVector::from_column_slice(&[
             -t.dot(&f),
             -n1.dot(&f) / tension,
-            // The rotating basis adds + dpsi/ds (physics.md Sec. 3).
+            // The rotating basis adds + dpsi/ds (docs/physics.md Sec. 3.1).
             dpsi - n2.dot(&f) / (tension * phi.cos()),
             phi.cos() * chi.sin(),
             dpsi,
@@ -419,7 +420,7 @@ mod tests {
 
     #[test]
     fn long_cable_without_tangential_drag_tends_to_critical_angle() {
-        // physics.md Sec. 11 oracle 1: w/R = 0.1 ... 4 give 17.964 ... 76.345 deg.
+        // docs/physics.md Sec. 11 oracle 1: w/R = 0.1 ... 4 give 17.964 ... 76.345 deg.
         let expected = [
             (0.1, 17.964),
             (0.25, 28.020),
@@ -456,7 +457,7 @@ mod tests {
 
     #[test]
     fn line_started_at_critical_angle_stays_straight_with_linear_tension() {
-        // physics.md Sec. 11 oracle 2: T(s) = T0 + (w sin(phi_c) + Ft cos^2(phi_c)) s.
+        // docs/physics.md Sec. 11 oracle 2: T(s) = T0 + (w sin(phi_c) + Ft cos^2(phi_c)) s.
         let (density, speed, cn, ct, d) = (1025.0, 4.0, 1.5, 0.01, 0.1);
         let r = 0.5 * density * d * cn * speed * speed;
         let ft = 0.5 * density * std::f64::consts::PI * d * ct * speed * speed;
@@ -486,7 +487,7 @@ mod tests {
 
     #[test]
     fn tension_follows_podes_closed_form() {
-        // physics.md Sec. 11 oracle 3: w = 1, R = 2, theta0 = 10 deg, T0 = 100 gives
+        // docs/physics.md Sec. 11 oracle 3: w = 1, R = 2, theta0 = 10 deg, T0 = 100 gives
         // T = 265.298 at s = 300; and T/T0 = [g(theta)/g(theta0)]^((1-c^2)/(1+c^2)) all along.
         let (density, speed, cn, d): (f64, f64, f64, f64) = (1000.0, 2.0, 1.0, 0.001);
         let r = 0.5 * density * d * cn * speed * speed;
@@ -522,7 +523,7 @@ mod tests {
 
     #[test]
     fn still_water_line_is_a_catenary_with_constant_horizontal_tension() {
-        // physics.md Sec. 11 oracle 4: U = 0 gives a catenary; z = a cosh(x/a) with a = H/w.
+        // docs/physics.md Sec. 11 oracle 4: U = 0 gives a catenary; z = a cosh(x/a) with a = H/w.
         let w = 20.0;
         let line = bare_line(120.0, w, 1.2, 0.01);
         let eq = LineEquations {
@@ -557,7 +558,7 @@ mod tests {
 
     #[test]
     fn dragless_weightless_ring_in_rigid_rotation_stays_on_its_circle() {
-        // physics.md Sec. 11 oracle 5: T = m (r rho)^2 (with normal added mass ma: (m + ma)).
+        // docs/physics.md Sec. 11 oracle 5: T = m (r rho)^2 (with normal added mass ma: (m + ma)).
         for added in [0.0, 0.7] {
             let mut line = bare_line(2.0 * std::f64::consts::PI * 50.0, 0.0, 0.0, 0.0);
             line.mass_per_length = 2.0;
@@ -588,7 +589,7 @@ mod tests {
 
     #[test]
     fn cylindrical_and_cartesian_forms_of_a_turn_agree() {
-        // physics.md Sec. 11 oracle 7: the paper's cylindrical form (with + dpsi/ds) and the
+        // docs/physics.md Sec. 11 oracle 7: the paper's cylindrical form (with + dpsi/ds) and the
         // Cartesian form integrate the same line to the same point.
         let line = LineProperties {
             name: "cable".into(),
@@ -640,8 +641,8 @@ mod tests {
 
     #[test]
     fn elastic_line_stretches_by_the_integral_of_tension_over_stiffness() {
-        // physics.md Sec. 3: dp/ds0 = (1 + T/EA) t. A line started at the critical angle stays
-        // straight with T = T0 + k s, so its length is L + (T0 L + k L^2 / 2) / EA.
+        // docs/physics.md Sec. 3.1: dp/ds0 = (1 + T/EA) t. A line started at the critical angle
+        // stays straight with T = T0 + k s, so its length is L + (T0 L + k L^2 / 2) / EA.
         let (density, speed, cn, ct, d) = (1025.0, 4.0, 1.5, 0.01, 0.1);
         let r = 0.5 * density * d * cn * speed * speed;
         let ft = 0.5 * density * std::f64::consts::PI * d * ct * speed * speed;

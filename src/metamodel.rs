@@ -1,4 +1,4 @@
-//! The QUICKTOW metamodel (physics.md Sec. 6): the accurate solver run over a matrix of
+//! The QUICKTOW metamodel (docs/physics.md Sec. 6): the accurate solver run over a matrix of
 //! conditions, DH fitted in the paper's algebraic form, and every output tabulated for
 //! tensor-product cubic interpolation.
 //!
@@ -12,7 +12,7 @@
 //! odd in r and tapering linearly to zero below the smallest fitted turn rate.
 //!
 //! The metamodel file is JSON in the paper's units (kn, deg/s, ft, deg; every key names its
-//! unit); it also carries the two-stage turn-rate filter's constants (physics.md Sec. 8), so
+//! unit); it also carries the two-stage turn-rate filter's constants (docs/physics.md Sec. 8.3), so
 //! that a fit and the filter tuned for it travel together. Evaluation
 //! ([`Metamodel::evaluate`]) allocates nothing: it runs once per FMU communication step.
 
@@ -441,7 +441,7 @@ pub struct Metamodel {
     pub tables: Tables,
     /// Accuracy of each model against the solver.
     pub accuracy: Vec<Accuracy>,
-    /// The two-stage turn-rate filter's constants for fast mode (physics.md Sec. 8),
+    /// The two-stage turn-rate filter's constants for fast mode (docs/physics.md Sec. 8.3),
     /// multiples of the transit time scope / speed: [`TurnFilterConstants::default`], tuned
     /// against the time-domain model by `towsim tune-filter` (which writes tuned ones here).
     pub turn_filter: TurnFilterConstants,
@@ -459,7 +459,7 @@ pub enum HeadingDifferenceModel {
 }
 
 /// The region a metamodel was fitted over, in the file's units. Inputs outside it are clamped
-/// into it by the caller (physics.md Sec. 6).
+/// into it by the caller (docs/physics.md Sec. 6.5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Envelope {
     /// Smallest and largest ship speed [kn].
@@ -1082,7 +1082,7 @@ mod tests {
                 }
             }
         }
-        // The paper form reaches the 1 deg target on the validation grid.
+        // The paper form reaches the project's 1 deg target on the validation grid.
         assert!(m.accuracy[1].validation.max < 1.0, "{:?}", m.accuracy[1]);
     }
 
@@ -1097,7 +1097,7 @@ mod tests {
             assert_eq!(at(0.0), 0.0);
             assert_eq!(at(-0.6), -at(0.6));
             if model == HeadingDifferenceModel::PaperDegree4 {
-                // physics.md Sec. 6: linear to zero below 0.1 deg/s.
+                // docs/physics.md Sec. 6: linear to zero below 0.1 deg/s.
                 assert!((at(0.05) - 0.5 * at(0.1)).abs() < 1e-12);
                 assert!((at(0.025) - 0.25 * at(0.1)).abs() < 1e-12);
             }

@@ -1,9 +1,9 @@
-//! Ship geometry in a steady turn: drift angle, tow-point radius and lag (physics.md Sec. 5).
+//! Ship geometry in a steady turn: drift angle, tow-point radius and lag (docs/physics.md Sec. 5).
 
 use crate::system::{DriftModel, Ship};
 
 /// Smallest turn rate of the metamodel, below which the drift angle tapers linearly to zero
-/// [rad/s] (0.1 deg/s, physics.md Sec. 5).
+/// [rad/s] (0.1 deg/s, docs/physics.md Sec. 5).
 pub const DRIFT_TAPER_RATE: f64 = 0.1 * std::f64::consts::PI / 180.0;
 
 /// Where the ship's tow point is in a steady turn.

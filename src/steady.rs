@@ -1,5 +1,5 @@
-//! The accurate steady-state solver (the paper's MASTER, physics.md Secs. 3-5): straight tow and
-//! steady turns, the body's equilibrium, the turn-radius matching, and the heading difference.
+//! The accurate steady-state solver (the paper's MASTER, docs/physics.md Secs. 3-5): straight tow
+//! and steady turns, the body's equilibrium, the turn-radius matching, and the heading difference.
 
 use crate::body::{self, Attitude, BodySurroundings};
 use crate::error::SolveError;

@@ -1,7 +1,7 @@
-//! Tuning the fast mode's turn-rate filter against the time-domain model (physics.md Secs. 8-9,
-//! issue 5): the standard maneuvers, the dynamic model's DH through them (the reference), the
-//! fast mode's DH replayed from the same ship headings behind the front end and a filter, the
-//! error between them, and a derivative-free minimiser.
+//! Tuning the fast mode's turn-rate filter against the time-domain model (docs/physics.md
+//! Secs. 8-9): the standard maneuvers, the dynamic model's DH through them (the reference), the
+//! fast mode's DH replayed from the same ship headings behind the front end and a filter, the error
+//! between them, and a derivative-free minimiser.
 //!
 //! No FMI and no I/O. SI inside: speeds [m/s], lengths [m], rates [rad/s], angles [rad],
 //! times [s]; the metamodel is evaluated in its file's units (kn, deg/s, ft) at the edge.
@@ -164,7 +164,7 @@ pub fn reference_run(
 pub enum FilterStructure {
     /// The raw rate from consecutive headings.
     None,
-    /// The paper's two-stage filter (physics.md Sec. 8).
+    /// The paper's two-stage filter (docs/physics.md Sec. 8.2).
     TwoStage(TurnFilterConstants),
     /// A transport delay of the raw rate, then one linear low-pass.
     DelayLag(DelayLagConstants),

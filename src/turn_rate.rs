@@ -1,4 +1,4 @@
-//! The turn-rate front end shared by the fast and accurate modes (physics.md Sec. 8): the turn
+//! The turn-rate front end shared by the fast and accurate modes (docs/physics.md Sec. 8): the turn
 //! rate from consecutive ship headings (or the measured yaw rate), the mean speed of the two
 //! samples, and the two-stage turn-rate filter.
 //!
@@ -21,7 +21,7 @@ pub enum TurnRateSource {
 /// `scope / speed` [s] (dimensionless).
 ///
 /// The paper gives no values. The defaults are tuned against the time-domain model
-/// (physics.md Secs. 8-9) by `towsim tune-filter` over the standard maneuvers (turn entry and
+/// (docs/physics.md Sec. 8.3) by `towsim tune-filter` over the standard maneuvers (turn entry and
 /// exit, 10-20 kn, 200-600 ft, 0.25-1.0 deg/s, both directions) for the default system: worst
 /// DH error 2.98 deg (2.99 rounded as below; RMS 0.63 deg), against 9.30 deg (RMS 1.34 deg)
 /// with the provisional constants (0.3, 0.6, 0.15) and 44.3 deg (RMS 5.09 deg) unfiltered.
@@ -548,7 +548,7 @@ mod tests {
         assert!((one.stage1 - many.stage1).abs() < 1e-15);
     }
 
-    /// Both stages of physics.md Sec. 8 as ODEs, dy1/dt = (x - y1)/tau1,
+    /// Both stages of docs/physics.md Sec. 8.2 as ODEs, dy1/dt = (x - y1)/tau1,
     /// dy2/dt = (y1 - y2)/tau2, integrated by RK4 in small steps.
     fn cascade_by_rk4(x: f64, y: (f64, f64), tau1: f64, tau2: f64, t: f64) -> (f64, f64) {
         let f = |(y1, y2): (f64, f64)| ((x - y1) / tau1, (y1 - y2) / tau2);

@@ -23,11 +23,6 @@ pub fn deg(x: f64) -> f64 {
     x.to_radians()
 }
 
-/// Radians to degrees.
-pub fn to_deg(x: f64) -> f64 {
-    x.to_degrees()
-}
-
 /// Fahrenheit to kelvin [K].
 pub fn fahrenheit_to_kelvin(f: f64) -> f64 {
     (f - 32.0) * 5.0 / 9.0 + 273.15

@@ -1,8 +1,8 @@
-//! Fast mode (issue 4; physics.md Secs. 6-8, fmu-interface.md) through the model instance, the
-//! safe Rust the C functions call: the two-stage filter's independence of the communication
+//! Fast mode (docs/physics.md Secs. 6-8, docs/interface.md Sec. 5.3) through the model instance,
+//! the safe Rust the C functions call: the two-stage filter's independence of the communication
 //! step, the 360/0 crossing, trial-quantised headings, Versions B and C against hand-computed
-//! values, the metamodel envelope, metamodel files, agreement with accurate mode and the FMU
-//! state. The metamodel is the shipped one, `fmu-build/resources/default-metamodel.json`.
+//! values, the metamodel envelope, metamodel files, agreement with accurate mode and the FMU state.
+//! The metamodel is the shipped one, `fmu-build/resources/default-metamodel.json`.
 
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -20,7 +20,7 @@ use towsim::units::{FOOT, KNOT};
 type Messages = Arc<Mutex<Vec<(Status, String)>>>;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
-/// The trials' operating point (physics.md Sec. 12).
+/// The trials' operating point (docs/physics.md Sec. 12).
 const TRIAL_SPEED: f64 = 15.0 * KNOT;
 const TRIAL_CABLE_PAYED_OUT: f64 = 520.0 * FOOT;
 
@@ -158,8 +158,8 @@ fn maneuver_heading(t: f64) -> f64 {
 
 #[test]
 fn filtered_dh_does_not_depend_on_the_communication_step_after_the_first_minute() {
-    // physics.md Sec. 8: each stage is defined in continuous time; issue 4: steps of 0.01,
-    // 0.2 and 1 s give DH within 0.05 deg after the first minute.
+    // docs/physics.md Sec. 8.2: each stage is defined in continuous time, so steps of 0.01,
+    // 0.2 and 1 s must give DH within 0.05 deg after the first minute.
     let run = |h: f64| {
         let (mut inst, _) = instance();
         start(&mut inst, MODE_FAST, false, true);
@@ -193,7 +193,7 @@ fn filtered_dh_does_not_depend_on_the_communication_step_after_the_first_minute(
 
 #[test]
 fn heading_crossing_north_gives_no_spike_in_dh() {
-    // physics.md Sec. 8: the heading difference is wrapped into (-180, 180] deg.
+    // docs/physics.md Sec. 8.1: the heading difference is wrapped into (-180, 180] deg.
     let run = |wrapped: bool| {
         let (mut inst, _) = instance();
         assert_eq!(
@@ -223,7 +223,7 @@ fn heading_crossing_north_gives_no_spike_in_dh() {
 
 #[test]
 fn heading_quantised_to_1_deg_at_2_s_sampling_gives_a_smooth_dh() {
-    // physics.md Sec. 8 and Sec. 12 (USS Brown): headings of 1 deg resolution every 2 s; the
+    // docs/physics.md Sec. 8 and Sec. 12 (USS Brown): headings of 1 deg resolution every 2 s; the
     // FMU stepped at the production rate of 0.2 s sees the heading jump by 1 deg now and
     // then, a raw rate of 0, 5 or 10 deg/s. "Smooth": after the filter has settled (60 s),
     // the largest change of DH between consecutive 0.2 s steps is under 0.75 deg and under a
@@ -260,7 +260,7 @@ fn heading_quantised_to_1_deg_at_2_s_sampling_gives_a_smooth_dh() {
 
 #[test]
 fn version_c_matches_hand_computed_values() {
-    // physics.md Sec. 7, Eqs. 41-45, evaluated by hand:
+    // docs/physics.md Sec. 7, Eqs. 41-45, evaluated by hand:
     // Hs = 30 deg, DH' = 10 + 4.75 = 14.75 deg, so Hf' = 15.25 deg; theta_c = 50 deg, so
     // u = 34.75 deg; dUc / U = 1.95 kn / 15 kn = 0.13:
     // a = atan(0.13 sin 34.75 / (1 + 0.13 cos 34.75)) = atan(0.074101 / 1.106810)
@@ -297,7 +297,7 @@ fn version_c_matches_hand_computed_values() {
 
 #[test]
 fn fast_mode_applies_versions_b_and_c_as_written() {
-    // Version B: DH' = DH + staticOffset; Version C on DH' (physics.md Sec. 7), here with the
+    // Version B: DH' = DH + staticOffset; Version C on DH' (docs/physics.md Sec. 7), here with the
     // current setting 90 deg to starboard of the body, where a = atan(dUc / U).
     let (mut inst, _) = instance();
     assert_eq!(inst.set_real(vr(VarId::ShipYawRate), 0.5 * DEG), Status::Ok);
@@ -418,7 +418,7 @@ fn fast_mode_agrees_with_accurate_mode_within_the_recorded_accuracy() {
 
 #[test]
 fn inputs_outside_the_envelope_are_clamped_with_one_warning_per_excursion() {
-    // physics.md Sec. 6: 7.5 to 30 kn, up to 1 deg/s, 100 to 600 ft payed out.
+    // docs/physics.md Sec. 6.1: 7.5 to 30 kn, up to 1 deg/s, 100 to 600 ft payed out.
     let (mut inst, messages) = instance();
     start(&mut inst, MODE_FAST, true, false);
     let step = |inst: &mut Instance| {
@@ -672,7 +672,7 @@ fn fly_bits(
 
 #[test]
 fn fast_mode_state_restores_and_deserializes_bit_identically() {
-    // fmu-interface.md, Behaviour: restoring a state and stepping again gives bit-identical
+    // docs/interface.md Sec. 5.6: restoring a state and stepping again gives bit-identical
     // outputs. Saved 10 s into a turn faster than the envelope: the filter is on the move and
     // the turn-rate excursion's warning has been given (it must not be given again).
     let heading = |t: f64| 1.3 * DEG * (t - 20.0).max(0.0);

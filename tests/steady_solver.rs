@@ -1,4 +1,4 @@
-//! Tests of the accurate steady-state solver on whole systems (physics.md Secs. 3-5 and 11).
+//! Tests of the accurate steady-state solver on whole systems (docs/physics.md Secs. 3-5 and 11).
 
 use towsim::steady::{RadiusMethod, SolverOptions};
 use towsim::system::{BodySpec, DriftModel, LineSpec, PointBody, Ship, TowedSystem, Water};
@@ -66,7 +66,7 @@ fn tractrix_system(length: f64) -> TowedSystem {
 
 #[test]
 fn tractrix_body_runs_inside_on_the_chord_radius_and_lags_by_asin() {
-    // physics.md Sec. 11 oracle 6: radius sqrt(R^2 - l^2), lag asin(l/R).
+    // docs/physics.md Sec. 11 oracle 6: radius sqrt(R^2 - l^2), lag asin(l/R).
     let (length, speed, radius) = (100.0, 5.0, 400.0);
     let solver = SteadySolver::new(tractrix_system(length));
     for sign in [1.0, -1.0] {
@@ -97,7 +97,7 @@ fn tractrix_body_runs_inside_on_the_chord_radius_and_lags_by_asin() {
 
 #[test]
 fn port_and_starboard_turns_mirror() {
-    // physics.md Sec. 3: DH, cross-trail, roll, yaw odd in r; depth, tension, trail even.
+    // docs/physics.md Sec. 3.7: DH, cross-trail, roll, yaw odd in r; depth, tension, trail even.
     for rate in [0.1, 0.5, 1.2] {
         let (stbd, port) = (solve(&trial(rate)), solve(&trial(-rate)));
         let odd = [
@@ -134,7 +134,7 @@ fn port_and_starboard_turns_mirror() {
 
 #[test]
 fn slow_turns_tend_continuously_to_straight_tow() {
-    // physics.md Sec. 3: as r -> 0 the turn solution tends to the straight-tow one.
+    // docs/physics.md Sec. 3.7: as r -> 0 the turn solution tends to the straight-tow one.
     let straight = solve(&trial(0.0));
     let mut previous_dh = f64::INFINITY;
     for rate in [1e-2, 1e-3, 1e-4, 1e-6] {
@@ -192,7 +192,7 @@ fn vanishing_turn_rates_give_small_heading_differences_of_the_turns_sign() {
 
 #[test]
 fn halving_the_step_changes_dh_by_under_a_thousandth_of_a_degree_and_depth_by_under_a_millimetre() {
-    // physics.md Sec. 3 "Integration": the default step is converged.
+    // docs/physics.md Sec. 3.4: the default step is converged.
     let default = SolverOptions::default();
     let coarse = SteadySolver::with_options(TowedSystem::default_system(), default);
     let fine = SteadySolver::with_options(
@@ -387,7 +387,7 @@ fn scope_too_long_for_the_turn_is_no_steady_configuration() {
 
 #[test]
 fn whole_system_started_at_the_critical_angle_tows_its_cable_straight() {
-    // physics.md Sec. 11 oracle 2 on the full solver: a point body whose weight and drag pull
+    // docs/physics.md Sec. 11 oracle 2 on the full solver: a point body whose weight and drag pull
     // at the critical angle keeps the cable straight at that angle, with
     // T(s) = T0 + (w sin(phi_c) + Ft cos^2(phi_c)) s.
     let (density, gravity, speed, d, cn, ct, w) = (1025.0, 9.80665, 6.0, 0.05, 1.4, 0.01, 30.0);

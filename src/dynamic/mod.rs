@@ -1,4 +1,4 @@
-//! The time-domain ("dynamic") model of the towed system (physics.md Sec. 9): lumped-mass
+//! The time-domain ("dynamic") model of the towed system (docs/physics.md Sec. 9): lumped-mass
 //! lines with axial elasticity and internal damping, a rigid six-degree-of-freedom towed body,
 //! and the ship's tow point driven by the ship's motion. It uses the steady solver's physics
 //! (line loads from [`crate::line::hydrodynamic_load_in_flow`], body loads from

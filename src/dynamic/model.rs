@@ -1,13 +1,13 @@
 //! The lumped-mass towed system and its time stepping.
 //!
-//! Two chains of nodes joined by straight elastic segments (MoorDyn's lumped-mass layout):
-//! the faired cable from the body's tow point (node 0, on the body) up to the ship's tow point
-//! (the last node, moved kinematically), and the trailing lines joined end to end from the
-//! drogue's free tail (node 0) up to the body's tail attachment (the last node, on the body).
-//! A node carries half of each adjacent segment: mass, normal added mass, wet weight and the
-//! hydrodynamic load of physics.md Sec. 3 with the node's tangent and its velocity through the
-//! water, all per unstretched length. A segment carries `T = EA e + BA de/dt` while taut
-//! (strain `e > 0`), nothing while slack. The nodes on the body are rigid point masses of it.
+//! Two chains of nodes joined by straight elastic segments (MoorDyn's lumped-mass layout): the
+//! faired cable from the body's tow point (node 0, on the body) up to the ship's tow point (the
+//! last node, moved kinematically), and the trailing lines joined end to end from the drogue's free
+//! tail (node 0) up to the body's tail attachment (the last node, on the body). A node carries half
+//! of each adjacent segment: mass, normal added mass, wet weight and the hydrodynamic load of
+//! docs/physics.md Sec. 3.2 with the node's tangent and its velocity through the water, all per
+//! unstretched length. A segment carries `T = EA e + BA de/dt` while taut (strain `e > 0`), nothing
+//! while slack. The nodes on the body are rigid point masses of it.
 
 use super::DynamicError;
 use super::scheme::{SemiImplicitEuler, SplitRightHandSide};
@@ -66,7 +66,7 @@ impl Default for DynamicOptions {
 
 /// `system` with every line's EA filled in where it gives none: `EA = m c^2` with `c` =
 /// `options.default_wave_speed`. Compare the steady solver on this system with the dynamic
-/// model (physics.md Sec. 3: both then settle on the same stretched shape).
+/// model (docs/physics.md Sec. 3.1: both then settle on the same stretched shape).
 pub fn dynamic_system(system: &TowedSystem, options: &DynamicOptions) -> TowedSystem {
     let mut s = system.clone();
     let fill = |line: &mut LineSpec| {
@@ -217,7 +217,7 @@ fn body_inertia(body: &BodySpec, density: f64, options: &DynamicOptions) -> Body
     match body {
         BodySpec::Winged(b) => {
             // The steady turn's centrifugal load uses mass plus lateral added mass at G in
-            // every direction (physics.md Sec. 4); isotropic added mass keeps that limit.
+            // every direction (docs/physics.md Sec. 4); isotropic added mass keeps that limit.
             let [kr, kp, ky] = options.body_radii_of_gyration;
             let total = b.mass + b.lateral_added_mass;
             BodyInertia {
@@ -807,11 +807,6 @@ impl DynamicModel {
     /// The system the model runs (with the EA it uses).
     pub fn system(&self) -> &TowedSystem {
         &self.dynamics.system
-    }
-
-    /// The ship's pose and tow point at the current time.
-    pub fn ship_pose(&self) -> ShipPose {
-        self.dynamics.ship.pose(self.time)
     }
 
     /// The centre of the ship's current turn; `None` when it goes straight [m].

@@ -1,6 +1,6 @@
-//! The ship's motion in the time-domain model: speed and yaw rate held over a communication
-//! step, the drift angle of physics.md Sec. 5 (bow inside the turn), and the tow point `xtp` aft
-//! of the centre of gravity on the centreline.
+//! The ship's motion in the time-domain model: speed and yaw rate held over a communication step,
+//! the drift angle of docs/physics.md Sec. 5 (bow inside the turn), and the tow point `xtp` aft of
+//! the centre of gravity on the centreline.
 
 use crate::ship as geometry;
 use crate::system::Ship;

@@ -1,6 +1,6 @@
-//! Checks of the time-domain model (issue 5, physics.md Sec. 9). Reference values come from
-//! the accurate steady solver (physics.md Secs. 3-5) run on the same system with the same EA
-//! (`dynamic_system`), which is the limit the time-domain model must settle on.
+//! Checks of the time-domain model (docs/physics.md Sec. 9, docs/dynamic-model.md). Reference
+//! values come from the accurate steady solver (docs/physics.md Secs. 3-5) run on the same system
+//! with the same EA (`dynamic_system`), which is the limit the time-domain model must settle on.
 
 use super::*;
 use crate::steady::{Condition, SteadySolution, SteadySolver};
@@ -70,7 +70,8 @@ fn transit_time(c: &Condition) -> f64 {
 
 #[test]
 fn constant_inputs_keep_heading_difference_within_a_hundredth_of_a_degree_for_a_minute() {
-    // Issue 5: a run that keeps its inputs constant stays put, straight or in a steady turn.
+    // The model's requirement: a run that keeps its inputs constant stays put, straight or in a
+    // steady turn.
     for c in [
         condition(15.0, 0.0, 520.0),
         condition(15.0, 1.0, 520.0),
@@ -90,7 +91,7 @@ fn constant_inputs_keep_heading_difference_within_a_hundredth_of_a_degree_for_a_
 }
 
 /// Runs a turn entered from straight tow (or straight tow from a turn) long enough to settle,
-/// and compares it with the accurate solver (issue 5: DH 0.5 deg, depth 1 %, radius 0.5 %).
+/// and compares it with the accurate solver (required: DH 0.5 deg, depth 1 %, radius 0.5 %).
 fn settles_on_the_accurate_solver(knots: f64, feet: f64, deg_per_s: f64) {
     let from = condition(knots, if deg_per_s == 0.0 { 0.5 } else { 0.0 }, feet);
     let to = condition(knots, deg_per_s, feet);
@@ -147,8 +148,8 @@ fn time_to_63_percent(history: &[(f64, f64)], t0: f64, from: f64, to: f64) -> f6
 
 #[test]
 fn turn_entry_and_exit_take_a_time_of_the_order_of_scope_over_speed() {
-    // Issue 5: DH builds up over a time of the order of scope over speed, and decays after the
-    // turn in the same way.
+    // The model's requirement: DH builds up over a time of the order of scope over speed, and
+    // decays after the turn in the same way.
     let straight = condition(15.0, 0.0, 520.0);
     let turn = condition(15.0, 1.0, 520.0);
     let scope_over_speed = (520.0 * FOOT - 10.0 * FOOT) / turn.ship_speed;
@@ -225,8 +226,8 @@ fn stepped_maneuver(t: f64) -> DynamicInputs {
 
 #[test]
 fn communication_steps_of_a_hundredth_a_fifth_and_one_second_agree_within_a_tenth_of_a_degree() {
-    // Issue 5: the same maneuver at communication steps 0.01, 0.2 and 1 s gives DH within
-    // 0.1 deg. The winch change ends inside a 1 s step.
+    // The model's requirement: the same maneuver at communication steps 0.01, 0.2 and 1 s gives DH
+    // within 0.1 deg. The winch change ends inside a 1 s step.
     let c = condition(15.0, 0.0, 400.0);
     let base = start(&c);
     let mut histories = Vec::new();
@@ -247,16 +248,16 @@ fn communication_steps_of_a_hundredth_a_fifth_and_one_second_agree_within_a_tent
             .zip(other)
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
-        // The issue asks for 0.1 deg; the model gives about 5e-4 deg.
+        // The requirement is 0.1 deg; the model gives about 5e-4 deg.
         assert!(worst < 0.01, "DH differs by {worst} deg between steps");
     }
 }
 
 #[test]
 fn two_hour_maneuvering_run_stays_finite_without_drift_and_with_bounded_energy() {
-    // Issue 5: speed changes, winch changes and full circles for two hours: no NaN, no drift,
-    // bounded energy. Legs of 10 minutes cycle through speeds, scopes and turns (a full circle
-    // at 0.6 deg/s takes exactly 10 minutes), and the run ends with the starting inputs.
+    // The model's requirement: speed changes, winch changes and full circles for two hours: no NaN,
+    // no drift, bounded energy. Legs of 10 minutes cycle through speeds, scopes and turns (a full
+    // circle at 0.6 deg/s takes exactly 10 minutes), and the run ends with the starting inputs.
     let legs = [
         (15.0, 0.0, 520.0),
         (15.0, 0.6, 520.0),
@@ -444,7 +445,7 @@ fn bad_inputs_are_typed_errors() {
     ));
 }
 
-/// A bare cylinder towing a point body without lift (physics.md Sec. 11 oracle 8), from a tow
+/// A bare cylinder towing a point body without lift (docs/physics.md Sec. 11 oracle 8), from a tow
 /// point on the ship's path (no drift, no offset).
 fn bare_cylinder_system() -> TowedSystem {
     let mut system = TowedSystem::default_system();
@@ -503,7 +504,7 @@ fn bare_cylinder_turn(rate: f64, segment: f64) -> ([f64; 3], [f64; 3]) {
 
 #[test]
 fn bare_cylinder_turn_settles_within_oracle_8_tolerances_of_the_steady_solver_with_strain() {
-    // physics.md Sec. 11 oracle 8: a lumped-mass model's long-time limit on a bare-cylinder
+    // docs/physics.md Sec. 11 oracle 8: a lumped-mass model's long-time limit on a bare-cylinder
     // system agrees with the solver, both with the lines' strain, to 0.1 % in body radius and
     // depth and 0.05 deg in the body's lag eta. This strongly curved cable needs 2 m segments
     // for that (the faired cable's 4 m default is far inside it, see the steady-limit tests).

@@ -2,7 +2,7 @@
 //! turn-rate front end, the steady solver and the importer's logger. The C functions in
 //! [`super::ffi`] only translate pointers and call the methods here.
 //!
-//! Timing (contract "Behaviour"): inputs set before `do_step(t, h)` hold over the step; the
+//! Timing (docs/interface.md Sec. 5.1): inputs set before `do_step(t, h)` hold over the step; the
 //! outputs after it are at `t + h`. In initialization mode the outputs are the steady solution
 //! for the inputs and parameters as they stand.
 
@@ -1065,7 +1065,7 @@ impl Instance {
         self.state.set_real(VarId::BodyHeading, body_heading);
     }
 
-    /// Speed below the solver's minimum `minimum` [m/s] (contract, Bad input): the last valid
+    /// Speed below the solver's minimum `minimum` [m/s] (docs/interface.md Sec. 6): the last valid
     /// outputs are held with status 1, and the warning is given once per excursion.
     fn hold_for_low_speed(&mut self, speed: f64, minimum: f64) -> Status {
         self.state.values[VarId::Status.index()] = Value::Integer(STATUS_INPUT_OUT_OF_RANGE);
@@ -1181,7 +1181,7 @@ impl Instance {
         status
     }
 
-    /// Sets the outputs from the model's, with the Version B and C corrections (physics.md
+    /// Sets the outputs from the model's, with the Version B and C corrections (docs/physics.md
     /// Sec. 7) at ship speed `speed` [m/s]: the one place both modes correct.
     fn apply_outputs(&mut self, solution: &ModelOutputs, speed: f64) {
         let s = &self.state;
@@ -1235,8 +1235,8 @@ impl Instance {
     /// Dynamic mode: starts the time-domain model in the steady configuration of the inputs
     /// as they stand, with the ship turning at `rate` [rad/s] (0 with the heading source: one
     /// sample gives no rate), and sets the outputs from it. Below the steady solver's minimum
-    /// speed there is no steady start: the outputs are held with `status` 1 (contract, Bad
-    /// input), and every step tries again until the speed allows a start.
+    /// speed there is no steady start: the outputs are held with `status` 1
+    /// (docs/interface.md Sec. 5.4), and every step tries again until the speed allows a start.
     fn start_dynamic(&mut self, rate: f64) -> Status {
         let s = &self.state;
         let condition = Condition {
@@ -1359,7 +1359,7 @@ impl Instance {
         self.dynamic_failure_in(e, None)
     }
 
-    /// The FMU's answer to a typed error of the time-domain model (contract, Bad input);
+    /// The FMU's answer to a typed error of the time-domain model (docs/interface.md Sec. 6);
     /// `part` says what became non-finite, if that is known.
     fn dynamic_failure_in(&mut self, e: DynamicError, part: Option<String>) -> Status {
         match e {
@@ -1417,7 +1417,7 @@ impl Instance {
     }
 }
 
-/// Version C (physics.md Sec. 7, paper Eqs. 41-45): the heading difference `dh` [rad] (with
+/// Version C (docs/physics.md Sec. 7, paper Eqs. 41-45): the heading difference `dh` [rad] (with
 /// the Version B offset) corrected for a current setting toward `set` [rad] whose speed at the
 /// surface exceeds that at the body's depth by `difference` [m/s], for the ship at `heading`
 /// [rad] and `speed` [m/s].
@@ -1493,7 +1493,7 @@ mod tests {
         assert!(
             (inst.get_real_unchecked(VarId::ShipSpeed) - 15.0 * crate::units::KNOT).abs() < 1e-12
         );
-        // fmu-interface.md, Parameters: mode starts at fast.
+        // docs/interface.md Sec. 2.1: mode starts at fast.
         assert_eq!(inst.state.integer(VarId::Mode), MODE_FAST);
         assert_eq!(inst.state.integer(VarId::TurnRateSource), SOURCE_HEADING);
         assert!(inst.state.boolean(VarId::TurnFilter));

@@ -1,4 +1,4 @@
-//! The FMI 2.0 Co-Simulation layer (see `../shared/docs/fmu-interface.md`).
+//! The FMI 2.0 Co-Simulation layer: the FMU's contract, `docs/interface.md`.
 //!
 //! - [`variables`]: the variable table, the single source of truth for get/set and the XML;
 //! - [`model_description`]: `modelDescription.xml` generated from the table;

@@ -12,17 +12,17 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 FMU_PATH = ROOT / "target" / "fmu" / "TowedSystem.fmu"
 
-# physics.md Sec. 2
+# docs/physics.md Sec. 2
 KNOT = 1852.0 / 3600.0
 FOOT = 0.3048
-# The trials' operating point (physics.md Sec. 12): 15 kn, 520 ft payed out.
+# The trials' operating point (docs/physics.md Sec. 12): 15 kn, 520 ft payed out.
 TRIAL_SPEED = 15.0 * KNOT
 TRIAL_CABLE_PAYED_OUT = 520.0 * FOOT
-# Enumeration values (fmu-interface.md, Parameters).
+# Enumeration values (docs/interface.md Sec. 2.2).
 MODE_FAST, MODE_ACCURATE, MODE_DYNAMIC = 1, 2, 3
 TURN_RATE_FROM_HEADING, TURN_RATE_FROM_YAW_RATE = 1, 2
 STEP = 0.2
-# Every output the simulation tests record (fmu-interface.md, Outputs).
+# Every output the simulation tests record (docs/interface.md Sec. 2.4).
 OUTPUTS = [
     "headingDifference",
     "headingDifferenceSymmetric",

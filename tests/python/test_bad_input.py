@@ -1,6 +1,6 @@
-"""Every row of the bad-input table of fmu-interface.md: the stated status, and a log message
-naming the variable and the value received. Through fmpy's low-level FMU2Slave, whose FMI
-calls return the status (and raise FMICallException above fmi2Warning)."""
+"""Every row of the bad-input table (docs/interface.md Sec. 6): the stated status, and a log
+message naming the variable and the value received. Through fmpy's low-level FMU2Slave, whose
+FMI calls return the status (and raise FMICallException above fmi2Warning)."""
 
 import math
 import re
@@ -195,7 +195,8 @@ def test_speed_below_the_solver_minimum_warns_once_and_holds_the_last_outputs(in
 )
 def test_cable_beyond_the_drum_or_no_scope_is_an_error(instance, cable_payed_out):
     # The default system has 600 ft on the drum and 10 ft from the drum to the water
-    # (physics.md Secs. 6, 10): 610 ft payed out is the most, and scope = payed out - 10 ft > 0.
+    # (docs/physics.md Secs. 6.2, 10): 610 ft payed out is the most, and scope = payed out - 10 ft
+    # > 0.
     instance.initialize()
     assert instance.set_real("cablePayedOut", cable_payed_out) == ERROR
     assert_message_names(instance.messages_at_least(ERROR), "cablePayedOut", cable_payed_out)
@@ -222,7 +223,7 @@ def fast_mode(unpacked):
 
 def test_input_outside_the_metamodel_envelope_in_fast_mode_warns_once_per_excursion(fast_mode, instance):
     instance.initialize(MODE_FAST)
-    # The metamodel is fitted for 7.5 to 30 kn (physics.md Sec. 6); 35 kn is outside.
+    # The metamodel is fitted for 7.5 to 30 kn (docs/physics.md Sec. 6.5); 35 kn is outside.
     fast = 35.0 * 1852.0 / 3600.0
     statuses = [instance.set_real("ship.speed", fast)] + [instance.do_step() for _ in range(5)]
     assert statuses.count(WARNING) == 1, statuses

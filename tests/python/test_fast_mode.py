@@ -1,6 +1,6 @@
-"""Fast mode (the QUICKTOW metamodel, physics.md Secs. 6-8) through fmpy's simulate_fmu: a
+"""Fast mode (the QUICKTOW metamodel, docs/physics.md Secs. 6-8) through fmpy's simulate_fmu: a
 filtered turn agrees with accurate mode within the accuracy the shipped metamodel file records,
-once the filter has settled; mode starts at fast (fmu-interface.md, Parameters)."""
+once the filter has settled; mode starts at fast (docs/interface.md Sec. 2.1)."""
 
 import json
 import math
@@ -85,7 +85,7 @@ def test_filtered_turn_in_fast_mode_agrees_with_accurate_mode_within_the_recorde
         error = np.max(np.abs(fast[name][settled] - accurate[name][settled]))
         assert error <= tolerance * (1 + 1e-9) + 1e-12, f"{name}: {error} > {tolerance}"
     assert np.all(fast["status"] == 0)
-    # physics.md Sec. 2: DH has the sign of the turn.
+    # docs/physics.md Sec. 2: DH has the sign of the turn.
     assert np.all(fast["headingDifferenceSymmetric"][settled] > 0.0)
 
 

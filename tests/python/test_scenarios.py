@@ -2,7 +2,7 @@
 (`towsim solve`, the same solver called directly).
 
 fmpy sets the inputs at the start of each step: the output at t + h reflects the input at t
-(fmu-interface.md, Behaviour)."""
+(docs/interface.md Sec. 5.1)."""
 
 import math
 
@@ -28,7 +28,7 @@ from conftest import (
 ANGLE_TOLERANCE = 1e-6  # rad
 LENGTH_TOLERANCE = 1e-4  # m
 RELATIVE_TOLERANCE = 1e-6
-DEFAULT_STATIC_OFFSET = math.radians(4.75)  # Version B (physics.md Sec. 7)
+DEFAULT_STATIC_OFFSET = math.radians(4.75)  # Version B (docs/physics.md Sec. 7)
 
 
 def signals(columns: dict, rows: list) -> np.ndarray:
@@ -84,7 +84,7 @@ def test_steady_starboard_turn_from_a_heading_ramp_agrees_with_the_steady_solver
     last = result[-1]
     assert last["turnRate"] == pytest.approx(rate, rel=1e-9)
     assert_matches_steady(last, steady(rate))
-    # physics.md Sec. 2: DH has the sign of the turn; the body is inside the turn.
+    # docs/physics.md Sec. 2: DH has the sign of the turn; the body is inside the turn.
     assert last["headingDifferenceSymmetric"] > 0.0
     assert last["body.crossTrail"] > 0.0
 

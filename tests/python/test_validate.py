@@ -1,4 +1,4 @@
-"""The packaged FMU is valid and declares the contract of fmu-interface.md."""
+"""The packaged FMU is valid and declares the contract of docs/interface.md."""
 
 from fmpy.validation import validate_fmu
 import pytest
@@ -33,7 +33,7 @@ def test_default_experiment_is_600_s_at_the_production_data_rate(model):
     assert float(experiment.stepSize) == 0.2
 
 
-# name -> (causality, unit, display unit) from fmu-interface.md.
+# name -> (causality, unit, display unit) from docs/interface.md Sec. 2.
 CONTRACT = {
     "staticOffset": ("parameter", "rad", "deg"),
     "ship.length": ("parameter", "m", "ft"),
@@ -98,7 +98,7 @@ def test_display_units_convert_to_knots_feet_and_degrees(model):
         for unit in model.unitDefinitions
         for display in unit.displayUnits
     }
-    # FMI 2.0: value_display = factor * value + offset; physics.md Sec. 2 for the factors.
+    # FMI 2.0: value_display = factor * value + offset; docs/physics.md Sec. 2 for the factors.
     assert factors[("m/s", "kn")][0] == pytest.approx(3600.0 / 1852.0, rel=1e-9)
     assert factors[("m", "ft")][0] == pytest.approx(1.0 / 0.3048, rel=1e-9)
     assert factors[("rad", "deg")][0] == pytest.approx(57.29577951308232, rel=1e-12)

@@ -372,7 +372,7 @@ mod tests {
     #[test]
     fn table_shows_start_values_in_display_units_and_enumerations_by_name() {
         let table = html_table(SAMPLE).unwrap();
-        // 7.716667 m/s is 15 kn (physics.md Sec. 2: 1 kn = 0.514444 m/s).
+        // 7.716667 m/s is 15 kn (docs/physics.md Sec. 2: 1 kn = 0.514444 m/s).
         assert!(table.contains("15 kn (7.71667 m/s)"), "{table}");
         // 288.15 K = 59 degF.
         assert!(table.contains("59 degF (288.15 K)"), "{table}");

@@ -10,7 +10,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use fmi::traits::{FmiImport, FmiInstance, FmiStatus};
 
-/// Value of `mode` for the accurate steady solve each step (fmu-interface.md, Parameters).
+/// Value of `mode` for the accurate steady solve each step (docs/interface.md Sec. 2.2).
 pub const MODE_ACCURATE: i32 = 2;
 /// Value of `turnRateSource` taking the turn rate from `ship.heading` samples.
 pub const TURN_RATE_FROM_HEADING: i32 = 1;
@@ -254,7 +254,7 @@ impl Slave<'_> {
     }
 }
 
-/// The FMU's outputs at one communication point (fmu-interface.md, Outputs), SI.
+/// The FMU's outputs at one communication point (docs/interface.md Sec. 2.4), SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outputs {
     pub heading_difference: f64,
@@ -356,9 +356,9 @@ pub fn deg(radians: f64) -> f64 {
     radians.to_degrees()
 }
 
-/// 15 kn, the trials' speed (physics.md Sec. 12), in m/s (7.716667).
+/// 15 kn, the trials' speed (docs/physics.md Sec. 12), in m/s (7.716667).
 pub const TRIAL_SPEED: f64 = 15.0 * towsim::units::KNOT;
-/// 520 ft payed out, the trials' cable (physics.md Sec. 12), in m (158.496).
+/// 520 ft payed out, the trials' cable (docs/physics.md Sec. 12), in m (158.496).
 pub const TRIAL_CABLE_PAYED_OUT: f64 = 520.0 * towsim::units::FOOT;
 
 /// The TTF font the plots' text uses (Debian's fonts-dejavu-core, which xtask installs):

@@ -1,5 +1,5 @@
-//! Fast mode through the packaged FMU (fmu-interface.md: `mode` starts at fast; the shipped
-//! metamodel is read from the FMU's resources): a filtered turn agrees with accurate mode
+//! Fast mode through the packaged FMU (docs/interface.md Sec. 2.1: `mode` starts at fast; the
+//! shipped metamodel is read from the FMU's resources): a filtered turn agrees with accurate mode
 //! within the accuracy the shipped metamodel records, and FMU states restore bit-identically.
 //!
 //! Run `cargo xtask fmu` first (`cargo xtask test` does).
@@ -11,7 +11,7 @@ use fmu_tests::{
 };
 use towsim::metamodel::Metamodel;
 
-/// Value of `mode` for the QUICKTOW metamodel (fmu-interface.md, Parameters).
+/// Value of `mode` for the QUICKTOW metamodel (docs/interface.md Sec. 2.2).
 const MODE_FAST: i32 = 1;
 
 fn shipped_metamodel() -> Metamodel {

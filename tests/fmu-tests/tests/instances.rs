@@ -1,4 +1,4 @@
-//! Instances share nothing (fmu-interface.md, Behaviour): interleaved in one thread and
+//! Instances share nothing (docs/interface.md Sec. 5.5): interleaved in one thread and
 //! stepping on two threads at once, each gives exactly what it gives alone.
 //!
 //! Run `cargo xtask fmu` first (`cargo xtask test` does).

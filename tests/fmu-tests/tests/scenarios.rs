@@ -1,4 +1,4 @@
-//! Trial scenarios flown through the packaged FMU in accurate mode (fmu-interface.md), checked
+//! Trial scenarios flown through the packaged FMU in accurate mode (docs/interface.md), checked
 //! for physical sense and, in steady conditions, against the physics core called directly.
 //!
 //! Run `cargo xtask fmu` first (`cargo xtask test` does).
@@ -18,11 +18,12 @@ const LENGTH_TOLERANCE: f64 = 1e-4;
 /// Tension and speed agree to 1e-6 relative.
 const RELATIVE_TOLERANCE: f64 = 1e-6;
 
-/// The FMU's default static offset, Version B (fmu-interface.md, Parameters; physics.md Sec. 7).
+/// The FMU's default static offset, Version B (docs/interface.md Sec. 2.1; docs/physics.md
+/// Sec. 7).
 const DEFAULT_STATIC_OFFSET_DEG: f64 = 4.75;
 
 /// The filter's time constants are fractions of the transit time scope / speed, about 20 s at
-/// the trial point (physics.md Sec. 8); 300 s is 15 transit times, long enough to settle.
+/// the trial point (docs/physics.md Sec. 8); 300 s is 15 transit times, long enough to settle.
 const SETTLING_TIME: f64 = 300.0;
 
 fn steady(turn_rate: f64, cable_payed_out: f64) -> SteadySolution {
@@ -145,7 +146,7 @@ fn steady_starboard_turn_from_heading_samples_matches_the_steady_solver() {
     assert_close("turnRate", last.turn_rate, rate, 1e-12);
     let solution = steady(rate, TRIAL_CABLE_PAYED_OUT);
     assert_matches_steady("starboard turn at 1 deg/s", last, &solution);
-    // physics.md Sec. 2: DH has the sign of the turn; the body is inside it (to starboard).
+    // docs/physics.md Sec. 2: DH has the sign of the turn; the body is inside it (to starboard).
     assert!(last.heading_difference_symmetric > 0.0, "{last:?}");
     assert!(last.body_cross_trail > 0.0, "{last:?}");
 }

@@ -1,4 +1,4 @@
-//! FMU state: get/set, serialize/deserialize and reset (fmu-interface.md, Behaviour: "restoring
+//! FMU state: get/set, serialize/deserialize and reset (docs/interface.md Sec. 5.6: "restoring
 //! a state and stepping again gives bit-identical outputs"; "fmi2Reset returns to the
 //! just-instantiated state with the start values").
 //!
@@ -127,7 +127,8 @@ fn dynamic_mode_state_deserialized_into_another_instance_continues_bit_identical
     assert_eq!(fly(&mut restored, &maneuver, CONTINUE_STEPS), expected);
 }
 
-/// Parameters and inputs whose start values fmi2Reset must restore (fmu-interface.md).
+/// Parameters and inputs whose start values fmi2Reset must restore (docs/interface.md Secs. 2.1,
+/// 2.3).
 const START_VALUE_NAMES: [&str; 5] = [
     "ship.speed",
     "cablePayedOut",
@@ -171,7 +172,7 @@ fn reset_returns_to_the_start_values() {
         fresh_start_values,
         "{START_VALUE_NAMES:?} after fmi2Reset"
     );
-    // fmu-interface.md, Inputs: ship.speed starts at 15 kn, cablePayedOut at 520 ft.
+    // docs/interface.md Sec. 2.3: ship.speed starts at 15 kn, cablePayedOut at 520 ft.
     assert_eq!(reused.real("ship.speed"), 15.0 * towsim::units::KNOT);
     assert_eq!(reused.real("cablePayedOut"), 520.0 * towsim::units::FOOT);
 

@@ -13,7 +13,7 @@ use fmu_tests::{
 };
 use plotters::prelude::*;
 
-/// One communication point of the run, SI, earth axes x north, y east (physics.md Sec. 2).
+/// One communication point of the run, SI, earth axes x north, y east (docs/physics.md Sec. 2).
 struct Sample {
     time: f64,
     ship_heading: f64,
@@ -74,7 +74,7 @@ fn fly(fmu: &Fmu, maneuver: &Maneuver) -> Result<Vec<Sample>> {
     slave.initialize();
 
     // The body's position needs the tow point, half a ship length aft of the centre of gravity
-    // for the default system (physics.md Sec. 5).
+    // for the default system (docs/physics.md Sec. 5).
     let towpoint_aft = towsim::TowedSystem::default_system().ship.towpoint_offset();
     let steps = (maneuver.duration() / STEP).round() as usize;
     let (mut ship_x, mut ship_y) = (0.0, 0.0);
