@@ -537,3 +537,94 @@ fn lumped_model_converges_on_the_steady_solver_at_second_order_in_segment_length
     let ratio = (coarse[1] - steady[1]).abs() / (fine[1] - steady[1]).abs();
     assert!((2.8..5.0).contains(&ratio), "depth error ratio {ratio}");
 }
+
+#[test]
+fn a_step_longer_than_one_call_computes_is_refused_naming_the_limit() {
+    // The cost of a step is proportional to its length: 1e308 s once ran without end.
+    let c = condition(15.0, 0.0, 520.0);
+    let mut model = start(&c);
+    let limit = model.max_advance();
+    assert!(
+        (1000.0..5000.0).contains(&limit),
+        "the default system takes {limit} s per call"
+    );
+    let before = model.state_to_vec();
+    match model.advance(&inputs(&c), 1e308) {
+        Err(DynamicError::InvalidInput { name, allowed, .. }) => {
+            assert_eq!(name, "communication step [s]");
+            assert!(allowed.contains(&format!("(0, {limit}]")), "{allowed}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // Nothing moved.
+    assert_eq!(model.state_to_vec(), before);
+}
+
+#[test]
+fn lines_too_long_for_the_segment_budget_get_longer_segments() {
+    let mut system = TowedSystem::default_system();
+    if let LineSpec::General { length, .. } = &mut system.trailing[0] {
+        *length = 10_000.0;
+    }
+    let c = condition(15.0, 0.0, 520.0);
+    let model = DynamicModel::start(&system, DynamicOptions::default(), &c, 0.0).unwrap();
+    // Cable: 155 m / 4 m; trailing: at most MAX_CHAIN_SEGMENTS plus one a line.
+    assert!(
+        model.node_count() <= 40 + 1 + MAX_CHAIN_SEGMENTS + 3 + 1,
+        "{} nodes",
+        model.node_count()
+    );
+    assert!(model.outputs().body_depth.is_finite());
+}
+
+#[test]
+fn a_system_that_would_step_below_the_shortest_internal_step_is_refused() {
+    let mut system = TowedSystem::default_system();
+    if let LineSpec::General {
+        axial_stiffness,
+        mass_per_length,
+        ..
+    } = &mut system.trailing[2]
+    {
+        *axial_stiffness = Some(1e11);
+        *mass_per_length = 1e-3;
+    }
+    let c = condition(15.0, 0.0, 520.0);
+    match DynamicModel::start(&system, DynamicOptions::default(), &c, 0.0) {
+        Err(DynamicError::InvalidInput { name, value, .. }) => {
+            assert!(name.starts_with("internal step"), "{name}");
+            assert!(value < MIN_INTERNAL_STEP, "{value}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_state_with_another_internal_step_or_an_impossible_mesh_is_refused() {
+    let c = condition(15.0, 0.5, 520.0);
+    let model = start(&c);
+    let state = model.state_to_vec();
+    let system = model.system().clone();
+    let from = |s: &[f64], step: f64| {
+        DynamicModel::from_state(&system, DynamicOptions::default(), s, step).map(|_| ())
+    };
+    from(&state, model.max_internal_step()).unwrap();
+    assert!(matches!(
+        from(&state, 2.9e-297),
+        Err(DynamicError::BadState { .. })
+    ));
+    // A segment count that would allocate without bound.
+    let mut bad = state.clone();
+    bad[8] = 1e300;
+    assert!(matches!(
+        from(&bad, model.max_internal_step()),
+        Err(DynamicError::BadState { .. })
+    ));
+    // A ship beyond the turn-rate limit.
+    let mut bad = state.clone();
+    bad[6] = 1.0;
+    assert!(matches!(
+        from(&bad, model.max_internal_step()),
+        Err(DynamicError::BadState { .. })
+    ));
+}

@@ -1692,7 +1692,7 @@ mod tests {
     }
 
     #[test]
-    fn cable_payed_out_is_checked_only_loosely_while_a_system_file_is_unread() {
+    fn cable_payed_out_is_checked_only_loosely_while_a_system_file_cannot_be_read() {
         let (mut inst, _) = instance();
         inst.set_string(vr(VarId::SystemFile), "long.toml");
         assert_eq!(inst.set_real(vr(VarId::CablePayedOut), 1000.0), Status::Ok);
@@ -2049,6 +2049,127 @@ mod tests {
         assert!((same_wrapping(2.0 * deg, -3.0 * deg) - 357.0 * deg).abs() < 1e-12);
         assert_eq!(same_wrapping(-2.0, -2.5), -2.5);
         assert_eq!(same_wrapping(7.0, 6.9), 6.9);
+    }
+
+    #[test]
+    fn cable_beyond_the_drum_of_a_named_system_file_is_refused_when_set() {
+        // docs/interface.md Sec. 6: refused when set, not only at initialization.
+        let dir = std::env::temp_dir().join(format!("towsim-drum-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut system = TowedSystem::default_system();
+        system.cable = match system.cable {
+            crate::system::LineSpec::General {
+                name,
+                mass_per_length,
+                wet_weight_per_length,
+                normal_drag_width,
+                normal_drag_coefficient,
+                tangential_drag_diameter,
+                tangential_drag_coefficient,
+                normal_added_mass,
+                axial_stiffness,
+                ..
+            } => crate::system::LineSpec::General {
+                name,
+                length: 100.0,
+                mass_per_length,
+                wet_weight_per_length,
+                normal_drag_width,
+                normal_drag_coefficient,
+                tangential_drag_diameter,
+                tangential_drag_coefficient,
+                normal_added_mass,
+                axial_stiffness,
+            },
+            other => other,
+        };
+        let path = dir.join("short.toml");
+        std::fs::write(&path, system.to_toml_string()).unwrap();
+        let (mut inst, messages) = instance();
+        inst.set_string(vr(VarId::SystemFile), path.to_str().unwrap());
+        assert_eq!(
+            inst.set_real(vr(VarId::CablePayedOut), 150.0),
+            Status::Error
+        );
+        let message = last_message(&messages);
+        assert!(message.contains("(3.048, 103.048] m"), "{message}");
+        assert_eq!(inst.set_real(vr(VarId::CablePayedOut), 100.0), Status::Ok);
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn first_step_turns_by_the_heading_change_since_initialization_in_every_mode() {
+        // A heading set between fmi2ExitInitializationMode and the first fmi2DoStep is reached
+        // over that step in every mode, at the rate change / h.
+        let metamodel = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("fmu-build/resources")
+            .join(SHIPPED_METAMODEL);
+        let (change, h) = (0.4f64.to_radians(), 1.0);
+        for mode in [MODE_FAST, variables::MODE_ACCURATE, MODE_DYNAMIC] {
+            let (mut inst, messages) = instance();
+            assert_eq!(inst.set_integer(vr(VarId::Mode), mode), Status::Ok);
+            inst.set_string(vr(VarId::MetamodelFile), metamodel.to_str().unwrap());
+            inst.set_boolean(vr(VarId::TurnFilter), false);
+            inst.enter_initialization_mode();
+            assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+            assert_eq!(inst.set_real(vr(VarId::ShipHeading), change), Status::Ok);
+            assert_eq!(
+                inst.do_step(0.0, h),
+                Status::Ok,
+                "{}",
+                last_message(&messages)
+            );
+            let rate = inst.state.real(VarId::TurnRate);
+            assert!(
+                (rate - change / h).abs() < 1e-12,
+                "mode {mode}: turnRate {rate} rad/s, not {}",
+                change / h
+            );
+            assert!(
+                inst.state.real(VarId::HeadingDifference) != 0.0,
+                "mode {mode}"
+            );
+        }
+    }
+
+    #[test]
+    fn fatal_sticks_until_the_instance_is_freed() {
+        let (mut inst, _) = instance();
+        inst.after_call(Status::Fatal);
+        for call in [Call::Reset, Call::DoStep, Call::SetReal, Call::GetFmuState] {
+            assert_eq!(inst.check_call(call, "f"), Err(Status::Fatal), "{call:?}");
+            // A refused call does not turn fmi2Fatal into fmi2Error.
+            inst.after_call(Status::Error);
+            assert_eq!(inst.machine_state(), MachineState::Fatal);
+        }
+        assert_eq!(
+            inst.check_call(Call::FreeInstance, "fmi2FreeInstance"),
+            Ok(())
+        );
+    }
+
+    #[test]
+    fn non_finite_outputs_are_refused_and_the_last_good_ones_held() {
+        let (mut inst, _) = instance();
+        inst.state.set_real(VarId::BodyDepth, 84.0);
+        let outputs = ModelOutputs {
+            heading_difference: 0.1,
+            body_depth: f64::NAN,
+            body_trail: 1.0,
+            body_cross_trail: 0.0,
+            body_roll: 0.0,
+            body_pitch: 0.0,
+            body_yaw: f64::INFINITY,
+            body_speed: 7.0,
+            towpoint_tension: 1e4,
+        };
+        let message = inst.apply_outputs(&outputs, 7.7).unwrap_err();
+        assert!(
+            message.contains("body.depth = NaN") && message.contains("body.yaw = inf"),
+            "{message}"
+        );
+        assert_eq!(inst.state.real(VarId::BodyDepth), 84.0);
+        assert_eq!(inst.state.real(VarId::HeadingDifference), 0.0);
     }
 
     #[test]
