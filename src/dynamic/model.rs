@@ -865,11 +865,7 @@ impl DynamicModel {
             return Err(DynamicError::InvalidInput {
                 name: "communication step [s]",
                 value: dt,
-                allowed: format!(
-                    "(0, {longest}] ({} nodes at an internal step of {} s; split longer steps)",
-                    self.node_count(),
-                    self.max_step
-                ),
+                allowed: format!("(0, {longest}]"),
             });
         }
         let (speed, rate, payed_out) = self.check_inputs(inputs, dt)?;
@@ -1219,21 +1215,6 @@ impl DynamicModel {
                 STATE_HEADER + nq + nv
             ));
         }
-        let mut cable = vec![self.dynamics.segment(0, nominal); segments as usize - 1];
-        cable.push(self.dynamics.segment(0, top));
-        let ship = &self.dynamics.system.ship;
-        let mut motion = ShipMotion::new(
-            ship,
-            state[1],
-            Vector3::new(state[2], state[3], 0.0),
-            state[4],
-            state[5],
-            state[6],
-        );
-        motion.start_time = state[1];
-        self.dynamics.cable = cable;
-        self.dynamics.ship = motion;
-        self.dynamics.payout_rate = state[7];
         let (q, v) = state[STATE_HEADER..].split_at(nq);
         if let Some(x) = q
             .iter()
@@ -1256,6 +1237,21 @@ impl DynamicModel {
                 "the body's attitude quaternion has norm {norm} (allowed: 1 within 1e-6)"
             ));
         }
+        let mut cable = vec![self.dynamics.segment(0, nominal); segments as usize - 1];
+        cable.push(self.dynamics.segment(0, top));
+        let ship = &self.dynamics.system.ship;
+        let mut motion = ShipMotion::new(
+            ship,
+            state[1],
+            Vector3::new(state[2], state[3], 0.0),
+            state[4],
+            state[5],
+            state[6],
+        );
+        motion.start_time = state[1];
+        self.dynamics.cable = cable;
+        self.dynamics.ship = motion;
+        self.dynamics.payout_rate = state[7];
         self.time = state[0];
         self.q = q.to_vec();
         self.v = v.to_vec();

@@ -377,7 +377,8 @@ impl Instance {
                 Status::Fatal,
                 LogCategory::StatusFatal,
                 &format!(
-                    "{function}: the instance returned fmi2Fatal before and cannot continue                      (allowed: fmi2FreeInstance)"
+                    "{function}: the instance returned fmi2Fatal before and cannot continue \
+                     (allowed: fmi2FreeInstance)"
                 ),
             );
             Err(Status::Fatal)
@@ -1477,8 +1478,10 @@ impl Instance {
                     ),
                     "yaw rate [rad/s]" => ("ship.yawRate", "rad/s"),
                     "cable payed out [m]" => ("cablePayedOut", "m"),
+                    "communication step [s]" => ("communicationStepSize", "s"),
                     other => (other, ""),
                 };
+                let value = crate::error::shown(value);
                 self.error(&format!(
                     "dynamic mode: {variable} = {value} {unit} is outside the allowed range \
                      {allowed} {unit} of the time-domain model"

@@ -348,3 +348,36 @@ def test_non_convergence_warns_and_holds_the_last_values(instance):
 
 def test_panic_inside_the_model_is_fatal():
     pytest.skip("the FMU has no input that makes the model panic (panics are caught at the C boundary)")
+
+
+def test_device_as_system_file_is_refused_before_it_is_read(instance):
+    # /dev/zero was once read until memory ran out.
+    instance.set_integer("mode", MODE_ACCURATE)
+    instance.set_string("systemFile", "/dev/zero")
+    instance.enter_initialization()
+    assert instance.exit_initialization() == ERROR
+    assert any("/dev/zero" in m and "not a regular file" in m for m in instance.messages_at_least(ERROR)), (
+        instance.messages
+    )
+
+
+def test_cable_beyond_the_drum_of_a_named_system_file_is_refused_when_set(instance, unpacked):
+    unzipdir, _ = unpacked
+    instance.set_string("systemFile", str(Path(unzipdir) / "resources" / "default-system.toml"))
+    # 632.6 ft, beyond the default system's 600 ft drum plus 10 ft drum-to-water.
+    assert instance.set_real("cablePayedOut", 192.8) == ERROR
+    assert_message_names(instance.messages_at_least(ERROR), "cablePayedOut", 192.8)
+
+
+def test_system_file_value_outside_its_physical_range_names_key_value_and_range(instance, unpacked, tmp_path):
+    unzipdir, _ = unpacked
+    text = (Path(unzipdir) / "resources" / "default-system.toml").read_text()
+    path = tmp_path / "heavy.toml"
+    path.write_text(text.replace("mass_per_length = 5.446680033464567", "mass_per_length = 1e308", 1))
+    instance.set_integer("mode", MODE_ACCURATE)
+    instance.set_string("systemFile", str(path))
+    instance.enter_initialization()
+    assert instance.exit_initialization() == ERROR
+    assert any(
+        "cable.mass_per_length = 1e308" in m and "[0, 1000] kg/m" in m for m in instance.messages_at_least(ERROR)
+    ), instance.messages
