@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{cf0664ee-269d-06b3-495c-e656c13d12dc}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as an FMI 2.0 Co-Simulation FMU" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{ca94854c-c85f-ca77-d1e6-c5a3920b978d}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as an FMI 2.0 Co-Simulation FMU" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -27,28 +27,6 @@
       <DisplayUnit name="degF" factor="1.8" offset="-459.67"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="TowMode" description="How the towed system is computed">
-      <Enumeration>
-        <Item name="fast" value="1" description="QUICKTOW metamodel with the turn-rate filter"/>
-        <Item name="accurate" value="2" description="steady-state solve each step"/>
-        <Item name="dynamic" value="3" description="time-domain model"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="TurnRateSource" description="Where the turn rate comes from">
-      <Enumeration>
-        <Item name="heading" value="1" description="differences of consecutive ship.heading samples"/>
-        <Item name="yawRate" value="2" description="the ship.yawRate input"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="FastHeadingDifference" description="Which metamodel gives the heading difference in fast mode">
-      <Enumeration>
-        <Item name="paperDegree2" value="1" description="the paper&apos;s form A + B log10 U with quadratics in scope"/>
-        <Item name="paperDegree4" value="2" description="the paper&apos;s form with quartics in scope (QUICKTOW)"/>
-        <Item name="table" value="3" description="tensor-product cubic table of the accurate solver (most accurate)"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: inputs clamped, solver fallbacks"/>
     <Category name="logStatusError" description="Errors: bad inputs, calls out of sequence"/>
@@ -59,11 +37,11 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="600" stepSize="0.2"/>
   <ModelVariables>
-    <ScalarVariable name="mode" valueReference="1" description="fast: QUICKTOW metamodel + filter; accurate: steady-state solve each step; dynamic: time-domain model" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="TowMode" start="1"/>
+    <ScalarVariable name="mode" valueReference="1" description="how the towed system is computed: 1 = fast (QUICKTOW metamodel with the turn-rate filter); 2 = accurate (steady-state solve each step); 3 = dynamic (time-domain model)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="turnRateSource" valueReference="2" description="turn rate from consecutive ship.heading samples or from ship.yawRate" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="TurnRateSource" start="1"/>
+    <ScalarVariable name="turnRateSource" valueReference="2" description="where the turn rate comes from: 1 = heading (differences of consecutive ship.heading samples); 2 = yawRate (the ship.yawRate input)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="systemFile" valueReference="3" description="path of a towed-system file (relative paths from the FMU&apos;s resources); &quot;&quot; = the built-in default system" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
@@ -80,17 +58,17 @@
     <ScalarVariable name="turnFilter" valueReference="7" description="two-stage turn-rate filter on/off" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="ship.length" valueReference="8" description="ship length used by the drift-angle model (overrides the system file&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="ft" start="126.3396"/>
+    <ScalarVariable name="ship.length" valueReference="8" description="ship length used by the drift-angle model (overrides the system file&apos;s); &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="ft" start="126.3396" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="waterTemperature" valueReference="9" description="seawater temperature (scales the water density)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" displayUnit="degF" start="288.15"/>
+    <ScalarVariable name="waterTemperature" valueReference="9" description="seawater temperature (scales the water density; -2 to 40 deg C, the density formula&apos;s range)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" displayUnit="degF" start="288.15" min="271.15" max="313.15"/>
     </ScalarVariable>
-    <ScalarVariable name="fastHeadingDifference" valueReference="10" description="fast mode&apos;s heading difference: the paper&apos;s form of degree 2 or 4 in scope (QUICKTOW), or the cubic table of the accurate solver; every other output comes from the tables" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="FastHeadingDifference" start="2"/>
+    <ScalarVariable name="fastHeadingDifference" valueReference="10" description="which metamodel gives fast mode&apos;s heading difference (every other output comes from the tables): 1 = paperDegree2 (the paper&apos;s form A + B log10 U with quadratics in scope); 2 = paperDegree4 (the paper&apos;s form with quartics in scope, QUICKTOW); 3 = table (tensor-product cubic table of the accurate solver, the most accurate)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2" min="1" max="3"/>
     </ScalarVariable>
     <ScalarVariable name="ship.speed" valueReference="100" description="speed through the water" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="kn" start="7.716666666666667"/>
+      <Real unit="m/s" displayUnit="kn" start="7.716666666666667" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="ship.heading" valueReference="101" description="heading, clockwise from north; may be unwrapped (continuous) or wrapped" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -98,8 +76,8 @@
     <ScalarVariable name="ship.yawRate" valueReference="102" description="yaw rate, positive to starboard; used when turnRateSource = yawRate" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="cablePayedOut" valueReference="103" description="cable payed out from the drum; immersed scope = this - the drum-to-water length" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="ft" start="158.496"/>
+    <ScalarVariable name="cablePayedOut" valueReference="103" description="cable payed out from the drum; immersed scope = this - the drum-to-water length; allowed: more than the drum-to-water length and at most that plus the cable&apos;s length, of the towed system in use" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="ft" start="158.496" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="current.direction" valueReference="104" description="direction toward which the current sets" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -113,7 +91,7 @@
     <ScalarVariable name="headingDifferenceSymmetric" valueReference="201" description="Version A heading difference (no offset, no current)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.heading" valueReference="202" description="ship.heading - headingDifference, in the same wrapping as the input" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.heading" valueReference="202" description="ship.heading - headingDifference: continuous wherever ship.heading is (not wrapped, so it jumps only where a wrapped ship.heading does)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="turnRate" valueReference="203" description="the (filtered) turn rate the model used" causality="output" variability="continuous" initial="calculated">
@@ -149,19 +127,19 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="17" dependencies="11 12 13 14 15 16"/>
-      <Unknown index="18" dependencies="11 12 13 14"/>
-      <Unknown index="19" dependencies="11 12 13 14 15 16"/>
-      <Unknown index="20" dependencies="11 12 13 14"/>
-      <Unknown index="21" dependencies="11 12 13 14"/>
-      <Unknown index="22" dependencies="11 12 13 14"/>
-      <Unknown index="23" dependencies="11 12 13 14"/>
-      <Unknown index="24" dependencies="11 12 13 14"/>
-      <Unknown index="25" dependencies="11 12 13 14"/>
-      <Unknown index="26" dependencies="11 12 13 14"/>
-      <Unknown index="27" dependencies="11 12 13 14"/>
-      <Unknown index="28" dependencies="11 12 13 14"/>
-      <Unknown index="29" dependencies="11 12 13 14"/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="17" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16"/>

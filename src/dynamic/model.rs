@@ -125,7 +125,8 @@ pub struct DynamicOutputs {
     pub heading_difference: f64,
     /// Ship heading [rad].
     pub ship_heading: f64,
-    /// Body heading (yaw of its x axis from north) [rad].
+    /// Body heading from north [rad]: the yaw of a winged body's x axis, a point body's
+    /// direction of motion.
     pub body_heading: f64,
     /// Body roll, starboard side down positive [rad].
     pub body_roll: f64,
@@ -972,7 +973,14 @@ impl DynamicModel {
         let origin = vec3(&self.q, b);
         let v_origin = vec3(&self.v, b);
         let rot = Rotation3::from_matrix_unchecked(rotation_of(&self.q, b + 3));
-        let (roll, pitch, body_heading) = rot.euler_angles();
+        let (roll, pitch, axis_heading) = rot.euler_angles();
+        let track = v_origin.y.atan2(v_origin.x);
+        // A point body has no attitude (its frame never turns): its heading is its direction
+        // of motion, as the steady solver takes it (yaw relative to its velocity 0).
+        let body_heading = match d.system.body {
+            BodySpec::Point(_) => track,
+            BodySpec::Winged(_) => axis_heading,
+        };
         let pose = d.ship.pose(self.time);
         let towpoint_tension;
         let body_tension;
@@ -996,7 +1004,6 @@ impl DynamicModel {
         }
         let (sh, ch) = pose.heading.sin_cos();
         let to_body = origin - pose.towpoint;
-        let track = v_origin.y.atan2(v_origin.x);
         DynamicOutputs {
             time: self.time,
             heading_difference: wrap_difference(pose.heading - body_heading),

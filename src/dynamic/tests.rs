@@ -536,3 +536,35 @@ fn lumped_model_converges_on_the_steady_solver_at_second_order_in_segment_length
     let ratio = (coarse[1] - steady[1]).abs() / (fine[1] - steady[1]).abs();
     assert!((2.8..5.0).contains(&ratio), "depth error ratio {ratio}");
 }
+
+#[test]
+fn point_body_heading_is_its_direction_of_motion() {
+    // A point body has no attitude, so its heading is its direction of motion, as the steady
+    // solver takes it: in a settled turn the heading difference is the solver's, and after a
+    // 90 deg turn and a straight run it is back to straight tow's 0 (measured to the body's
+    // fixed x axis it read 90 deg there).
+    let system = bare_cylinder_system();
+    let turn = Condition {
+        ship_speed: 10.0 * KNOT,
+        turn_rate: 1f64.to_radians(),
+        cable_payed_out: 150.0 + system.ship.drum_to_water,
+    };
+    let straight = Condition {
+        turn_rate: 0.0,
+        ..turn
+    };
+    let mut model =
+        DynamicModel::start(&system, DynamicOptions::default(), &straight, 0.0).unwrap();
+    let settle = 10.0 * 150.0 / turn.ship_speed;
+    let turning = run(&mut model, settle, 1.0, |_| inputs(&turn));
+    let steady_turn = steady(&model, &turn).heading_difference.to_degrees();
+    let in_turn = turning.last().unwrap().1;
+    assert!(
+        (in_turn - steady_turn).abs() < 0.5,
+        "DH in the turn {in_turn} deg, steady solver {steady_turn} deg"
+    );
+    assert!(model.outputs().body_yaw.abs() < 1e-9);
+    let after = run(&mut model, settle, 1.0, |_| inputs(&straight));
+    let (_, dh) = *after.last().unwrap();
+    assert!(dh.abs() < 0.1, "DH after the turn {dh} deg");
+}

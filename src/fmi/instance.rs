@@ -9,7 +9,7 @@
 use super::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE, density_ratio};
 use super::state_machine::{Call, MachineState, is_allowed, may_set};
 use super::variables::{
-    self, Causality, FAST_DH_PAPER_DEGREE2, FAST_DH_TABLE, MODE_DYNAMIC, MODE_FAST, SOURCE_HEADING,
+    self, Causality, FAST_DH_PAPER_DEGREE2, FAST_DH_TABLE, MODE_DYNAMIC, MODE_FAST,
     SOURCE_YAW_RATE, STATUS_INPUT_OUT_OF_RANGE, STATUS_NOT_CONVERGED, STATUS_OK, Start, ValueType,
     VarId, Variable,
 };
@@ -23,7 +23,6 @@ use crate::steady::{Condition, SteadySolution, SteadySolver, WarmStart};
 use crate::system::TowedSystem;
 use crate::turn_rate::{TurnFilterConstants, TurnRateEstimate, TurnRateFrontEnd, TurnRateSource};
 use crate::units::{FOOT, KNOT};
-use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -388,25 +387,49 @@ impl Instance {
         }
     }
 
-    /// fmi2SetDebugLogging: switches the named categories (all when `categories` is empty).
+    /// fmi2SetDebugLogging (FMI 2.0 Sec. 2.1.5). With no categories, every category goes on or
+    /// off. With categories and `logging_on`, exactly the named ones are on afterwards (the
+    /// status categories too: an importer that names only `logEvents` gets only those); with
+    /// categories and not `logging_on`, the named ones go off and the others stay as they were.
+    /// Names that are not categories are skipped with a warning that names them, given before
+    /// the known ones are applied (so that switching `logStatusWarning` off in the same call
+    /// cannot hide it); the known ones still take effect.
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
         if categories.is_empty() {
             self.enabled = [logging_on; 6];
             return Status::Ok;
         }
-        for name in categories {
-            match LogCategory::from_name(name) {
-                Some(c) => self.enabled[c as usize] = logging_on,
-                None => {
-                    let allowed: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
-                    return self.error(&format!(
-                        "fmi2SetDebugLogging: category '{name}' is unknown (allowed: {})",
-                        allowed.join(", ")
-                    ));
-                }
-            }
+        let unknown: Vec<&str> = categories
+            .iter()
+            .copied()
+            .filter(|name| LogCategory::from_name(name).is_none())
+            .collect();
+        let status = if unknown.is_empty() {
+            Status::Ok
+        } else {
+            let allowed: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
+            self.warning(&format!(
+                "fmi2SetDebugLogging: unknown log categor{} {} skipped (allowed: {}); the \
+                 others are applied",
+                if unknown.len() == 1 { "y" } else { "ies" },
+                unknown
+                    .iter()
+                    .map(|name| format!("'{name}'"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                allowed.join(", ")
+            ))
+        };
+        if logging_on {
+            self.enabled = [false; 6];
         }
-        Status::Ok
+        for category in categories
+            .iter()
+            .filter_map(|name| LogCategory::from_name(name))
+        {
+            self.enabled[category as usize] = logging_on;
+        }
+        status
     }
 
     /// fmi2SetupExperiment.
@@ -578,25 +601,10 @@ impl Instance {
         if let Err(s) = self.check_settable(v) {
             return s;
         }
-        let allowed = match v.id {
-            VarId::Mode => MODE_FAST..=MODE_DYNAMIC,
-            VarId::TurnRateSource => SOURCE_HEADING..=SOURCE_YAW_RATE,
-            VarId::FastHeadingDifference => FAST_DH_PAPER_DEGREE2..=FAST_DH_TABLE,
-            _ => i32::MIN..=i32::MAX,
-        };
-        if !allowed.contains(&value) {
-            let items = variables::ENUMERATIONS
-                .iter()
-                .find(|e| Some(e.name) == v.declared_type)
-                .map(|e| {
-                    e.items
-                        .iter()
-                        .map(|(n, i, _)| format!("{n} = {i}"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                })
-                .unwrap_or_default();
-            return self.error(&out_of_range(v, value, &format!("{{{items}}}")));
+        if let Some(choice) = v.choice
+            && !choice.contains(value)
+        {
+            return self.error(&out_of_range(v, value, &choice.allowed()));
         }
         self.store(v.id, Value::Integer(value));
         Status::Ok
@@ -1055,13 +1063,13 @@ impl Instance {
         status
     }
 
-    /// The body follows the ship's heading even while the heading difference is held.
+    /// The body follows the ship's heading even while the heading difference is held. Not
+    /// wrapped: wrapping into [0, 2 pi) would jump by 2 pi wherever the body's heading crosses
+    /// north, a jump the ship's heading does not have; this way body.heading jumps only where a
+    /// wrapped ship.heading does.
     fn update_body_heading(&mut self) {
-        let ship_heading = self.state.real(VarId::ShipHeading);
-        let body_heading = same_wrapping(
-            ship_heading,
-            ship_heading - self.state.real(VarId::HeadingDifference),
-        );
+        let body_heading =
+            self.state.real(VarId::ShipHeading) - self.state.real(VarId::HeadingDifference);
         self.state.set_real(VarId::BodyHeading, body_heading);
     }
 
@@ -1444,21 +1452,11 @@ pub fn system_with_parameters(
     system
 }
 
-/// `value` [rad] in the wrapping of `reference`: into [0, 2 pi) if `reference` is there,
-/// unchanged (continuous) if `reference` is an unwrapped heading outside it.
-pub fn same_wrapping(reference: f64, value: f64) -> f64 {
-    if (0.0..TAU).contains(&reference) {
-        let wrapped = value.rem_euclid(TAU);
-        // rem_euclid can round up to exactly 2 pi for tiny negative values.
-        if wrapped >= TAU { 0.0 } else { wrapped }
-    } else {
-        value
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::variables::SOURCE_HEADING;
+    use std::f64::consts::TAU;
     use std::sync::{Arc, Mutex};
 
     type Messages = Arc<Mutex<Vec<(Status, String, String)>>>;
@@ -1917,7 +1915,81 @@ mod tests {
         assert_eq!(inst.set_debug_logging(false, &[]), Status::Ok);
         inst.error("silenced");
         assert_eq!(last_message(&messages), "shown");
-        assert_eq!(inst.set_debug_logging(true, &["logNothing"]), Status::Error);
+    }
+
+    /// The categories of the messages `inst` lets through, one probe message each.
+    fn categories_logged(inst: &Instance, messages: &Messages) -> Vec<String> {
+        messages.lock().unwrap().clear();
+        for category in LogCategory::ALL {
+            inst.log(Status::Ok, category, "probe");
+        }
+        let logged = messages
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|m| m.1.clone())
+            .collect();
+        messages.lock().unwrap().clear();
+        logged
+    }
+
+    #[test]
+    fn debug_logging_on_for_named_categories_lets_only_those_through() {
+        // Instantiated with loggingOn = fmi2True (events and solver on), then
+        // fmi2SetDebugLogging(fmi2True, {"logEvents"}): FMI 2.0 Sec. 2.1.5, "only debug
+        // messages according to the categories argument shall be output".
+        let messages: Messages = Arc::default();
+        let sink = messages.clone();
+        let logger: LogSink = Box::new(move |status, category, message| {
+            sink.lock()
+                .unwrap()
+                .push((status, category.to_string(), message.to_string()));
+        });
+        let mut inst = Instance::new("test", None, Some(logger), true);
+        assert!(categories_logged(&inst, &messages).contains(&"logSolver".to_string()));
+        assert_eq!(inst.set_debug_logging(true, &["logEvents"]), Status::Ok);
+        assert_eq!(categories_logged(&inst, &messages), ["logEvents"]);
+        assert_eq!(
+            inst.set_debug_logging(true, &["logSolver", "logStatusError"]),
+            Status::Ok
+        );
+        assert_eq!(
+            categories_logged(&inst, &messages),
+            ["logStatusError", "logSolver"]
+        );
+        // Off for named categories: those go off, the others stay.
+        assert_eq!(inst.set_debug_logging(false, &["logSolver"]), Status::Ok);
+        assert_eq!(categories_logged(&inst, &messages), ["logStatusError"]);
+        assert_eq!(inst.set_debug_logging(true, &["logAll"]), Status::Ok);
+        assert_eq!(categories_logged(&inst, &messages).len(), 6);
+    }
+
+    #[test]
+    fn unknown_log_category_is_named_in_a_warning_and_the_known_ones_still_apply() {
+        // fmi2SetDebugLogging(fmi2False, {"logStatusError", "<unknown>"}) used to return
+        // fmi2Error with no message (switching logStatusError off first silenced it) and left
+        // logStatusError as it was.
+        let (mut inst, messages) = instance();
+        assert_eq!(
+            inst.set_debug_logging(false, &["logStatusError", "<unknown>"]),
+            Status::Warning
+        );
+        let all = messages.lock().unwrap().clone();
+        assert_eq!(all.len(), 1, "{all:?}");
+        let (status, category, message) = &all[0];
+        assert_eq!(
+            (*status, category.as_str()),
+            (Status::Warning, "logStatusWarning")
+        );
+        assert!(message.contains("'<unknown>'"), "{message}");
+        assert!(
+            message.contains("logStatusError, logStatusFatal"),
+            "{message}"
+        );
+        assert!(!categories_logged(&inst, &messages).contains(&"logStatusError".to_string()));
+        // The instance goes on: a warning is not an error state.
+        inst.after_call(Status::Warning);
+        assert_ne!(inst.machine_state(), MachineState::Error);
     }
 
     #[test]
@@ -1935,11 +2007,50 @@ mod tests {
     }
 
     #[test]
-    fn body_heading_keeps_the_input_wrapping() {
-        let deg = std::f64::consts::PI / 180.0;
-        assert!((same_wrapping(2.0 * deg, -3.0 * deg) - 357.0 * deg).abs() < 1e-12);
-        assert_eq!(same_wrapping(-2.0, -2.5), -2.5);
-        assert_eq!(same_wrapping(7.0, 6.9), 6.9);
+    fn body_heading_jumps_only_where_the_ship_heading_does() {
+        // A turn from north to either side, with ship.heading wrapped into [0, 360) deg as a
+        // compass gives it: body.heading = ship.heading - headingDifference stays continuous
+        // through the body's crossing of north (it used to jump by 360 deg there, 95 s into
+        // a starboard turn and 60.4 s into a port one), and follows the input's own wrap.
+        let h = 0.2;
+        for rate in [1f64.to_radians(), -1f64.to_radians()] {
+            let (mut inst, _) = instance();
+            assert_eq!(
+                inst.set_integer(vr(VarId::Mode), variables::MODE_ACCURATE),
+                Status::Ok
+            );
+            inst.enter_initialization_mode();
+            assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+            // From north in straight tow: the static offset to port, not 355.25 deg.
+            let offset = inst.state.real(VarId::StaticOffset);
+            let start = inst.state.real(VarId::BodyHeading);
+            assert!((start + offset).abs() < 1e-6, "{} deg", start.to_degrees());
+            let (mut previous_ship, mut previous_body) = (0.0, start);
+            let mut input_wraps = 0;
+            for step in 1..=(200.0 / h) as usize {
+                let ship = (rate * step as f64 * h).rem_euclid(TAU);
+                assert_eq!(inst.set_real(vr(VarId::ShipHeading), ship), Status::Ok);
+                assert_eq!(inst.do_step(inst.time(), h), Status::Ok);
+                let body = inst.state.real(VarId::BodyHeading);
+                let ship_jump = ship - previous_ship;
+                let input_jump = if ship_jump.abs() > std::f64::consts::PI {
+                    input_wraps += 1;
+                    ship_jump.signum() * TAU
+                } else {
+                    0.0
+                };
+                let body_change = body - previous_body - input_jump;
+                assert!(
+                    body_change.abs() < 1f64.to_radians(),
+                    "body.heading moved {} deg in one step at t = {} s",
+                    body_change.to_degrees(),
+                    inst.time()
+                );
+                (previous_ship, previous_body) = (ship, body);
+            }
+            // The port turn wraps the input at its first step; the starboard one never does.
+            assert_eq!(input_wraps, usize::from(rate < 0.0), "rate {rate}");
+        }
     }
 
     #[test]

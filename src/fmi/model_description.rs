@@ -13,8 +13,7 @@
 
 use super::MODEL_IDENTIFIER;
 use super::variables::{
-    Causality, ENUMERATIONS, Initial, LOG_CATEGORIES, Start, UNITS, VARIABLES, ValueType,
-    Variability, Variable,
+    Causality, Initial, LOG_CATEGORIES, Start, UNITS, VARIABLES, ValueType, Variability, Variable,
 };
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
@@ -114,7 +113,6 @@ fn write_xml(guid: &str) -> io::Result<String> {
         .write_inner_content(|w| {
             write_co_simulation(w)?;
             write_units(w)?;
-            write_types(w)?;
             write_log_categories(w)?;
             let (start, stop, step) = DEFAULT_EXPERIMENT;
             w.create_element("DefaultExperiment")
@@ -193,36 +191,6 @@ fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("TypeDefinitions")
-        .write_inner_content(|w| {
-            for enumeration in ENUMERATIONS {
-                w.create_element("SimpleType")
-                    .with_attributes([
-                        ("name", enumeration.name),
-                        ("description", enumeration.description),
-                    ])
-                    .write_inner_content(|w| {
-                        w.create_element("Enumeration").write_inner_content(|w| {
-                            for (name, value, description) in enumeration.items {
-                                w.create_element("Item")
-                                    .with_attributes([
-                                        ("name", *name),
-                                        ("value", value.to_string().as_str()),
-                                        ("description", *description),
-                                    ])
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
-    Ok(())
-}
-
 fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     w.create_element("LogCategories").write_inner_content(|w| {
         for (name, description) in LOG_CATEGORIES {
@@ -240,10 +208,14 @@ fn write_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         .write_inner_content(|w| {
             for v in VARIABLES {
                 let vr = v.value_reference.to_string();
+                let description = match v.choice {
+                    Some(choice) => choice.description(),
+                    None => v.description.to_string(),
+                };
                 let mut element = w.create_element("ScalarVariable").with_attributes([
                     ("name", v.name),
                     ("valueReference", vr.as_str()),
-                    ("description", v.description),
+                    ("description", description.as_str()),
                     ("causality", causality(v.causality)),
                     ("variability", variability(v.variability)),
                 ]);
@@ -262,17 +234,13 @@ fn write_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 }
 
 fn write_type_element(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
-    let tag = match (v.value_type, v.declared_type) {
-        (ValueType::Integer, Some(_)) => "Enumeration",
-        (ValueType::Real, _) => "Real",
-        (ValueType::Integer, None) => "Integer",
-        (ValueType::Boolean, _) => "Boolean",
-        (ValueType::String, _) => "String",
+    let tag = match v.value_type {
+        ValueType::Real => "Real",
+        ValueType::Integer => "Integer",
+        ValueType::Boolean => "Boolean",
+        ValueType::String => "String",
     };
     let mut attributes: Vec<(&str, String)> = Vec::new();
-    if let Some(declared) = v.declared_type {
-        attributes.push(("declaredType", declared.to_string()));
-    }
     if let Some(unit) = v.unit {
         attributes.push(("unit", unit.to_string()));
     }
@@ -285,6 +253,17 @@ fn write_type_element(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
         Some(Start::Boolean(b)) => attributes.push(("start", b.to_string())),
         Some(Start::String(s)) => attributes.push(("start", s.to_string())),
         None => {}
+    }
+    // FMI 2.0 Sec. 2.2.7: min and max of an Integer are integers.
+    let bound = |x: f64| match v.value_type {
+        ValueType::Integer => (x as i32).to_string(),
+        _ => x.to_string(),
+    };
+    if let Some(min) = v.min {
+        attributes.push(("min", bound(min)));
+    }
+    if let Some(max) = v.max {
+        attributes.push(("max", bound(max)));
     }
     w.create_element(tag)
         .with_attributes(attributes.iter().map(|(n, x)| (*n, x.as_str())))
@@ -299,9 +278,12 @@ fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         .collect();
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
+            // An output changes only in fmi2DoStep (from the inputs the step started with):
+            // no output depends directly on an input, so none closes an algebraic loop
+            // through a master's connections (FMI 2.0 Sec. 2.2.8: an empty list).
             w.create_element("Outputs").write_inner_content(|w| {
                 for v in &outputs {
-                    write_unknown(w, v, v.depends_on)?;
+                    write_unknown(w, v, &[])?;
                 }
                 Ok(())
             })?;
@@ -340,6 +322,7 @@ fn write_unknown(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::collections::HashMap;
     use std::path::Path;
 
     #[test]
@@ -410,5 +393,102 @@ mod tests {
         }
         let expected: Vec<&str> = VARIABLES.iter().map(|v| v.name).collect();
         assert_eq!(names, expected);
+    }
+
+    /// The attributes of every element named `tag` inside an element named `parent`, in
+    /// document order.
+    fn elements_in(xml: &str, parent: &str, tag: &str) -> Vec<HashMap<String, String>> {
+        let mut reader = quick_xml::Reader::from_str(xml);
+        let (mut inside, mut found) = (false, Vec::new());
+        loop {
+            match reader.read_event().expect("well-formed XML") {
+                Event::Eof => break,
+                Event::Start(e) if e.name().as_ref() == parent => inside = true,
+                Event::End(e) if e.name().as_ref() == parent => inside = false,
+                Event::Start(e) | Event::Empty(e) if inside && e.name().as_ref() == tag => {
+                    let attribute = |a: Result<_, _>| {
+                        let a: quick_xml::events::attributes::Attribute = a.expect("attribute");
+                        let value = a
+                            .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                            .expect("value")
+                            .into_owned();
+                        (a.key.as_ref().to_string(), value)
+                    };
+                    found.push(e.attributes().map(attribute).collect());
+                }
+                _ => {}
+            }
+        }
+        found
+    }
+
+    #[test]
+    fn outputs_declare_no_direct_feedthrough_and_initial_unknowns_keep_theirs() {
+        // Outputs change only in fmi2DoStep: a master reading ModelStructure must see no
+        // algebraic loop (headingDifference -> autopilot -> ship.yawRate is none).
+        let xml = model_description();
+        let unknowns = elements_in(xml, "Outputs", "Unknown");
+        let output_count = VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .count();
+        assert_eq!(unknowns.len(), output_count);
+        for unknown in &unknowns {
+            assert_eq!(unknown["dependencies"], "", "{unknown:?}");
+        }
+        for unknown in elements_in(xml, "InitialUnknowns", "Unknown") {
+            assert!(!unknown["dependencies"].is_empty(), "{unknown:?}");
+        }
+    }
+
+    /// The text of the ScalarVariable element named `name`, up to the next one.
+    fn scalar_variable<'a>(xml: &'a str, name: &str) -> &'a str {
+        xml.split("<ScalarVariable ")
+            .find(|part| part.starts_with(&format!("name=\"{name}\"")))
+            .unwrap_or_else(|| panic!("no variable {name}"))
+    }
+
+    #[test]
+    fn choices_are_integers_with_bounds_and_named_codes() {
+        // libcosim and ecos ignore FMI 2.0 Enumeration variables: the choices are Integers.
+        let xml = model_description();
+        assert!(!xml.contains("<Enumeration"));
+        for (name, bounds, codes) in [
+            (
+                "mode",
+                "min=\"1\" max=\"3\"",
+                ["1 = fast (", "2 = accurate (", "3 = dynamic ("].as_slice(),
+            ),
+            (
+                "turnRateSource",
+                "min=\"1\" max=\"2\"",
+                &["1 = heading (", "2 = yawRate ("],
+            ),
+            (
+                "fastHeadingDifference",
+                "min=\"1\" max=\"3\"",
+                &["1 = paperDegree2 (", "2 = paperDegree4 (", "3 = table ("],
+            ),
+        ] {
+            let element = scalar_variable(xml, name);
+            assert!(element.contains("<Integer "), "{name}: {element}");
+            assert!(element.contains(bounds), "{name}: {element}");
+            for code in codes {
+                assert!(element.contains(code), "{name}: {code}");
+            }
+        }
+    }
+
+    #[test]
+    fn range_checked_inputs_declare_their_bounds() {
+        let xml = model_description();
+        for (name, bounds) in [
+            ("ship.speed", "min=\"0\""),
+            ("cablePayedOut", "min=\"0\""),
+            ("waterTemperature", "min=\"271.15\" max=\"313.15\""),
+        ] {
+            let element = scalar_variable(xml, name);
+            assert!(element.contains(bounds), "{name}: {element}");
+        }
     }
 }

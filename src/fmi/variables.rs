@@ -5,6 +5,7 @@
 //! Value references are part of the released interface: never renumber one; add new variables
 //! with new numbers.
 
+use super::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE};
 use crate::units::{FOOT, KNOT};
 
 /// Identifies a variable inside the crate; the discriminant is its position in [`VARIABLES`].
@@ -104,8 +105,9 @@ pub struct Variable {
     pub name: &'static str,
     pub value_reference: u32,
     pub value_type: ValueType,
-    /// For enumerations, the TypeDefinitions name (`TowMode`, `TurnRateSource`).
-    pub declared_type: Option<&'static str>,
+    /// For the coded choices (`mode`, `turnRateSource`, `fastHeadingDifference`): the codes and
+    /// what each means.
+    pub choice: Option<&'static Choice>,
     pub causality: Causality,
     pub variability: Variability,
     /// `None` where FMI forbids the attribute (inputs).
@@ -114,10 +116,15 @@ pub struct Variable {
     pub unit: Option<&'static str>,
     pub display_unit: Option<&'static str>,
     pub start: Option<Start>,
+    /// Smallest and largest value the FMU accepts (SI), declared so that importers can check
+    /// before they set; `None` where there is no fixed bound.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
     pub description: &'static str,
-    /// Outputs: the inputs the value after a step depends on.
-    pub depends_on: &'static [VarId],
     /// Outputs: the inputs and exact parameters the value in initialization mode depends on.
+    /// (After initialization an output changes only in fmi2DoStep, from the inputs the step
+    /// started with, so no output depends directly on an input: `ModelStructure/Outputs`
+    /// declares empty dependencies.)
     pub initial_depends_on: &'static [VarId],
 }
 
@@ -227,59 +234,101 @@ pub const UNITS: &[Unit] = &[
     },
 ];
 
-/// An enumeration type: name and (item name, value, description).
+/// A parameter whose Integer values are codes for named choices. FMI 2.0 `Enumeration`
+/// would carry the names, but libcosim and ecos (the Open Simulation Platform) ignore
+/// Enumeration variables, so these are `Integer`s with `min`/`max` and the meaning of each code
+/// in their description, as maritime FMUs declare them.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EnumerationType {
-    pub name: &'static str,
-    pub description: &'static str,
-    pub items: &'static [(&'static str, i32, &'static str)],
+pub struct Choice {
+    /// What is chosen.
+    pub summary: &'static str,
+    /// (code, name, what it means), codes consecutive and increasing.
+    pub items: &'static [(i32, &'static str, &'static str)],
 }
 
-/// The enumeration types of the TypeDefinitions.
-pub const ENUMERATIONS: &[EnumerationType] = &[
-    EnumerationType {
-        name: "TowMode",
-        description: "How the towed system is computed",
-        items: &[
-            ("fast", 1, "QUICKTOW metamodel with the turn-rate filter"),
-            ("accurate", 2, "steady-state solve each step"),
-            ("dynamic", 3, "time-domain model"),
-        ],
-    },
-    EnumerationType {
-        name: "TurnRateSource",
-        description: "Where the turn rate comes from",
-        items: &[
-            (
-                "heading",
-                1,
-                "differences of consecutive ship.heading samples",
-            ),
-            ("yawRate", 2, "the ship.yawRate input"),
-        ],
-    },
-    EnumerationType {
-        name: "FastHeadingDifference",
-        description: "Which metamodel gives the heading difference in fast mode",
-        items: &[
-            (
-                "paperDegree2",
-                1,
-                "the paper's form A + B log10 U with quadratics in scope",
-            ),
-            (
-                "paperDegree4",
-                2,
-                "the paper's form with quartics in scope (QUICKTOW)",
-            ),
-            (
-                "table",
-                3,
-                "tensor-product cubic table of the accurate solver (most accurate)",
-            ),
-        ],
-    },
-];
+impl Choice {
+    /// The smallest and largest code.
+    pub const fn range(&self) -> (i32, i32) {
+        (self.items[0].0, self.items[self.items.len() - 1].0)
+    }
+
+    /// Whether `code` names one of the choices.
+    pub fn contains(&self, code: i32) -> bool {
+        self.items.iter().any(|item| item.0 == code)
+    }
+
+    /// The codes as a message lists them: `{fast = 1, accurate = 2, dynamic = 3}`.
+    pub fn allowed(&self) -> String {
+        let items: Vec<String> = self
+            .items
+            .iter()
+            .map(|(code, name, _)| format!("{name} = {code}"))
+            .collect();
+        format!("{{{}}}", items.join(", "))
+    }
+
+    /// The variable's description in modelDescription.xml: the summary, then each code as
+    /// `1 = fast (meaning)`, separated by `; ` (the documentation's variable table reads the
+    /// names back from this form).
+    pub fn description(&self) -> String {
+        let items: Vec<String> = self
+            .items
+            .iter()
+            .map(|(code, name, meaning)| format!("{code} = {name} ({meaning})"))
+            .collect();
+        format!("{}: {}", self.summary, items.join("; "))
+    }
+}
+
+/// `mode`.
+pub const TOW_MODE: Choice = Choice {
+    summary: "how the towed system is computed",
+    items: &[
+        (
+            MODE_FAST,
+            "fast",
+            "QUICKTOW metamodel with the turn-rate filter",
+        ),
+        (MODE_ACCURATE, "accurate", "steady-state solve each step"),
+        (MODE_DYNAMIC, "dynamic", "time-domain model"),
+    ],
+};
+
+/// `turnRateSource`.
+pub const TURN_RATE_SOURCE: Choice = Choice {
+    summary: "where the turn rate comes from",
+    items: &[
+        (
+            SOURCE_HEADING,
+            "heading",
+            "differences of consecutive ship.heading samples",
+        ),
+        (SOURCE_YAW_RATE, "yawRate", "the ship.yawRate input"),
+    ],
+};
+
+/// `fastHeadingDifference`.
+pub const FAST_HEADING_DIFFERENCE: Choice = Choice {
+    summary: "which metamodel gives fast mode's heading difference (every other output comes \
+              from the tables)",
+    items: &[
+        (
+            FAST_DH_PAPER_DEGREE2,
+            "paperDegree2",
+            "the paper's form A + B log10 U with quadratics in scope",
+        ),
+        (
+            FAST_DH_PAPER_DEGREE4,
+            "paperDegree4",
+            "the paper's form with quartics in scope, QUICKTOW",
+        ),
+        (
+            FAST_DH_TABLE,
+            "table",
+            "tensor-product cubic table of the accurate solver, the most accurate",
+        ),
+    ],
+};
 
 /// `TowMode` values.
 pub const MODE_FAST: i32 = 1;
@@ -307,24 +356,6 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logEvents", "Initialization, steps, state changes"),
     ("logSolver", "Steady-solver iterations and warm starts"),
     ("logAll", "Everything"),
-];
-
-/// Inputs every steady-solve output depends on.
-const SOLVE_INPUTS: &[VarId] = &[
-    VarId::ShipSpeed,
-    VarId::ShipHeading,
-    VarId::ShipYawRate,
-    VarId::CablePayedOut,
-];
-
-/// Inputs of the corrected heading difference (Versions B and C).
-const CORRECTED_INPUTS: &[VarId] = &[
-    VarId::ShipSpeed,
-    VarId::ShipHeading,
-    VarId::ShipYawRate,
-    VarId::CablePayedOut,
-    VarId::CurrentDirection,
-    VarId::CurrentSpeedDifference,
 ];
 
 /// Knowns of every steady-solve output in initialization mode.
@@ -375,15 +406,16 @@ const fn parameter(
         name,
         value_reference,
         value_type,
-        declared_type: None,
+        choice: None,
         causality: Causality::Parameter,
         variability,
         initial: Some(Initial::Exact),
         unit: None,
         display_unit: None,
         start: Some(start),
+        min: None,
+        max: None,
         description,
-        depends_on: &[],
         initial_depends_on: &[],
     }
 }
@@ -394,8 +426,19 @@ const fn with_unit(mut v: Variable, unit: &'static str, display: &'static str) -
     v
 }
 
-const fn enumeration(mut v: Variable, declared_type: &'static str) -> Variable {
-    v.declared_type = Some(declared_type);
+/// `v` as the coded choice `choice`, its codes declared as `min`/`max`.
+const fn coded(mut v: Variable, choice: &'static Choice) -> Variable {
+    let (min, max) = choice.range();
+    v.choice = Some(choice);
+    v.min = Some(min as f64);
+    v.max = Some(max as f64);
+    v
+}
+
+/// `v` with the bounds the FMU checks when it is set.
+const fn bounded(mut v: Variable, min: Option<f64>, max: Option<f64>) -> Variable {
+    v.min = min;
+    v.max = max;
     v
 }
 
@@ -413,15 +456,16 @@ const fn input(
         name,
         value_reference,
         value_type: ValueType::Real,
-        declared_type: None,
+        choice: None,
         causality: Causality::Input,
         variability: Variability::Continuous,
         initial: None,
         unit: Some(unit),
         display_unit: Some(display),
         start: Some(Start::Real(start)),
+        min: None,
+        max: None,
         description,
-        depends_on: &[],
         initial_depends_on: &[],
     }
 }
@@ -432,7 +476,6 @@ const fn output(
     value_reference: u32,
     unit: &'static str,
     display: &'static str,
-    depends_on: &'static [VarId],
     initial_depends_on: &'static [VarId],
     description: &'static str,
 ) -> Variable {
@@ -441,22 +484,23 @@ const fn output(
         name,
         value_reference,
         value_type: ValueType::Real,
-        declared_type: None,
+        choice: None,
         causality: Causality::Output,
         variability: Variability::Continuous,
         initial: Some(Initial::Calculated),
         unit: Some(unit),
         display_unit: Some(display),
         start: None,
+        min: None,
+        max: None,
         description,
-        depends_on,
         initial_depends_on,
     }
 }
 
 /// Every variable, in modelDescription order (position = [`VarId`] discriminant).
 pub const VARIABLES: &[Variable] = &[
-    enumeration(
+    coded(
         parameter(
             VarId::Mode,
             "mode",
@@ -464,12 +508,11 @@ pub const VARIABLES: &[Variable] = &[
             ValueType::Integer,
             Variability::Fixed,
             Start::Integer(MODE_FAST),
-            "fast: QUICKTOW metamodel + filter; accurate: steady-state solve each step; \
-             dynamic: time-domain model",
+            TOW_MODE.summary,
         ),
-        "TowMode",
+        &TOW_MODE,
     ),
-    enumeration(
+    coded(
         parameter(
             VarId::TurnRateSource,
             "turnRateSource",
@@ -477,9 +520,9 @@ pub const VARIABLES: &[Variable] = &[
             ValueType::Integer,
             Variability::Fixed,
             Start::Integer(SOURCE_HEADING),
-            "turn rate from consecutive ship.heading samples or from ship.yawRate",
+            TURN_RATE_SOURCE.summary,
         ),
-        "TurnRateSource",
+        &TURN_RATE_SOURCE,
     ),
     parameter(
         VarId::SystemFile,
@@ -531,33 +574,42 @@ pub const VARIABLES: &[Variable] = &[
         Start::Boolean(true),
         "two-stage turn-rate filter on/off",
     ),
-    with_unit(
-        parameter(
-            VarId::ShipLength,
-            "ship.length",
-            8,
-            ValueType::Real,
-            Variability::Fixed,
-            Start::Real(414.5 * FOOT),
-            "ship length used by the drift-angle model (overrides the system file's)",
+    bounded(
+        with_unit(
+            parameter(
+                VarId::ShipLength,
+                "ship.length",
+                8,
+                ValueType::Real,
+                Variability::Fixed,
+                Start::Real(414.5 * FOOT),
+                "ship length used by the drift-angle model (overrides the system file's); > 0",
+            ),
+            "m",
+            "ft",
         ),
-        "m",
-        "ft",
+        Some(0.0),
+        None,
     ),
-    with_unit(
-        parameter(
-            VarId::WaterTemperature,
-            "waterTemperature",
-            9,
-            ValueType::Real,
-            Variability::Fixed,
-            Start::Real(288.15),
-            "seawater temperature (scales the water density)",
+    bounded(
+        with_unit(
+            parameter(
+                VarId::WaterTemperature,
+                "waterTemperature",
+                9,
+                ValueType::Real,
+                Variability::Fixed,
+                Start::Real(288.15),
+                "seawater temperature (scales the water density; -2 to 40 deg C, the density \
+                 formula's range)",
+            ),
+            "K",
+            "degF",
         ),
-        "K",
-        "degF",
+        Some(MINIMUM_TEMPERATURE),
+        Some(MAXIMUM_TEMPERATURE),
     ),
-    enumeration(
+    coded(
         parameter(
             VarId::FastHeadingDifference,
             "fastHeadingDifference",
@@ -565,20 +617,22 @@ pub const VARIABLES: &[Variable] = &[
             ValueType::Integer,
             Variability::Fixed,
             Start::Integer(FAST_DH_PAPER_DEGREE4),
-            "fast mode's heading difference: the paper's form of degree 2 or 4 in scope \
-             (QUICKTOW), or the cubic table of the accurate solver; every other output comes \
-             from the tables",
+            FAST_HEADING_DIFFERENCE.summary,
         ),
-        "FastHeadingDifference",
+        &FAST_HEADING_DIFFERENCE,
     ),
-    input(
-        VarId::ShipSpeed,
-        "ship.speed",
-        100,
-        "m/s",
-        "kn",
-        15.0 * KNOT,
-        "speed through the water",
+    bounded(
+        input(
+            VarId::ShipSpeed,
+            "ship.speed",
+            100,
+            "m/s",
+            "kn",
+            15.0 * KNOT,
+            "speed through the water",
+        ),
+        Some(0.0),
+        None,
     ),
     input(
         VarId::ShipHeading,
@@ -598,14 +652,23 @@ pub const VARIABLES: &[Variable] = &[
         0.0,
         "yaw rate, positive to starboard; used when turnRateSource = yawRate",
     ),
-    input(
-        VarId::CablePayedOut,
-        "cablePayedOut",
-        103,
-        "m",
-        "ft",
-        520.0 * FOOT,
-        "cable payed out from the drum; immersed scope = this - the drum-to-water length",
+    // The upper bound (and the real lower one, the drum-to-water length) belong to the
+    // towed-system file, which can change them: only the bound that holds for every system is
+    // declared.
+    bounded(
+        input(
+            VarId::CablePayedOut,
+            "cablePayedOut",
+            103,
+            "m",
+            "ft",
+            520.0 * FOOT,
+            "cable payed out from the drum; immersed scope = this - the drum-to-water length; \
+             allowed: more than the drum-to-water length and at most that plus the cable's \
+             length, of the towed system in use",
+        ),
+        Some(0.0),
+        None,
     ),
     input(
         VarId::CurrentDirection,
@@ -631,7 +694,6 @@ pub const VARIABLES: &[Variable] = &[
         200,
         "rad",
         "deg",
-        CORRECTED_INPUTS,
         CORRECTED_KNOWNS,
         "ship heading minus body heading, with the corrections that are on",
     ),
@@ -641,7 +703,6 @@ pub const VARIABLES: &[Variable] = &[
         201,
         "rad",
         "deg",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "Version A heading difference (no offset, no current)",
     ),
@@ -651,9 +712,9 @@ pub const VARIABLES: &[Variable] = &[
         202,
         "rad",
         "deg",
-        CORRECTED_INPUTS,
         CORRECTED_KNOWNS,
-        "ship.heading - headingDifference, in the same wrapping as the input",
+        "ship.heading - headingDifference: continuous wherever ship.heading is (not \
+         wrapped, so it jumps only where a wrapped ship.heading does)",
     ),
     output(
         VarId::TurnRate,
@@ -661,7 +722,6 @@ pub const VARIABLES: &[Variable] = &[
         203,
         "rad/s",
         "deg/s",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "the (filtered) turn rate the model used",
     ),
@@ -671,7 +731,6 @@ pub const VARIABLES: &[Variable] = &[
         204,
         "m",
         "ft",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "depth of the body's tow point below the surface",
     ),
@@ -681,7 +740,6 @@ pub const VARIABLES: &[Variable] = &[
         205,
         "m",
         "ft",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "distance aft of the ship's tow point, ship axes",
     ),
@@ -691,7 +749,6 @@ pub const VARIABLES: &[Variable] = &[
         206,
         "m",
         "ft",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "distance to starboard of the ship's centreline, ship axes",
     ),
@@ -701,7 +758,6 @@ pub const VARIABLES: &[Variable] = &[
         207,
         "rad",
         "deg",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "body roll, starboard side down positive",
     ),
@@ -711,7 +767,6 @@ pub const VARIABLES: &[Variable] = &[
         208,
         "rad",
         "deg",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "body pitch, nose up positive",
     ),
@@ -721,7 +776,6 @@ pub const VARIABLES: &[Variable] = &[
         209,
         "rad",
         "deg",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "body yaw relative to its own velocity, bow to starboard positive",
     ),
@@ -731,7 +785,6 @@ pub const VARIABLES: &[Variable] = &[
         210,
         "m/s",
         "kn",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "body speed through the water",
     ),
@@ -741,7 +794,6 @@ pub const VARIABLES: &[Variable] = &[
         211,
         "N",
         "lbf",
-        SOLVE_INPUTS,
         SOLVE_KNOWNS,
         "tension at the ship's tow point",
     ),
@@ -750,16 +802,17 @@ pub const VARIABLES: &[Variable] = &[
         name: "status",
         value_reference: 212,
         value_type: ValueType::Integer,
-        declared_type: None,
+        choice: None,
         causality: Causality::Output,
         variability: Variability::Discrete,
         initial: Some(Initial::Calculated),
         unit: None,
         display_unit: None,
         start: None,
+        min: None,
+        max: None,
         description: "0 ok; 1 an input is outside the model's valid range and was clamped; \
                       2 the steady solve did not converge and the last good values are held",
-        depends_on: SOLVE_INPUTS,
         initial_depends_on: SOLVE_KNOWNS,
     },
 ];

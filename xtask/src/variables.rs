@@ -23,6 +23,8 @@ struct TypeAttributes {
     unit: Option<String>,
     display_unit: Option<String>,
     start: Option<String>,
+    min: Option<String>,
+    max: Option<String>,
 }
 
 #[derive(Debug, Default)]
@@ -101,7 +103,19 @@ pub fn html_table(model_description: &str) -> Result<String> {
                     items.join(", ")
                 )
             }
-            (element, _) => element.to_owned(),
+            ("Integer", _) if !codes(&variable.description).is_empty() => {
+                let items: Vec<String> = codes(&variable.description)
+                    .iter()
+                    .map(|(value, name)| format!("{name}={value}"))
+                    .collect();
+                format!("Integer {{{}}}", items.join(", "))
+            }
+            (element, _) => match (&variable.attributes.min, &variable.attributes.max) {
+                (Some(min), Some(max)) => format!("{element} [{min}, {max}]"),
+                (Some(min), None) => format!("{element} >= {min}"),
+                (None, Some(max)) => format!("{element} <= {max}"),
+                (None, None) => element.to_owned(),
+            },
         };
         let unit_text = match (&unit, &display_unit) {
             (Some(unit), Some(display)) => format!("{unit} ({})", display.name),
@@ -164,9 +178,33 @@ fn start_text(
                 Some(format!("{name} ({value})"))
             })
             .unwrap_or(start),
+        "Integer" => codes(&variable.description)
+            .into_iter()
+            .find(|(value, _)| *value == start)
+            .map(|(value, name)| format!("{name} ({value})"))
+            .unwrap_or(start),
         "String" => format!("\"{start}\""),
         _ => start,
     }
+}
+
+/// The named codes of an Integer choice, read from its description in the form the FMI layer
+/// writes (`summary: 1 = fast (meaning); 2 = accurate (meaning)`): (code, name) pairs, none
+/// if the description is not of that form.
+fn codes(description: &str) -> Vec<(String, String)> {
+    let Some((_, list)) = description.split_once(": ") else {
+        return Vec::new();
+    };
+    let parsed: Option<Vec<(String, String)>> = list
+        .split("; ")
+        .map(|item| {
+            let (value, rest) = item.split_once(" = ")?;
+            value.parse::<i64>().ok()?;
+            let name = rest.split_once(" (").map_or(rest, |(name, _)| name);
+            Some((value.to_owned(), name.to_owned()))
+        })
+        .collect();
+    parsed.unwrap_or_default()
 }
 
 /// Six significant digits, trailing zeros dropped.
@@ -317,6 +355,8 @@ fn type_attributes(element: &str, attributes: &HashMap<String, String>) -> TypeA
         unit: attributes.get("unit").cloned(),
         display_unit: attributes.get("displayUnit").cloned(),
         start: attributes.get("start").cloned(),
+        min: attributes.get("min").cloned(),
+        max: attributes.get("max").cloned(),
     }
 }
 
@@ -364,7 +404,11 @@ mod tests {
       <Enumeration declaredType="TowMode" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="waterTemperature" valueReference="2" causality="parameter" variability="fixed">
-      <Real unit="K" displayUnit="degF" start="288.15"/>
+      <Real unit="K" displayUnit="degF" start="288.15" min="271.15" max="313.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="turnRateSource" valueReference="3" causality="parameter" variability="fixed"
+        description="where the turn rate comes from: 1 = heading (ship.heading samples); 2 = yawRate (the ship.yawRate input)">
+      <Integer start="2" min="1" max="2"/>
     </ScalarVariable>
   </ModelVariables>
 </fmiModelDescription>"#;
@@ -382,6 +426,14 @@ mod tests {
             "{table}"
         );
         assert!(table.contains("speed &amp; more"), "{table}");
+    }
+
+    #[test]
+    fn table_names_integer_codes_and_shows_bounds() {
+        let table = html_table(SAMPLE).unwrap();
+        assert!(table.contains("Integer {heading=1, yawRate=2}"), "{table}");
+        assert!(table.contains("yawRate (2)"), "{table}");
+        assert!(table.contains("Real [271.15, 313.15]"), "{table}");
     }
 
     #[test]
