@@ -2,6 +2,7 @@
 //!
 //! - [`variables`]: the variable table, the single source of truth for get/set and the XML;
 //! - [`model_description`]: `modelDescription.xml` generated from the table;
+//! - [`osp_model_description`]: `OspModelDescription.xml` (OSP-IS variable groups) from it too;
 //! - [`state_machine`]: the FMI calling sequence as data;
 //! - [`instance`]: one FMU instance (safe Rust): parameters, inputs, outputs, stepping;
 //! - [`fmu_state`]: the versioned byte format of FMU states;
@@ -13,6 +14,7 @@ pub mod ffi;
 pub mod fmu_state;
 pub mod instance;
 pub mod model_description;
+pub mod osp_model_description;
 pub mod resource;
 pub mod seawater;
 pub mod state_machine;

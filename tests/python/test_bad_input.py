@@ -1,6 +1,8 @@
 """Every row of the bad-input table of fmu-interface.md: the stated status, and a log message
 naming the variable and the value received. Through fmpy's low-level FMU2Slave, whose FMI
-calls return the status (and raise FMICallException above fmi2Warning)."""
+calls return the status (and raise FMICallException above fmi2Warning). The table's panic row
+has no input that reaches it (every panic is caught at the C boundary, `src/fmi/ffi.rs`), so it
+is not a row here."""
 
 import math
 import re
@@ -343,7 +345,3 @@ def test_non_convergence_warns_and_holds_the_last_values(instance):
     assert instance.do_step() == OK
     assert instance.integer("status") == 0
     assert instance.real("headingDifference") > held["headingDifference"]
-
-
-def test_panic_inside_the_model_is_fatal():
-    pytest.skip("the FMU has no input that makes the model panic (panics are caught at the C boundary)")

@@ -144,7 +144,8 @@ def test_heading_crossing_north_gives_no_spike(fmu_path):
     # The turn rate never leaves [0, 1 deg/s]: a wrap taken as a turn would give about 1800 deg/s.
     assert np.all(from_wrapped["turnRate"] >= -1e-12)
     assert np.all(from_wrapped["turnRate"] <= rate * (1 + 1e-9))
-    # body.heading keeps the input's wrapping: equal to the unwrapped one modulo 360 deg.
+    # body.heading = ship.heading - headingDifference: it jumps with the wrapped input only,
+    # so it equals the unwrapped run's modulo 360 deg.
     difference = np.angle(np.exp(1j * (from_wrapped["body.heading"] - from_unwrapped["body.heading"])))
     np.testing.assert_allclose(difference, 0.0, atol=1e-9)
     assert np.all(from_wrapped["status"] == 0)

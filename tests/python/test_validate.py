@@ -77,19 +77,52 @@ def test_real_variable_has_the_contract_causality_and_units(model, name):
     assert _unit(variable) == (unit, display)
 
 
-def test_enumerations_integers_and_strings_of_the_contract_exist(model):
+# The coded choices: Integers (libcosim and ecos ignore Enumerations), bounded by their codes,
+# each code named in the description (fmu-interface.md, Parameters).
+CHOICES = {
+    "mode": {1: "fast", 2: "accurate", 3: "dynamic"},
+    "turnRateSource": {1: "heading", 2: "yawRate"},
+    "fastHeadingDifference": {1: "paperDegree2", 2: "paperDegree4", 3: "table"},
+}
+
+
+@pytest.mark.parametrize("name", sorted(CHOICES))
+def test_choice_is_an_integer_bounded_by_its_codes_with_their_names(model, name):
+    variable = {v.name: v for v in model.modelVariables}[name]
+    codes = CHOICES[name]
+    assert variable.type == "Integer"
+    assert variable.causality == "parameter"
+    assert (int(variable.min), int(variable.max)) == (min(codes), max(codes))
+    for code, label in codes.items():
+        assert f"{code} = {label} (" in variable.description
+
+
+def test_integers_booleans_and_strings_of_the_contract_exist(model):
     variables = {v.name: v for v in model.modelVariables}
-    assert variables["mode"].type == "Enumeration"
-    items = {item.name: int(item.value) for item in variables["mode"].declaredType.items}
-    assert items == {"fast": 1, "accurate": 2, "dynamic": 3}
-    sources = {item.name: int(item.value) for item in variables["turnRateSource"].declaredType.items}
-    assert sources == {"heading": 1, "yawRate": 2}
     assert variables["systemFile"].type == "String"
     assert variables["metamodelFile"].type == "String"
     assert variables["currentCorrection"].type == "Boolean"
     assert variables["turnFilter"].type == "Boolean"
     assert variables["status"].type == "Integer"
     assert variables["status"].causality == "output"
+
+
+def test_outputs_do_not_depend_directly_on_inputs(model):
+    # They change only in fmi2DoStep: a master must see no algebraic loop through them.
+    outputs = model.outputs
+    assert {unknown.variable.name for unknown in outputs} == {
+        v.name for v in model.modelVariables if v.causality == "output"
+    }
+    for unknown in outputs:
+        assert unknown.dependencies == [], unknown.variable.name
+
+
+def test_range_checked_inputs_declare_their_bounds(model):
+    variables = {v.name: v for v in model.modelVariables}
+    assert float(variables["ship.speed"].min) == 0.0
+    assert float(variables["cablePayedOut"].min) == 0.0
+    assert float(variables["waterTemperature"].min) == pytest.approx(271.15)
+    assert float(variables["waterTemperature"].max) == pytest.approx(313.15)
 
 
 def test_display_units_convert_to_knots_feet_and_degrees(model):

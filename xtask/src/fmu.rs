@@ -1,7 +1,11 @@
 //! Packaging `target/fmu/TowedSystem.fmu`.
 //!
-//! The archive is reproducible: the same sources give the same bytes apart from the binary
+//! The archive is reproducible: the same sources give the same bytes apart from the binaries
 //! (entries sorted by name, a fixed timestamp, fixed permissions, one compression level).
+//!
+//! The documentation's demo plot is flown through the FMU being packaged: the FMU is written
+//! once without it, the demo maneuver runs through that FMU with the rust-fmi importer, and the
+//! FMU is written again with the plot, so the picture always shows the binaries it ships with.
 
 use std::collections::BTreeMap;
 use std::io::{Cursor, Write};
@@ -12,7 +16,7 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 use crate::command::{cargo, run};
-use crate::variables;
+use crate::{LOADER_PACKAGES, apt, platforms, variables};
 
 /// The FMU's `modelIdentifier`, so also the name of its shared library.
 pub const MODEL_IDENTIFIER: &str = "TowedSystem";
@@ -28,34 +32,67 @@ pub fn fmu_path(root: &Path) -> PathBuf {
         .join(format!("{MODEL_IDENTIFIER}.fmu"))
 }
 
-/// Builds the release library and writes the FMU; returns its path.
+/// Where the demo maneuver's results go (`demo.csv`, `demo.png`).
+pub fn demo_dir(root: &Path) -> PathBuf {
+    platforms::target_dir(root).join("demo")
+}
+
+/// Builds the binaries for every platform and writes the FMU, with the demo plot flown
+/// through it; returns its path.
 pub fn build(root: &Path) -> Result<PathBuf> {
-    run(cargo(root).args(["build", "--release", "--package", "towsim", "--lib"]))?;
-    let target_dir = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target"));
-    let library = target_dir.join("release/libtowsim.so");
-    let binary =
-        std::fs::read(&library).with_context(|| format!("reading {}", library.display()))?;
-    let entries = entries(root, binary)?;
+    let binaries = platforms::build(root)?;
     let path = fmu_path(root);
+    write(root, &binaries, None, &path)?;
+    // The demo loads the FMU with the `fmi` crate, whose bindgen needs libclang. The test
+    // profile, so that `cargo test` reuses the build.
+    apt::ensure_installed(LOADER_PACKAGES)?;
+    let out_dir = demo_dir(root);
+    run(cargo(root)
+        .args([
+            "run",
+            "--profile",
+            "test",
+            "--package",
+            "fmu-tests",
+            "--bin",
+            "demo",
+            "--",
+        ])
+        .arg(&path)
+        .arg(&out_dir))?;
+    let plot_path = out_dir.join("demo.png");
+    let plot =
+        std::fs::read(&plot_path).with_context(|| format!("reading {}", plot_path.display()))?;
+    write(root, &binaries, Some(plot), &path)?;
+    Ok(path)
+}
+
+/// Writes the FMU with `binaries` and, if given, the demo plot.
+fn write(
+    root: &Path,
+    binaries: &[(String, Vec<u8>)],
+    demo_plot: Option<Vec<u8>>,
+    path: &Path,
+) -> Result<()> {
+    let mut entries = entries(root, demo_plot)?;
+    entries.extend(binaries.iter().cloned());
     let archive = archive(&entries)?;
     std::fs::create_dir_all(path.parent().expect("the FMU path has a parent"))?;
     // Written aside and renamed, so a test never loads a half-written FMU.
     let partial = path.with_extension("fmu.partial");
     std::fs::write(&partial, &archive).with_context(|| format!("writing {}", partial.display()))?;
-    std::fs::rename(&partial, &path)?;
+    std::fs::rename(&partial, path)?;
     println!(
         "xtask: wrote {} ({} entries, {} bytes)",
         path.display(),
         entries.len(),
         archive.len()
     );
-    Ok(path)
+    Ok(())
 }
 
-/// What goes into the FMU, by archive path.
-fn entries(root: &Path, binary: Vec<u8>) -> Result<BTreeMap<String, Vec<u8>>> {
+/// What goes into the FMU besides the binaries, by archive path.
+fn entries(root: &Path, demo_plot: Option<Vec<u8>>) -> Result<BTreeMap<String, Vec<u8>>> {
     let model_description_path = root.join("modelDescription/modelDescription.xml");
     let model_description =
         std::fs::read_to_string(&model_description_path).with_context(|| {
@@ -65,7 +102,6 @@ fn entries(root: &Path, binary: Vec<u8>) -> Result<BTreeMap<String, Vec<u8>>> {
             )
         })?;
     let mut entries = BTreeMap::new();
-    entries.insert(format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), binary);
     entries.insert(
         "resources/default-system.toml".to_owned(),
         towsim::TowedSystem::default_system()
@@ -94,12 +130,22 @@ fn entries(root: &Path, binary: Vec<u8>) -> Result<BTreeMap<String, Vec<u8>>> {
             .remove("documentation/index.html")
             .context("fmu-build/documentation/index.html is missing")?,
     )?;
+    if let Some(plot) = demo_plot {
+        entries.insert("documentation/demo.png".to_owned(), plot);
+    }
     let has_demo_plot = entries.contains_key("documentation/demo.png");
     let index = index_html(&template, &model_description, has_demo_plot)?;
     entries.insert("documentation/index.html".to_owned(), index.into_bytes());
     entries.insert(
         "modelDescription.xml".to_owned(),
         model_description.into_bytes(),
+    );
+    // OSP-IS: the variable groups beside modelDescription.xml (libcosim also finds a copy
+    // named TowedSystem_OspModelDescription.xml next to the FMU or its system structure).
+    let osp_path = root.join("modelDescription/OspModelDescription.xml");
+    entries.insert(
+        "OspModelDescription.xml".to_owned(),
+        std::fs::read(&osp_path).with_context(|| format!("reading {}", osp_path.display()))?,
     );
     Ok(entries)
 }
@@ -116,7 +162,7 @@ fn index_html(template: &str, model_description: &str, has_demo_plot: bool) -> R
     let plot = if has_demo_plot {
         r#"<img src="demo.png" alt="Ship and body headings, their difference, and the tracks, in the demo maneuver" width="100%">"#
     } else {
-        "<p><em>The plot has not been rendered yet: run <code>cargo xtask demo --update-docs</code>.</em></p>"
+        "<p><em>The demo plot is flown through the packaged FMU by <code>cargo xtask fmu</code>.</em></p>"
     };
     Ok(template
         .replace(VARIABLE_TABLE_MARK, &table)
@@ -218,7 +264,7 @@ mod tests {
             </ModelVariables></fmiModelDescription>"#;
         let html = index_html(&template, model_description, false).unwrap();
         assert!(html.contains("body.depth"));
-        assert!(html.contains("cargo xtask demo --update-docs"));
+        assert!(html.contains("cargo xtask fmu"));
         let html = index_html(&template, model_description, true).unwrap();
         assert!(html.contains(r#"src="demo.png""#));
     }

@@ -1,39 +1,46 @@
 //! Project automation, run as `cargo xtask <command>` (alias in `.cargo/config.toml`).
 //!
-//! - `fmu`: builds the release library and packages `target/fmu/TowedSystem.fmu`.
-//! - `demo`: packages the FMU and flies the demo maneuver through it (`target/demo/`).
-//! - `test`: every Rust test in the workspace, then the Python (fmpy) tests against the FMU.
+//! - `fmu`: builds the binaries for every platform and packages `target/fmu/TowedSystem.fmu`,
+//!   its documentation's demo plot flown through that FMU.
+//! - `demo`: the same, and says where the demo's results are (`target/demo/`).
+//! - `test`: every Rust test in the workspace, then the Python (fmpy, libcosimpy) tests against
+//!   the FMU.
 //! - `icon`: re-renders the committed `fmu-build/model.png`.
 //!
 //! xtask itself depends on nothing that needs system packages, so it builds on a fresh machine;
-//! it installs what the loader crate `tests/fmu-tests` needs (libclang for bindgen, a TTF font
-//! for plotting) before building that crate.
+//! it installs what the builds and tests need (libclang for the loader crate's bindgen, a TTF
+//! font for plotting, the cross-build tools, Wine) before it uses them.
 
 mod apt;
 mod command;
 mod fmu;
+mod platforms;
+mod python;
 mod variables;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 
 use command::{cargo, run};
 
 /// Debian packages the loader crate needs: libclang for `fmi-sys`'s bindgen, DejaVu Sans for
 /// the plots' text.
-const LOADER_PACKAGES: &[&str] = &["libclang-dev", "fonts-dejavu-core"];
+pub const LOADER_PACKAGES: &[&str] = &["libclang-dev", "fonts-dejavu-core"];
+/// Debian's Wine, which runs the win64 binary in the tests.
+const WINE_PACKAGE: &str = "wine64";
 
 const USAGE: &str = "usage: cargo xtask <command>
 
 commands:
-  fmu                   build target/fmu/TowedSystem.fmu (release library)
-  demo [--update-docs]  build the FMU and fly the demo maneuver (target/demo/demo.csv, demo.png);
-                        --update-docs also copies the plot to fmu-build/documentation/demo.png
-  test                  all Rust tests of the workspace, then the Python tests against the FMU
-  icon                  re-render fmu-build/model.png";
+  fmu    build target/fmu/TowedSystem.fmu (linux64 and win64 binaries; the documentation's
+         demo plot flown through it)
+  demo   build the FMU and show where the demo maneuver's results are (target/demo/demo.csv,
+         demo.png)
+  test   all Rust tests of the workspace, then the Python tests against the FMU
+  icon   re-render fmu-build/model.png";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -69,28 +76,17 @@ fn workspace_root() -> PathBuf {
 }
 
 fn demo(args: &[String]) -> Result<()> {
-    let update_docs = match args {
-        [] => false,
-        [flag] if flag == "--update-docs" => true,
-        _ => bail!("unexpected arguments {args:?}\n{USAGE}"),
-    };
-    let root = workspace_root();
-    apt::ensure_installed(LOADER_PACKAGES)?;
-    fmu::build(&root)?;
-    let out_dir = root.join("target/demo");
-    run(cargo(&root)
-        .args(["run", "--package", "fmu-tests", "--bin", "demo", "--"])
-        .arg(fmu::fmu_path(&root))
-        .arg(&out_dir))?;
-    if update_docs {
-        let committed = root.join("fmu-build/documentation/demo.png");
-        std::fs::copy(out_dir.join("demo.png"), &committed)
-            .with_context(|| format!("copying the plot to {}", committed.display()))?;
-        println!(
-            "xtask: updated {}; run `cargo xtask fmu` to package it",
-            committed.display()
-        );
+    if !args.is_empty() {
+        bail!("unexpected arguments {args:?}\n{USAGE}");
     }
+    let root = workspace_root();
+    fmu::build(&root)?;
+    let out_dir = fmu::demo_dir(&root);
+    println!(
+        "xtask: the demo maneuver's results are {} and {}",
+        out_dir.join("demo.csv").display(),
+        out_dir.join("demo.png").display()
+    );
     Ok(())
 }
 
@@ -102,13 +98,14 @@ fn icon() -> Result<()> {
         .arg(root.join("fmu-build/model.png")))
 }
 
-/// The full test run `.ci/run` calls: release FMU first (the loader tests and the Python tests
-/// load it), then every Rust test in debug, then pytest in a venv with pinned versions.
+/// The full test run `.ci/run` calls: the FMU first (the loader tests and the Python tests
+/// load it), then every Rust test, then pytest in a venv with pinned versions.
 fn test() -> Result<()> {
     let started = Instant::now();
     let root = workspace_root();
-    apt::ensure_installed(LOADER_PACKAGES)?;
     fmu::build(&root)?;
+    // The platform tests run the win64 binary under Wine.
+    apt::ensure_installed(&[WINE_PACKAGE])?;
     // Every suite runs even when an earlier one fails, so that one run shows every failure.
     let mut failures = Vec::new();
     if let Err(error) = run(cargo(&root).args(["test", "--workspace", "--no-fail-fast"])) {
@@ -137,23 +134,7 @@ fn test() -> Result<()> {
 
 /// Creates `.venv` if needed and installs the pinned requirements; returns its interpreter.
 fn python_venv(root: &Path) -> Result<PathBuf> {
-    let venv = root.join(".venv");
-    let python = venv.join("bin/python");
-    if !python.exists() {
-        let created = run(std::process::Command::new("python3")
-            .current_dir(root)
-            .args(["-m", "venv"])
-            .arg(&venv));
-        if created.is_err() {
-            // Debian's own python3 keeps `ensurepip` in a separate package.
-            apt::ensure_installed(&["python3-venv"])?;
-            let _ = std::fs::remove_dir_all(&venv);
-            run(std::process::Command::new("python3")
-                .current_dir(root)
-                .args(["-m", "venv"])
-                .arg(&venv))?;
-        }
-    }
+    let python = python::venv(root, &root.join(".venv"))?;
     run(std::process::Command::new(&python).current_dir(root).args([
         "-m",
         "pip",

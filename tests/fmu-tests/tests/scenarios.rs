@@ -361,16 +361,13 @@ fn heading_crossing_north_wrapped_gives_the_same_outputs_as_unwrapped() {
             u.heading_difference,
             1e-9,
         );
-        // body.heading = ship.heading - headingDifference, in the wrapping of the input: a
-        // heading in [0, 360) deg gives a body heading in [0, 360) deg.
-        let turn = 2.0 * std::f64::consts::PI;
-        let literal = wrapped_inputs[index] - w.heading_difference;
-        assert!((0.0..turn).contains(&w.body_heading), "{time} s: {w:?}");
+        // body.heading = ship.heading - headingDifference, not wrapped: it jumps where the
+        // wrapped input does and nowhere else.
         assert_close(
-            &format!("body.heading at {time:.1} s, modulo 360 deg"),
-            (w.body_heading - literal + 0.5 * turn).rem_euclid(turn) - 0.5 * turn,
-            0.0,
-            1e-9,
+            &format!("body.heading at {time:.1} s"),
+            w.body_heading,
+            wrapped_inputs[index] - w.heading_difference,
+            1e-12,
         );
         assert!(
             w.turn_rate >= 0.0 && w.turn_rate <= rate * (1.0 + 1e-9),

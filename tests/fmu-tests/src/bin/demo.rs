@@ -204,8 +204,8 @@ fn plot(samples: &[Sample], path: &Path) -> Result<()> {
     let degrees: Vec<[f64; 3]> = samples
         .iter()
         .map(|s| {
-            // The FMU gives the body heading in [0, 360) deg for a heading input in that range;
-            // drawn within half a turn of the ship's so that the curve does not jump at north.
+            // Drawn within half a turn of the ship's heading, so that the curve follows the
+            // ship's even where a wrapped heading input jumps at north.
             let turn = 2.0 * std::f64::consts::PI;
             let relative =
                 (s.body_heading - s.ship_heading + 0.5 * turn).rem_euclid(turn) - 0.5 * turn;

@@ -1,0 +1,298 @@
+//! `OspModelDescription.xml` (the Open Simulation Platform's Interface Specification, OSP-IS
+//! 1.0): the FMU's variables grouped by physical meaning with their units, so that OSP tools
+//! connect a ship model to the towed system by what the variables are (libcosim's
+//! `VariableGroupConnection`, the OSP validator). Generated from the variable table like
+//! `modelDescription.xml`; the committed copy is `modelDescription/OspModelDescription.xml`,
+//! regenerated with
+//!
+//! ```text
+//! TOWSIM_BLESS=1 cargo test -p towsim --lib osp_model_description
+//! ```
+
+use super::variables::{UNITS, VarId};
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, Event};
+use std::io;
+
+/// Where the committed copy lives, relative to the crate root.
+pub const COMMITTED_PATH: &str = "modelDescription/OspModelDescription.xml";
+
+/// The OSP-IS 1.0 namespace.
+const NAMESPACE: &str = "https://open-simulation-platform.com/OspModelDescription/1.0.0";
+
+/// One OSP-IS variable group: its type (the element name, a quantity of the OSP ontology), a
+/// name unique in the file, and its variables (a vector's components in order); or, for a
+/// `Generic` group, the groups inside it.
+#[derive(Debug, Clone, Copy)]
+pub struct Group {
+    pub kind: &'static str,
+    pub name: &'static str,
+    pub variables: &'static [VarId],
+    pub groups: &'static [Group],
+}
+
+const fn group(kind: &'static str, name: &'static str, variables: &'static [VarId]) -> Group {
+    Group {
+        kind,
+        name,
+        variables,
+        groups: &[],
+    }
+}
+
+/// The quantities in the order the OSP-IS schema's sequences take them (the ones used here).
+pub const KIND_ORDER: [&str; 6] = [
+    "Generic",
+    "Force",
+    "LinearVelocity",
+    "AngularVelocity",
+    "LinearDisplacement",
+    "AngularDisplacement",
+];
+
+/// The groups, in [`KIND_ORDER`]. The inputs a ship model drives come first among each kind;
+/// the body's pose is one generic group of its position (ship axes: aft, starboard, down) and
+/// its attitude (roll, pitch, heading).
+pub const GROUPS: &[Group] = &[
+    Group {
+        kind: "Generic",
+        name: "towedBody",
+        variables: &[],
+        groups: &[
+            group("LinearVelocity", "body.speed", &[VarId::BodySpeed]),
+            group(
+                "LinearDisplacement",
+                "body.position",
+                &[VarId::BodyTrail, VarId::BodyCrossTrail, VarId::BodyDepth],
+            ),
+            group(
+                "AngularDisplacement",
+                "body.attitude",
+                &[VarId::BodyRoll, VarId::BodyPitch, VarId::BodyHeading],
+            ),
+            group("AngularDisplacement", "body.yaw", &[VarId::BodyYaw]),
+        ],
+    },
+    Group {
+        kind: "Generic",
+        name: "current",
+        variables: &[],
+        groups: &[
+            group(
+                "LinearVelocity",
+                "current.speedDifference",
+                &[VarId::CurrentSpeedDifference],
+            ),
+            group(
+                "AngularDisplacement",
+                "current.direction",
+                &[VarId::CurrentDirection],
+            ),
+        ],
+    },
+    group(
+        "Force",
+        "cable.towpointTension",
+        &[VarId::CableTowpointTension],
+    ),
+    group("LinearVelocity", "ship.speed", &[VarId::ShipSpeed]),
+    group("AngularVelocity", "ship.yawRate", &[VarId::ShipYawRate]),
+    group("AngularVelocity", "turnRate", &[VarId::TurnRate]),
+    group(
+        "LinearDisplacement",
+        "cablePayedOut",
+        &[VarId::CablePayedOut],
+    ),
+    group("AngularDisplacement", "ship.heading", &[VarId::ShipHeading]),
+    group(
+        "AngularDisplacement",
+        "headingDifference",
+        &[VarId::HeadingDifference],
+    ),
+    group(
+        "AngularDisplacement",
+        "headingDifferenceSymmetric",
+        &[VarId::HeadingDifferenceSymmetric],
+    ),
+];
+
+/// The generated OspModelDescription.xml.
+pub fn osp_model_description() -> String {
+    write_xml().expect("writing XML to memory cannot fail")
+}
+
+fn write_xml() -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    w.create_element("OspModelDescription")
+        .with_attributes([("xmlns", NAMESPACE), ("version", "1.0")])
+        .write_inner_content(|w| {
+            w.create_element("UnitDefinitions")
+                .write_inner_content(|w| {
+                    for unit in UNITS {
+                        let exponents = [
+                            ("kg", unit.kg),
+                            ("m", unit.m),
+                            ("s", unit.s),
+                            ("A", 0),
+                            ("K", unit.kelvin),
+                            ("mol", 0),
+                            ("cd", 0),
+                            ("rad", unit.rad),
+                        ]
+                        .map(|(name, exponent)| (name, exponent.to_string()));
+                        w.create_element("Unit")
+                            .with_attribute(("name", unit.name))
+                            .write_inner_content(|w| {
+                                w.create_element("BaseUnit")
+                                    .with_attributes(
+                                        exponents.iter().map(|(n, e)| (*n, e.as_str())),
+                                    )
+                                    .with_attributes([("factor", "1.0"), ("offset", "0.0")])
+                                    .write_empty()?;
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("VariableGroups")
+                .write_inner_content(|w| {
+                    for group in GROUPS {
+                        write_group(w, group)?;
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
+fn write_group(w: &mut Writer<Vec<u8>>, group: &Group) -> io::Result<()> {
+    w.create_element(group.kind)
+        .with_attribute(("name", group.name))
+        .write_inner_content(|w| {
+            for id in group.variables {
+                let variable = id.variable();
+                let mut element = w
+                    .create_element("Variable")
+                    .with_attribute(("ref", variable.name));
+                if let Some(unit) = variable.unit {
+                    element = element.with_attribute(("unit", unit));
+                }
+                element.write_empty()?;
+            }
+            for inner in group.groups {
+                write_group(w, inner)?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::variables::{Causality, VARIABLES};
+    use super::*;
+    use std::path::Path;
+
+    #[test]
+    fn committed_osp_model_description_is_current() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(COMMITTED_PATH);
+        let generated = osp_model_description();
+        if std::env::var_os("TOWSIM_BLESS").is_some() {
+            std::fs::write(&path, &generated).expect("write OspModelDescription.xml");
+            return;
+        }
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == generated,
+            "{} differs from what the variable table generates.\nRegenerate it with:\n    \
+             TOWSIM_BLESS=1 cargo test -p towsim --lib osp_model_description\nand commit it.",
+            path.display()
+        );
+    }
+
+    /// Every group, nested ones included, depth first.
+    fn all_groups() -> Vec<&'static Group> {
+        fn visit(groups: &'static [Group], out: &mut Vec<&'static Group>) {
+            for group in groups {
+                out.push(group);
+                visit(group.groups, out);
+            }
+        }
+        let mut out = Vec::new();
+        visit(GROUPS, &mut out);
+        out
+    }
+
+    #[test]
+    fn groups_follow_the_schema_order_and_have_unique_names() {
+        // OSP-IS 1.0 (OspModelDescription-1.0.0.xsd): VariableGroups and Generic are
+        // sequences, each quantity in its place.
+        fn check(groups: &[Group]) {
+            let ranks: Vec<usize> = groups
+                .iter()
+                .map(|g| KIND_ORDER.iter().position(|k| *k == g.kind).expect(g.kind))
+                .collect();
+            assert!(ranks.is_sorted(), "{groups:?}");
+            for group in groups {
+                check(group.groups);
+            }
+        }
+        check(GROUPS);
+        let mut names: Vec<&str> = all_groups().iter().map(|g| g.name).collect();
+        names.sort_unstable();
+        let count = names.len();
+        names.dedup();
+        assert_eq!(names.len(), count);
+    }
+
+    #[test]
+    fn each_group_holds_one_causality_of_at_most_three_variables_of_one_unit() {
+        // OSP-IS: a quantity group is a vector of up to 3 components, all inputs or all
+        // outputs (the validator checks causalities), in one unit.
+        for group in all_groups().into_iter().filter(|g| g.kind != "Generic") {
+            assert!((1..=3).contains(&group.variables.len()), "{}", group.name);
+            let causalities: Vec<Causality> = group
+                .variables
+                .iter()
+                .map(|id| id.variable().causality)
+                .collect();
+            assert!(
+                causalities.iter().all(|c| *c == causalities[0]),
+                "{}",
+                group.name
+            );
+            assert!(
+                !causalities.contains(&Causality::Parameter),
+                "{}",
+                group.name
+            );
+            let units: Vec<_> = group
+                .variables
+                .iter()
+                .map(|id| id.variable().unit)
+                .collect();
+            assert!(
+                units.iter().all(|u| u.is_some() && *u == units[0]),
+                "{}",
+                group.name
+            );
+        }
+    }
+
+    #[test]
+    fn every_real_input_and_output_is_in_a_group() {
+        let grouped: Vec<VarId> = all_groups()
+            .iter()
+            .flat_map(|g| g.variables.iter().copied())
+            .collect();
+        for v in VARIABLES.iter().filter(|v| {
+            v.unit.is_some() && matches!(v.causality, Causality::Input | Causality::Output)
+        }) {
+            assert!(grouped.contains(&v.id), "{} is in no group", v.name);
+        }
+    }
+}

@@ -1,0 +1,369 @@
+//! The packaged FMU's binaries, platform by platform: what they export, what they need from the
+//! system, and that the win64 DLL, run under Wine by a Windows build of this crate's loader,
+//! gives the linux64 binary's outputs in every mode.
+//!
+//! Needs the packaged FMU (`cargo xtask fmu`) and, for the Wine test, the Windows target,
+//! MinGW-w64 and Wine (`cargo xtask test` installs them).
+
+use std::collections::BTreeSet;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use abi_loader::{Binary, MODES, OUTPUTS, parse_sample};
+use object::Object;
+use object::read::elf::ElfFile64;
+
+/// The 34 functions of an FMI 2.0 Co-Simulation FMU (FMI 2.0 Secs. 2.1 and 4.2).
+const FMI2_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+/// The oldest glibc the linux64 binary must load on (RHEL 7; the build targets it).
+const OLDEST_GLIBC: (u32, u32) = (2, 17);
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace().join("target"))
+}
+
+/// The packaged FMU's entry `name`.
+fn fmu_entry(name: &str) -> Vec<u8> {
+    let path = target_dir().join("fmu/TowedSystem.fmu");
+    let file = std::fs::File::open(&path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e}; run `cargo xtask fmu` first (or `cargo xtask test`)",
+            path.display()
+        )
+    });
+    let mut archive = zip::ZipArchive::new(file).expect("the FMU is a zip archive");
+    let mut entry = archive
+        .by_name(name)
+        .unwrap_or_else(|e| panic!("the FMU has no {name}: {e}"));
+    let mut bytes = Vec::new();
+    entry.read_to_end(&mut bytes).expect("readable entry");
+    bytes
+}
+
+/// The packaged FMU unpacked into a directory of its own (named for `purpose`).
+fn unpacked_fmu(purpose: &str) -> PathBuf {
+    let dir = target_dir()
+        .join("abi-loader-tests")
+        .join(format!("{purpose}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create the unpack directory");
+    let path = target_dir().join("fmu/TowedSystem.fmu");
+    let file = std::fs::File::open(&path)
+        .unwrap_or_else(|e| panic!("{}: {e}; run `cargo xtask fmu` first", path.display()));
+    zip::ZipArchive::new(file)
+        .expect("the FMU is a zip archive")
+        .extract(&dir)
+        .expect("unpack the FMU");
+    dir
+}
+
+#[test]
+fn both_binaries_export_exactly_the_fmi_functions_and_carry_no_symbol_table() {
+    let expected: BTreeSet<&str> = FMI2_FUNCTIONS.into_iter().collect();
+    for entry in [
+        "binaries/linux64/TowedSystem.so",
+        "binaries/win64/TowedSystem.dll",
+    ] {
+        let bytes = fmu_entry(entry);
+        let file = object::File::parse(&*bytes).unwrap_or_else(|e| panic!("{entry}: {e}"));
+        let exports = file.exports().expect("export table");
+        let names: BTreeSet<String> = exports
+            .map(|export| match export.expect("readable export").name() {
+                object::read::NameOrOrdinal::Name(name) => {
+                    String::from_utf8_lossy(name).into_owned()
+                }
+                object::read::NameOrOrdinal::Ordinal(ordinal) => format!("#{ordinal}"),
+            })
+            .collect();
+        let names: BTreeSet<&str> = names.iter().map(String::as_str).collect();
+        assert_eq!(names, expected, "{entry}");
+        let symbols = file.symbols().count();
+        assert_eq!(
+            symbols, 0,
+            "{entry} keeps a symbol table of {symbols} symbols"
+        );
+    }
+}
+
+#[test]
+fn linux64_binary_needs_glibc_2_17_at_most() {
+    let bytes = fmu_entry("binaries/linux64/TowedSystem.so");
+    let elf = ElfFile64::<object::Endianness>::parse(&*bytes).expect("an ELF64 file");
+    let (endian, sections) = (elf.endian(), elf.elf_section_table());
+    let (mut needs, link) = sections
+        .gnu_verneed(endian, &*bytes)
+        .expect("readable version needs")
+        .expect("the binary names the symbol versions it needs");
+    let strings = sections.strings(endian, &*bytes, link).expect("strings");
+    let mut glibc = Vec::new();
+    while let Some((_, mut versions)) = needs.next().expect("readable version need") {
+        while let Some(version) = versions.next().expect("readable version") {
+            let name = version.name(endian, strings).expect("version name");
+            let name = std::str::from_utf8(name).expect("UTF-8 version name");
+            if let Some(number) = name.strip_prefix("GLIBC_") {
+                let mut parts = number.split('.').map(|part| part.parse::<u32>());
+                let major = parts.next().and_then(Result::ok).expect(name);
+                let minor = parts.next().and_then(Result::ok).unwrap_or(0);
+                glibc.push(((major, minor), name.to_string()));
+            }
+        }
+    }
+    glibc.sort();
+    let (highest, name) = glibc.last().expect("the binary needs some glibc version");
+    println!("highest glibc symbol version: {name}");
+    assert!(
+        *highest <= OLDEST_GLIBC,
+        "the linux64 binary needs {name}: it does not load on glibc {}.{}",
+        OLDEST_GLIBC.0,
+        OLDEST_GLIBC.1
+    );
+}
+
+/// DLLs every Windows (10 and later) has in its system directory.
+const WINDOWS_SYSTEM_DLLS: [&str; 9] = [
+    "kernel32.dll",
+    "ntdll.dll",
+    "bcryptprimitives.dll",
+    "advapi32.dll",
+    "msvcrt.dll",
+    "ws2_32.dll",
+    "userenv.dll",
+    "shell32.dll",
+    "ole32.dll",
+];
+
+#[test]
+fn win64_binary_imports_only_windows_system_dlls() {
+    let bytes = fmu_entry("binaries/win64/TowedSystem.dll");
+    let file = object::File::parse(&*bytes).expect("a PE file");
+    assert_eq!(file.format(), object::BinaryFormat::Pe);
+    let libraries: BTreeSet<String> = file
+        .imports()
+        .expect("import table")
+        .map(|import| {
+            let import = import.expect("readable import");
+            String::from_utf8_lossy(import.library()).to_ascii_lowercase()
+        })
+        .collect();
+    println!("win64 imports: {libraries:?}");
+    for library in &libraries {
+        assert!(
+            WINDOWS_SYSTEM_DLLS.contains(&library.as_str()) || library.starts_with("api-ms-win-"),
+            "the win64 binary imports {library}, which Windows does not ship"
+        );
+    }
+}
+
+/// Runs `command` to its end within `limit`, killing it past that; its standard output.
+fn output_within(command: &mut Command, limit: Duration) -> String {
+    let shown = format!("{command:?}");
+    let mut child = command
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot start {shown}: {e}"));
+    let started = Instant::now();
+    let mut stdout = child.stdout.take().expect("piped");
+    let reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        stdout.read_to_string(&mut text).map(|_| text)
+    });
+    let mut stderr = child.stderr.take().expect("piped");
+    let error_reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        let _ = stderr.read_to_string(&mut text);
+        text
+    });
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
+        }
+        if started.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("{shown} took more than {} s", limit.as_secs());
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    let text = reader.join().expect("reader").expect("UTF-8 output");
+    let errors = error_reader.join().expect("reader");
+    assert!(status.success(), "{shown} failed ({status}):\n{errors}");
+    text
+}
+
+/// The Windows build of the loader (built here, in a target directory of its own, so that the
+/// outer `cargo test` holding this one's lock does not block it).
+fn windows_loader() -> PathBuf {
+    let target = "x86_64-pc-windows-gnu";
+    let target_dir = target_dir().join("abi-loader-win64");
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    output_within(
+        Command::new(cargo)
+            .current_dir(workspace())
+            .args([
+                "build",
+                "--quiet",
+                "--package",
+                "abi-loader",
+                "--bin",
+                "abi-loader",
+            ])
+            .arg(format!("--target={target}"))
+            .arg("--target-dir")
+            .arg(&target_dir),
+        Duration::from_secs(600),
+    );
+    target_dir.join(target).join("debug/abi-loader.exe")
+}
+
+/// Wine's loader: `wine64` on the path, or where Debian's wine64 package puts it.
+fn wine() -> PathBuf {
+    let on_path = std::env::var_os("PATH").and_then(|paths| {
+        std::env::split_paths(&paths)
+            .map(|dir| dir.join("wine64"))
+            .find(|path| path.exists())
+    });
+    on_path
+        .or_else(|| Some(PathBuf::from("/usr/lib/wine/wine64")).filter(|path| path.exists()))
+        .expect("wine64 is missing: install Debian's wine64 (`cargo xtask test` does)")
+}
+
+/// `path` as Wine's drive Z: (the Unix root) names it.
+fn windows_path(path: &Path) -> String {
+    let absolute = std::fs::canonicalize(path).expect("existing path");
+    format!("Z:{}", absolute.display()).replace('/', "\\")
+}
+
+#[test]
+fn win64_binary_under_wine_gives_the_linux64_outputs_in_every_mode() {
+    let fmu = unpacked_fmu("wine");
+    let guid = towsim::fmi::model_description::guid();
+    let resources = std::fs::canonicalize(fmu.join("resources")).expect("resources");
+
+    // linux64, natively, in this process.
+    let linux = Binary::load(&fmu.join("binaries/linux64/TowedSystem.so")).expect("load linux64");
+    let location = format!("file://{}", resources.display());
+    let native: Vec<(i32, Vec<[f64; 12]>)> = MODES
+        .iter()
+        .map(|&(mode, _)| {
+            (
+                mode,
+                linux.fly(&location, guid, mode).expect("linux64 flies"),
+            )
+        })
+        .collect();
+
+    // win64, under Wine, with the stand-in for bcryptprimitives.dll next to the loader.
+    let run_dir = fmu.join("wine-run");
+    std::fs::create_dir_all(&run_dir).expect("run directory");
+    std::fs::copy(windows_loader(), run_dir.join("abi-loader.exe")).expect("copy the loader");
+    output_within(
+        Command::new("x86_64-w64-mingw32-gcc")
+            .args(["-shared", "-O2", "-o"])
+            .arg(run_dir.join("bcryptprimitives.dll"))
+            .arg(workspace().join("tests/abi-loader/wine/bcryptprimitives.c"))
+            .arg("-ladvapi32"),
+        Duration::from_secs(120),
+    );
+    let started = Instant::now();
+    let output = output_within(
+        Command::new(wine())
+            .env("WINEPREFIX", target_dir().join("wine-prefix"))
+            .env("WINEDEBUG", "-all")
+            // No Mono or Gecko for a console program: the prefix is made without asking.
+            .env("WINEDLLOVERRIDES", "mscoree,mshtml=")
+            .env_remove("DISPLAY")
+            .arg(run_dir.join("abi-loader.exe"))
+            .arg(windows_path(&fmu.join("binaries/win64/TowedSystem.dll")))
+            .arg(format!(
+                "file:///{}",
+                windows_path(&resources).replace('\\', "/")
+            ))
+            .arg(guid),
+        Duration::from_secs(600),
+    );
+    println!("win64 under Wine: {:.1} s", started.elapsed().as_secs_f64());
+    let mut wine: Vec<(i32, Vec<[f64; 12]>)> =
+        MODES.iter().map(|&(m, _)| (m, Vec::new())).collect();
+    for line in output.lines() {
+        let (mode, step, values) = parse_sample(line).expect("a sample line");
+        let samples = &mut wine
+            .iter_mut()
+            .find(|(m, _)| *m == mode)
+            .expect("a known mode")
+            .1;
+        assert_eq!(step, samples.len(), "steps in order");
+        samples.push(values);
+    }
+
+    for ((mode, linux), (_, windows)) in native.iter().zip(&wine) {
+        let name = MODES.iter().find(|(m, _)| m == mode).expect("mode").1;
+        assert_eq!(windows.len(), linux.len(), "{name}: steps");
+        let mut worst = vec![0.0_f64; OUTPUTS.len()];
+        for (l, w) in linux.iter().zip(windows) {
+            for (index, (a, b)) in l.iter().zip(w).enumerate() {
+                let scale = a.abs().max(1.0);
+                worst[index] = worst[index].max((a - b).abs() / scale);
+            }
+        }
+        // The two builds call different libm implementations (glibc's, MinGW's msvcrt), whose
+        // last-bit differences the dynamic model's integration carries along: measured at
+        // 8e-15 deg (fast), 2e-13 deg (accurate) and 7e-12 deg (dynamic) over this maneuver.
+        let heading_difference = worst[0].to_degrees();
+        println!("{name}: largest headingDifference difference {heading_difference:e} deg");
+        assert!(
+            heading_difference <= 1e-9,
+            "{name}: headingDifference differs by {heading_difference:e} deg"
+        );
+        for ((_, output), difference) in OUTPUTS.iter().zip(&worst) {
+            assert!(
+                *difference <= 1e-9,
+                "{name}: {output} differs by {difference:e} (relative to max(|value|, 1))"
+            );
+        }
+    }
+}

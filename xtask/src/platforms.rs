@@ -1,0 +1,172 @@
+//! The FMU's binaries, one per platform, and the tools their builds need.
+//!
+//! - `linux64`: linked by cargo-zigbuild against glibc 2.17 (RHEL 7 and everything newer), not
+//!   against this machine's glibc, so that it loads on the older Linux servers simulations run
+//!   on. Zig comes from the Python package index (`ziglang`), cargo-zigbuild from crates.io.
+//! - `win64`: cross-built for `x86_64-pc-windows-gnu` with Debian's MinGW-w64 linker; the DLL
+//!   imports only Windows system DLLs.
+//!
+//! Both use the profile `fmu` (release, stripped to the exported functions). Every tool is
+//! installed only when it is missing, so a second run installs nothing.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{Context, Result, bail};
+
+use crate::command::{cargo, run, succeeds};
+use crate::{apt, python};
+
+/// The cargo profile the FMU's binaries are built with (workspace `Cargo.toml`).
+const PROFILE: &str = "fmu";
+/// cargo-zigbuild, pinned.
+const CARGO_ZIGBUILD_VERSION: &str = "0.25.0";
+/// Zig, from the Python package index, pinned.
+const ZIGLANG_REQUIREMENT: &str = "ziglang==0.15.2";
+/// The oldest glibc the linux64 binary is linked against.
+pub const LINUX_GLIBC: &str = "2.17";
+/// The Windows target and Debian's linker for it.
+pub const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
+const WINDOWS_LINKER_PACKAGE: &str = "gcc-mingw-w64-x86-64";
+
+/// One platform of the FMU.
+#[derive(Debug, Clone, Copy)]
+pub struct Platform {
+    /// The folder under `binaries/` (FMI 2.0 Sec. 2.3).
+    pub fmi_name: &'static str,
+    /// Rust's target triple.
+    pub target: &'static str,
+    /// The file cargo writes for the `towsim` cdylib.
+    library: &'static str,
+    /// The extension of the library inside the FMU.
+    pub extension: &'static str,
+}
+
+pub const LINUX64: Platform = Platform {
+    fmi_name: "linux64",
+    target: "x86_64-unknown-linux-gnu",
+    library: "libtowsim.so",
+    extension: "so",
+};
+
+pub const WIN64: Platform = Platform {
+    fmi_name: "win64",
+    target: WINDOWS_TARGET,
+    library: "towsim.dll",
+    extension: "dll",
+};
+
+/// Every platform the FMU carries.
+pub const PLATFORMS: [Platform; 2] = [LINUX64, WIN64];
+
+/// The cargo target directory.
+pub fn target_dir(root: &Path) -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"))
+}
+
+/// Builds the library for every platform (installing what the builds need first); returns
+/// (path inside the FMU, bytes) of each.
+pub fn build(root: &Path) -> Result<Vec<(String, Vec<u8>)>> {
+    let zig_python = ensure_zig(root)?;
+    ensure_cargo_zigbuild(root)?;
+    ensure_windows_target()?;
+    let mut binaries = Vec::new();
+    for platform in PLATFORMS {
+        let mut command = cargo(root);
+        if platform.fmi_name == LINUX64.fmi_name {
+            // cargo-zigbuild takes the glibc version as a suffix of the target triple.
+            command
+                .env("CARGO_ZIGBUILD_PYTHON_PATH", &zig_python)
+                .arg("zigbuild")
+                .arg(format!("--target={}.{LINUX_GLIBC}", platform.target));
+        } else {
+            command
+                .arg("build")
+                .arg(format!("--target={}", platform.target));
+        }
+        run(command.args(["--profile", PROFILE, "--package", "towsim", "--lib"]))?;
+        let library = target_dir(root)
+            .join(platform.target)
+            .join(PROFILE)
+            .join(platform.library);
+        let bytes =
+            std::fs::read(&library).with_context(|| format!("reading {}", library.display()))?;
+        binaries.push((
+            format!(
+                "binaries/{}/{}.{}",
+                platform.fmi_name,
+                crate::fmu::MODEL_IDENTIFIER,
+                platform.extension
+            ),
+            bytes,
+        ));
+    }
+    Ok(binaries)
+}
+
+/// Zig in a virtual environment of its own under `target/tools/zig`; returns that
+/// environment's interpreter, which cargo-zigbuild runs as `python -m ziglang`.
+fn ensure_zig(root: &Path) -> Result<PathBuf> {
+    let venv = target_dir(root).join("tools/zig");
+    let python = python::venv(root, &venv)?;
+    let installed = Command::new(&python)
+        .args(["-m", "pip", "freeze", "--disable-pip-version-check"])
+        .output()
+        .is_ok_and(|output| {
+            String::from_utf8_lossy(&output.stdout)
+                .lines()
+                .any(|line| line.trim() == ZIGLANG_REQUIREMENT)
+        });
+    if !installed {
+        run(Command::new(&python).args([
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--disable-pip-version-check",
+            ZIGLANG_REQUIREMENT,
+        ]))?;
+    }
+    Ok(python)
+}
+
+/// `cargo zigbuild`, the pinned version, installed with `cargo install` when missing.
+fn ensure_cargo_zigbuild(root: &Path) -> Result<()> {
+    let current = Command::new("cargo-zigbuild")
+        .arg("--version")
+        .output()
+        .is_ok_and(|output| {
+            String::from_utf8_lossy(&output.stdout).contains(CARGO_ZIGBUILD_VERSION)
+        });
+    if !current {
+        run(cargo(root).args([
+            "install",
+            "--locked",
+            "cargo-zigbuild",
+            "--version",
+            CARGO_ZIGBUILD_VERSION,
+        ]))?;
+    }
+    Ok(())
+}
+
+/// The Windows standard library (rustup) and Debian's MinGW-w64 linker.
+pub fn ensure_windows_target() -> Result<()> {
+    apt::ensure_installed(&[WINDOWS_LINKER_PACKAGE])?;
+    let installed = Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .output()
+        .context("running `rustup target list --installed` (rustup manages the targets)")?;
+    if !String::from_utf8_lossy(&installed.stdout)
+        .lines()
+        .any(|line| line.trim() == WINDOWS_TARGET)
+    {
+        run(Command::new("rustup").args(["target", "add", WINDOWS_TARGET]))?;
+    }
+    if !succeeds(Command::new("x86_64-w64-mingw32-gcc").arg("--version")) {
+        bail!("x86_64-w64-mingw32-gcc does not run: install {WINDOWS_LINKER_PACKAGE}");
+    }
+    Ok(())
+}
