@@ -3,8 +3,8 @@
 //! - `fmu`: builds the binaries for every platform and packages `target/fmu/TowedSystem.fmu`,
 //!   its documentation's demo plot flown through that FMU.
 //! - `demo`: the same, and says where the demo's results are (`target/demo/`).
-//! - `test`: every Rust test in the workspace, then the Python (fmpy, libcosimpy) tests against
-//!   the FMU.
+//! - `test`: every Rust test in the workspace, then the Python tests (fmpy, libcosimpy) against
+//!   the FMU and the tests of the study package `studies/` (towsim-study on Dask).
 //! - `icon`: re-renders the committed `fmu-build/model.png`.
 //!
 //! xtask itself depends on nothing that needs system packages, so it builds on a fresh machine;
@@ -114,12 +114,16 @@ fn test() -> Result<()> {
     // The Python tests compare the FMU with the steady solver called through this binary.
     run(cargo(&root).args(["build", "--package", "towsim", "--bin", "towsim"]))?;
     let python = python_venv(&root)?;
-    if let Err(error) = run(std::process::Command::new(&python)
-        .current_dir(&root)
-        .env("TOWSIM_CLI", root.join("target/debug/towsim"))
-        .args(["-m", "pytest", "tests/python"]))
-    {
-        failures.push(error);
+    // The Python tests, then the study package's tests (their own pytest run: each suite has
+    // its own conftest).
+    for suite in ["tests/python", "studies/tests"] {
+        if let Err(error) = run(std::process::Command::new(&python)
+            .current_dir(&root)
+            .env("TOWSIM_CLI", root.join("target/debug/towsim"))
+            .args(["-m", "pytest", suite]))
+        {
+            failures.push(error);
+        }
     }
     if !failures.is_empty() {
         let list: Vec<String> = failures.iter().map(|error| format!("{error:#}")).collect();
@@ -143,6 +147,18 @@ fn python_venv(root: &Path) -> Result<PathBuf> {
         "--disable-pip-version-check",
         "-r",
         "tests/python/requirements.txt",
+        "-r",
+        "studies/requirements.txt",
+    ]))?;
+    // The study package itself (`towsim-study`), from the repository.
+    run(std::process::Command::new(&python).current_dir(root).args([
+        "-m",
+        "pip",
+        "install",
+        "--quiet",
+        "--disable-pip-version-check",
+        "--no-deps",
+        "./studies",
     ]))?;
     Ok(python)
 }
