@@ -15,6 +15,7 @@ from .simulation import FmuPlugin, RunResult, RunSpec, run_task
 from .study import Study
 
 NOMINAL = -1
+IN_FLIGHT = 2000  # runs submitted and not yet back
 
 
 @dataclass
@@ -56,29 +57,40 @@ def run_specs(study: Study, interface):
 def run_study(study: Study, interface, fmu_bytes: bytes, client, out_dir, progress=True, on_result=None) -> Summary:
     """Runs `study` on `client`'s cluster and writes its outputs into `out_dir`.
 
-    `on_result(result, done, total)` is called in the client as each run comes back."""
+    At most `IN_FLIGHT` runs are submitted at a time, so that a study of 10^5 runs keeps the
+    scheduler's memory bounded. `on_result(result, done, total)` is called in the client as
+    each run comes back."""
     plugin = FmuPlugin(fmu_bytes)
     client.register_plugin(plugin, name=plugin.name)
-    digest = plugin.digest
-    values, specs = {}, []
-    for sampled, spec in run_specs(study, interface):
-        values[(spec.condition, spec.sample)] = sampled
-        specs.append(spec)
+    total = len(study.conditions) * (study.samples + 1)
     # Keys name this submission and the run: a study submitted twice reuses nothing.
     study_key = uuid.uuid4().hex[:12]
-    keys = [f"towsim-run-{study_key}-{s.condition}-{s.sample}" for s in specs]
-    futures = client.map(run_task, specs, digest=digest, key=keys, pure=False)
-    spec_of = {future.key: spec for future, spec in zip(futures, specs)}
-    results = {}
-    bar = tqdm(total=len(specs), unit="run", disable=not progress, file=sys.stderr, dynamic_ncols=True)
+    values, results, spec_of = {}, {}, {}
+    runs = run_specs(study, interface)
+
+    def submit_next(completed):
+        for sampled, spec in runs:
+            values[(spec.condition, spec.sample)] = sampled
+            future = client.submit(run_task, spec, digest=plugin.digest, pure=False,
+                                   key=f"towsim-run-{study_key}-{spec.condition}-{spec.sample}")
+            spec_of[future.key] = spec
+            completed.add(future)
+            return
+
+    completed = as_completed()
+    for _ in range(min(IN_FLIGHT, total)):
+        submit_next(completed)
+    bar = tqdm(total=total, unit="run", disable=not progress, file=sys.stderr, dynamic_ncols=True,
+               mininterval=0.1 if sys.stderr.isatty() else 10.0)
     failures = 0
-    for future in as_completed(futures):
-        spec = spec_of[future.key]
+    for future in completed:
+        spec = spec_of.pop(future.key)
         try:
             result = future.result()
         except Exception as error:  # the task itself died (e.g. it killed every worker it ran on)
             result = failed(spec, f"{type(error).__name__}: {error}")
         future.release()
+        submit_next(completed)
         results[(spec.condition, spec.sample)] = result
         if result.status == "failed":
             failures += 1
@@ -87,11 +99,11 @@ def run_study(study: Study, interface, fmu_bytes: bytes, client, out_dir, progre
         bar.update()
         bar.set_postfix(failed=failures, refresh=False)
         if on_result is not None:
-            on_result(result, len(results), len(specs))
+            on_result(result, len(results), total)
     bar.close()
     write_outputs(study, values, results, out_dir)
     failed_runs = [results[key] for key in sorted(results) if results[key].status == "failed"]
-    return Summary(len(specs), failed_runs, results)
+    return Summary(total, failed_runs, results)
 
 
 def failed(spec: RunSpec, error: str) -> RunResult:
