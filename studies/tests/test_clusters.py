@@ -99,14 +99,15 @@ def test_a_run_the_fmu_rejects_is_reported_and_the_others_complete(fmu_path, clu
     study.write_text("""
 mode = "accurate"
 samples = 6
-seed = 3
+seed = 2
 [maneuver]
 kind = "straight"
 speed = "15kn"
 cable_payed_out = "520ft"
 duration = "4s"
 [uncertain]
-"cable.normal_drag_coefficient" = { values = [0.05, -1.0] }
+# A tail below 0: samples 1 and 2 of this seed draw negative drag coefficients.
+"cable.normal_drag_coefficient" = { normal = [0.05, 0.06] }
 """)
     done = towsim_study("run", study, "-o", tmp_path / "out", "--fmu", fmu_path, "--scheduler-file", scheduler_file,
                         "--no-progress")
@@ -115,7 +116,7 @@ duration = "4s"
     assert len(rows) == 7
     bad = [row for row in rows if float(row["cable.normal_drag_coefficient"]) < 0.0]
     good = [row for row in rows if float(row["cable.normal_drag_coefficient"]) > 0.0]
-    assert bad and good
+    assert [row["sample"] for row in bad] == ["1", "2"] and len(good) == 5
     for row in bad:
         assert row["status"] == "failed"
         assert "cable.normal_drag_coefficient" in row["error"]  # the FMU's own message, passed on

@@ -169,3 +169,16 @@ def test_every_problem_is_reported_at_once_and_nothing_runs(fmu_path, tmp_path):
     assert done.returncode == 2
     assert "mode = 'fastest'" in done.stderr and "maneuver.speed = '15furlongs'" in done.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_a_value_the_fmu_rejects_is_found_before_anything_runs(fmu_path, tmp_path):
+    # The FMU's own range check (the system-file loader's) finds it: the FMU is initialised with
+    # each bounded variable at its extremes before the study starts.
+    path = tmp_path / "study.toml"
+    path.write_text(tomli_w.dumps(edit(**{"uncertain/cable.normal_drag_coefficient": {"values": [0.05, -1.0]}})))
+    done = towsim_study("run", path, "-o", tmp_path / "out", "--fmu", fmu_path, "--local", 1)
+    assert done.returncode == 2
+    assert 'uncertain."cable.normal_drag_coefficient": one of [0.05, -1.0] reaches -1.0, which the FMU rejects' \
+        in done.stderr
+    assert "cable.normal_drag_coefficient = -1 is outside the allowed range" in done.stderr
+    assert not (tmp_path / "out").exists()

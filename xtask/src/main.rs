@@ -169,15 +169,7 @@ fn python_venv(root: &Path) -> Result<PathBuf> {
         "tests/python/requirements.txt",
         "-r",
         "studies/requirements.txt",
-    ]))?;
-    // The study package itself (`towsim-study`), from the repository.
-    run(std::process::Command::new(&python).current_dir(root).args([
-        "-m",
-        "pip",
-        "install",
-        "--quiet",
-        "--disable-pip-version-check",
-        "--no-deps",
+        // The study package itself (`towsim-study`), from the repository.
         "./studies",
     ]))?;
     Ok(python)

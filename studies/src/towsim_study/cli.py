@@ -3,9 +3,11 @@
 import argparse
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 from .interface import Interface
+from .preflight import preflight
 from .study import StudyError, load
 
 DEFAULT_FMU = Path("target") / "fmu" / "TowedSystem.fmu"
@@ -48,6 +50,14 @@ def main(argv=None) -> int:
         study = load(arguments.study, interface)
     except StudyError as error:
         return fail(f"{arguments.study}:\n  " + "\n  ".join(error.problems))
+
+    with tempfile.TemporaryDirectory(prefix="towsim-study-") as directory:
+        problems = preflight(study, interface, fmu_bytes, directory)
+    if problems is None:
+        print(f"towsim-study: note: {fmu} has no binary for this machine; values are checked on the workers only",
+              file=sys.stderr)
+    elif problems:
+        return fail(f"{arguments.study}:\n  " + "\n  ".join(problems))
 
     from distributed import Client, LocalCluster
 

@@ -33,25 +33,31 @@ def sampled_values(study: Study, sample: int) -> dict:
 
 
 def run_specs(study: Study, interface):
-    """Every run of the study: per condition the nominal run, then the samples."""
+    """Every run of the study, with its sampled values: per condition the nominal run, then the
+    samples."""
+    for condition in range(len(study.conditions)):
+        for sample in [NOMINAL, *range(study.samples)]:
+            values = sampled_values(study, sample)
+            yield values, run_spec(study, interface, condition, sample, values)
+
+
+def run_spec(study: Study, interface, condition: int, sample: int, values: dict, steps=None) -> RunSpec:
+    """The run of `condition` with the uncertain variables at `values` (all `study.steps` steps,
+    or `steps`)."""
     integers = {"mode": interface.code("mode", study.mode)}
     booleans, reals, strings = {}, {}, {}
     for name, value in study.parameters.items():
         kind = interface.variables[name].type
         target = {"Boolean": booleans, "Integer": integers, "Enumeration": integers, "String": strings}.get(kind, reals)
         target[name] = value
-    output_every = round(study.output_interval / study.step)
-    for index, condition in enumerate(study.conditions):
-        maneuver = study.maneuver_at(condition)
-        source = "yawRate" if maneuver.turn_rate_from_yaw_rate else "heading"
-        condition_integers = dict(integers, turnRateSource=interface.code("turnRateSource", source))
-        for sample in [NOMINAL, *range(study.samples)]:
-            values = sampled_values(study, sample)
-            system_values = {u.name: values[u.name] for u in study.uncertain if u.target == "system"}
-            fmu_values = {u.name: values[u.name] for u in study.uncertain if u.target == "fmu"}
-            system_toml = study.system.with_values(system_values) if study.system is not None else None
-            yield values, RunSpec(index, sample, maneuver, study.step, study.steps, output_every, condition_integers,
-                                  booleans, dict(reals, **fmu_values), strings, system_toml)
+    maneuver = study.maneuver_at(study.conditions[condition])
+    integers["turnRateSource"] = interface.code("turnRateSource", "yawRate" if maneuver.turn_rate_from_yaw_rate
+                                                else "heading")
+    reals.update({u.name: values[u.name] for u in study.uncertain if u.target == "fmu"})
+    system_values = {u.name: values[u.name] for u in study.uncertain if u.target == "system"}
+    system_toml = study.system.with_values(system_values) if study.system is not None else None
+    return RunSpec(condition, sample, maneuver, study.step, study.steps if steps is None else steps,
+                   round(study.output_interval / study.step), integers, booleans, reals, strings, system_toml)
 
 
 def run_study(study: Study, interface, fmu_bytes: bytes, client, out_dir, progress=True, on_result=None) -> Summary:

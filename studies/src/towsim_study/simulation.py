@@ -124,8 +124,7 @@ class UnpackedFmu:
 
             def logger(environment, instance, status, category, message):
                 if len(local.messages) < MAX_MESSAGES:
-                    local.messages.append(f"{(category or b'').decode(errors='replace')}: "
-                                          f"{(message or b'').decode(errors='replace')}")
+                    local.messages.append((message or b"").decode(errors="replace"))
 
             callbacks = fmi2CallbackFunctions()
             callbacks.logger = fmi2CallbackLoggerTYPE(logger)
@@ -166,7 +165,7 @@ def simulate(fmu: UnpackedFmu, spec: RunSpec) -> RunResult:
                          float(depth.max()), float(tension.max()), recorded, time.perf_counter() - started)
     except Exception as error:  # an FMU error must not stop the study: it is this run's result
         detail = "; ".join(messages) if messages else ""
-        text = f"{error}" + (f": {detail}" if detail else "")
+        text = str(error).rstrip(".") + (f": {detail}" if detail else "")
         nan = math.nan
         return RunResult(spec.condition, spec.sample, "failed", text, nan, nan, nan, nan, nan,
                          np.full(spec.steps // spec.output_every + 1, nan), time.perf_counter() - started)
