@@ -62,6 +62,8 @@ BAD = [
     ("too many steps", edit(**{"maneuver/duration": 1e9}), "is more than 1000000 steps"),
     ("zigzag without a turn rate", edit(**{"maneuver/kind": "zigzag", "maneuver/turn_rate": 0.0}),
      "maneuver.turn_rate = 0.0: a zigzag needs a turn rate other than 0"),
+    ("a zigzag of countless legs", edit(**{"maneuver/kind": "zigzag", "maneuver/heading_change": "1e-6deg"}),
+     "maneuver.heading_change = '1e-6deg': more than 10000 zigzag legs in 60.0 s"),
     ("output interval off the step grid", edit(output_interval="0.3s"), "output_interval = '0.3s': must be a whole"),
     ("misspelt system-file key", edit(**{"uncertain/cable.normal_drag_coeff": {"normal": [0.05, 0.01]}}),
      'uncertain."cable.normal_drag_coeff": neither a numeric key of the default system (towsim default-system) '

@@ -21,6 +21,7 @@ MAX_SAMPLES = 1_000_000
 MAX_RUNS = 10_000_000
 MAX_STEPS = 1_000_000
 MAX_TABLE_ROWS = 1_000_000
+MAX_ZIGZAG_LEGS = 10_000
 MODES = ("fast", "accurate", "dynamic")
 TOP_LEVEL = ("mode", "samples", "seed", "system", "step", "output_interval", "maneuver", "conditions",
              "uncertain", "parameters")
@@ -233,6 +234,11 @@ def read_maneuver(table, here: Path, problems) -> dict:
         problems.append(f"maneuver.turn_rate = {table.get('turn_rate')!r}: a {kind} needs a turn rate other than 0")
     if kind == "zigzag" and out.get("heading_change") == 0.0:
         problems.append(f"maneuver.heading_change = {table.get('heading_change')!r}: must be > 0")
+    elif kind == "zigzag" and all(out.get(k) for k in ("turn_rate", "heading_change", "duration")):
+        leg = out["heading_change"] / abs(out["turn_rate"]) + (out["length"] / out["speed"] if out["speed"] else 0.0)
+        if (out["duration"] - out["start"]) / leg > MAX_ZIGZAG_LEGS:
+            problems.append(f"maneuver.heading_change = {table.get('heading_change')!r}: more than {MAX_ZIGZAG_LEGS} "
+                            f"zigzag legs in {out['duration']!r} s at turn_rate = {table.get('turn_rate')!r}")
     return out
 
 
