@@ -1462,6 +1462,11 @@ mod tests {
     type Messages = Arc<Mutex<Vec<(Status, String, String)>>>;
 
     fn instance() -> (Instance, Messages) {
+        instance_with_logging(false)
+    }
+
+    /// An instance whose messages are collected, instantiated with `loggingOn` = `debug`.
+    fn instance_with_logging(debug: bool) -> (Instance, Messages) {
         let messages: Messages = Arc::default();
         let sink = messages.clone();
         let logger: LogSink = Box::new(move |status, category, message| {
@@ -1469,7 +1474,7 @@ mod tests {
                 .unwrap()
                 .push((status, category.to_string(), message.to_string()));
         });
-        (Instance::new("test", None, Some(logger), false), messages)
+        (Instance::new("test", None, Some(logger), debug), messages)
     }
 
     fn vr(id: VarId) -> u32 {
@@ -1938,14 +1943,7 @@ mod tests {
         // Instantiated with loggingOn = fmi2True (events and solver on), then
         // fmi2SetDebugLogging(fmi2True, {"logEvents"}): FMI 2.0 Sec. 2.1.5, "only debug
         // messages according to the categories argument shall be output".
-        let messages: Messages = Arc::default();
-        let sink = messages.clone();
-        let logger: LogSink = Box::new(move |status, category, message| {
-            sink.lock()
-                .unwrap()
-                .push((status, category.to_string(), message.to_string()));
-        });
-        let mut inst = Instance::new("test", None, Some(logger), true);
+        let (mut inst, messages) = instance_with_logging(true);
         assert!(categories_logged(&inst, &messages).contains(&"logSolver".to_string()));
         assert_eq!(inst.set_debug_logging(true, &["logEvents"]), Status::Ok);
         assert_eq!(categories_logged(&inst, &messages), ["logEvents"]);

@@ -18,7 +18,7 @@ FOOT = 0.3048
 # The trials' operating point (docs/physics.md Sec. 12): 15 kn, 520 ft payed out.
 TRIAL_SPEED = 15.0 * KNOT
 TRIAL_CABLE_PAYED_OUT = 520.0 * FOOT
-# Enumeration values (docs/interface.md Sec. 2.2).
+# Choice codes (docs/interface.md Sec. 2.2).
 MODE_FAST, MODE_ACCURATE, MODE_DYNAMIC = 1, 2, 3
 TURN_RATE_FROM_HEADING, TURN_RATE_FROM_YAW_RATE = 1, 2
 STEP = 0.2

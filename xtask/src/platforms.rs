@@ -134,7 +134,14 @@ fn ensure_zig(root: &Path) -> Result<PathBuf> {
 
 /// `cargo zigbuild`, the pinned version, installed with `cargo install` when missing.
 fn ensure_cargo_zigbuild(root: &Path) -> Result<()> {
-    let current = Command::new("cargo-zigbuild")
+    // Where `cargo install` puts it, which cargo searches for subcommands even off the PATH.
+    let installed = std::env::var_os("CARGO_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|home| Path::new(&home).join(".cargo")))
+        .map(|home| home.join("bin/cargo-zigbuild"))
+        .filter(|path| path.exists())
+        .unwrap_or_else(|| PathBuf::from("cargo-zigbuild"));
+    let current = Command::new(installed)
         .arg("--version")
         .output()
         .is_ok_and(|output| {
