@@ -6,6 +6,7 @@ and the per-task overhead (scheduling, transfer, result handling) against the FM
 A benchmark, not a test: run it on an otherwise idle machine, once; it prints its numbers."""
 
 import argparse
+import os
 import statistics
 import sys
 import tempfile
@@ -78,6 +79,8 @@ def main():
     one, one_tasks = on_cluster(1, fmu_bytes, specs)
     two, two_tasks = on_cluster(2, fmu_bytes, specs)
     runs = len(specs)
+    print(f"load average (1, 5, 15 min) at the end: {', '.join(f'{x:.1f}' for x in os.getloadavg())} "
+          f"on {os.cpu_count()} cores")
     per_run = statistics.median(own)
     print(f"{runs} {arguments.mode}-mode runs of {arguments.duration:g} s ({round(arguments.duration / 0.2)} steps)")
     print(f"  in this process, no Dask: {in_process:.2f} s, median run {per_run * 1e3:.1f} ms")
