@@ -1,5 +1,6 @@
 """Throughput of towsim-study on one machine: runs per second with two Dask workers against one,
-and the per-task overhead (scheduling, transfer, result handling) against the FMU run itself.
+and the per-task overhead (scheduling, transfer, result handling) against the FMU run itself;
+beside them, the same runs on a plain pool of one and two processes, for what the machine gives.
 
     python studies/bench/throughput.py [--fmu target/fmu/TowedSystem.fmu] [--runs 24] [--mode dynamic]
 
@@ -60,6 +61,31 @@ def on_cluster(workers, fmu_bytes, specs):
     return wall, [r.seconds for r in results]
 
 
+_PROCESS_FMU = {}
+
+
+def run_in_this_process(fmu_bytes_and_directory, spec):
+    """`spec` in a plain worker process (no Dask), the FMU unpacked once per process."""
+    fmu_bytes, directory = fmu_bytes_and_directory
+    if "fmu" not in _PROCESS_FMU:
+        _PROCESS_FMU["fmu"] = UnpackedFmu.from_bytes(fmu_bytes, os.path.join(directory, f"fmu-{os.getpid()}"))
+    return simulate(_PROCESS_FMU["fmu"], spec).seconds
+
+
+def on_processes(workers, fmu_bytes, specs, directory):
+    """Wall time [s] of `specs` on a plain pool of `workers` processes: what the machine gives
+    without Dask."""
+    from concurrent.futures import ProcessPoolExecutor
+    from functools import partial
+
+    run = partial(run_in_this_process, (fmu_bytes, directory))
+    with ProcessPoolExecutor(workers) as pool:
+        list(pool.map(run, specs[:WARM_UP_RUNS * workers]))
+        started = time.perf_counter()
+        list(pool.map(run, specs))
+        return time.perf_counter() - started
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--fmu", default="target/fmu/TowedSystem.fmu")
@@ -76,6 +102,8 @@ def main():
         started = time.perf_counter()
         own = [simulate(fmu, spec).seconds for spec in specs]
         in_process = time.perf_counter() - started
+        plain_one = on_processes(1, fmu_bytes, specs, directory)
+        plain_two = on_processes(2, fmu_bytes, specs, directory)
     one, one_tasks = on_cluster(1, fmu_bytes, specs)
     two, two_tasks = on_cluster(2, fmu_bytes, specs)
     runs = len(specs)
@@ -87,6 +115,8 @@ def main():
     print(f"  1 worker:  {one:.2f} s, {runs / one:.2f} runs/s, median task {statistics.median(one_tasks) * 1e3:.1f} ms")
     print(f"  2 workers: {two:.2f} s, {runs / two:.2f} runs/s, median task {statistics.median(two_tasks) * 1e3:.1f} ms")
     print(f"  speed-up 2 workers / 1: {one / two:.2f}x")
+    print(f"  without Dask, a pool of 1 process: {plain_one:.2f} s, of 2: {plain_two:.2f} s, speed-up "
+          f"{plain_one / plain_two:.2f}x (what this machine gives now)")
     overhead = one / runs - statistics.mean(one_tasks)
     print(f"  per-task overhead on 1 worker: {overhead * 1e3:.1f} ms "
           f"({100 * overhead / statistics.mean(one_tasks):.1f} % of the FMU run)")
