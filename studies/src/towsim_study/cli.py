@@ -12,6 +12,7 @@ from .study import StudyError, load
 
 DEFAULT_FMU = Path("target") / "fmu" / "TowedSystem.fmu"
 MAX_FMU_BYTES = 1_000_000_000
+CONNECT_TIMEOUT = 30  # s
 
 
 def parser() -> argparse.ArgumentParser:
@@ -64,11 +65,18 @@ def main(argv=None) -> int:
     from .runner import run_study
 
     cluster = None
-    if arguments.scheduler:
-        client = Client(arguments.scheduler)
-    elif arguments.scheduler_file:
-        client = Client(scheduler_file=arguments.scheduler_file)
-    else:
+    try:
+        if arguments.scheduler:
+            client = Client(arguments.scheduler, timeout=CONNECT_TIMEOUT)
+        elif arguments.scheduler_file:
+            if not os.path.isfile(arguments.scheduler_file):
+                return fail(f"--scheduler-file {arguments.scheduler_file}: no such file (`dask scheduler "
+                            "--scheduler-file F` writes it)")
+            client = Client(scheduler_file=arguments.scheduler_file, timeout=CONNECT_TIMEOUT)
+    except (OSError, TimeoutError, ValueError) as error:
+        given = arguments.scheduler or arguments.scheduler_file
+        return fail(f"cannot reach the scheduler {given}: {error}")
+    if not (arguments.scheduler or arguments.scheduler_file):
         workers = arguments.local or os.cpu_count() or 1
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                                dashboard_address=None)
