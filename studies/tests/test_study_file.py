@@ -184,3 +184,13 @@ def test_a_value_the_fmu_rejects_is_found_before_anything_runs(fmu_path, tmp_pat
         in done.stderr
     assert "cable.normal_drag_coefficient = -1 is outside the allowed range" in done.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_a_missing_scheduler_file_is_an_error_naming_it(fmu_path, tmp_path):
+    path = tmp_path / "study.toml"
+    path.write_text(tomli_w.dumps(VALID))
+    missing = tmp_path / "scheduler.json"
+    done = towsim_study("run", path, "-o", tmp_path / "out", "--fmu", fmu_path, "--scheduler-file", missing)
+    assert done.returncode == 2
+    assert f"--scheduler-file {missing}: no such file" in done.stderr
+    assert not (tmp_path / "out").exists()
