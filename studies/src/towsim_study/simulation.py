@@ -9,6 +9,7 @@ import hashlib
 import io
 import math
 import os
+import shutil
 import threading
 import time
 import zipfile
@@ -33,6 +34,7 @@ from .maneuvers import INPUTS, Maneuver
 STATUS_NAMES = {0: "ok", 1: "clamped", 2: "held"}
 RECORDED = ("headingDifference", "body.depth", "cable.towpointTension")
 MAX_MESSAGES = 20
+FMI2_ERROR = 3
 
 
 @dataclass(frozen=True)
@@ -92,7 +94,6 @@ class UnpackedFmu:
         self.directory = directory
         self.interface = Interface(directory)
         self.threads = threading.local()
-        self.lock = threading.Lock()
 
     @classmethod
     def from_bytes(cls, fmu_bytes: bytes, directory: str) -> "UnpackedFmu":
@@ -103,7 +104,7 @@ class UnpackedFmu:
             try:
                 os.rename(partial, directory)
             except OSError:  # another process of the same machine got there first
-                pass
+                shutil.rmtree(partial, ignore_errors=True)
         return cls(directory)
 
     def system_file(self, text: str) -> str:
@@ -123,7 +124,8 @@ class UnpackedFmu:
             local.messages = []
 
             def logger(environment, instance, status, category, message):
-                if len(local.messages) < MAX_MESSAGES:
+                # Only errors: a run's failure text; warnings (clamped inputs) show in its status.
+                if status >= FMI2_ERROR and len(local.messages) < MAX_MESSAGES:
                     local.messages.append((message or b"").decode(errors="replace"))
 
             callbacks = fmi2CallbackFunctions()
