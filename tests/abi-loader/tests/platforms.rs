@@ -365,6 +365,7 @@ fn win64_binary_under_wine_gives_the_linux64_outputs_in_every_mode() {
                 "{name}: {output} differs by {difference:e} (relative to max(|value|, 1))"
             );
         }
-    } // Kept only when the test fails, for a look at what ran.
+    }
+    // Kept only when the test fails, for a look at what ran.
     let _ = std::fs::remove_dir_all(&fmu);
 }
