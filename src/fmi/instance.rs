@@ -393,7 +393,8 @@ impl Instance {
     /// categories and not `logging_on`, the named ones go off and the others stay as they were.
     /// Names that are not categories are skipped with a warning that names them, given before
     /// the known ones are applied (so that switching `logStatusWarning` off in the same call
-    /// cannot hide it); the known ones still take effect.
+    /// cannot hide it); the known ones still take effect, and a call naming none changes
+    /// nothing.
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
         if categories.is_empty() {
             self.enabled = [logging_on; 6];
@@ -420,13 +421,15 @@ impl Instance {
                 allowed.join(", ")
             ))
         };
-        if logging_on {
-            self.enabled = [false; 6];
-        }
-        for category in categories
+        let known: Vec<LogCategory> = categories
             .iter()
             .filter_map(|name| LogCategory::from_name(name))
-        {
+            .collect();
+        // Only unknown names change nothing: a misspelt category must not silence the rest.
+        if logging_on && !known.is_empty() {
+            self.enabled = [false; 6];
+        }
+        for category in known {
             self.enabled[category as usize] = logging_on;
         }
         status
@@ -1984,7 +1987,11 @@ mod tests {
             message.contains("logStatusError, logStatusFatal"),
             "{message}"
         );
-        assert!(!categories_logged(&inst, &messages).contains(&"logStatusError".to_string()));
+        let logged = categories_logged(&inst, &messages);
+        assert!(!logged.contains(&"logStatusError".to_string()));
+        // A call naming only unknown categories changes nothing.
+        assert_eq!(inst.set_debug_logging(true, &["logEvent"]), Status::Warning);
+        assert_eq!(categories_logged(&inst, &messages), logged);
         // The instance goes on: a warning is not an error state.
         inst.after_call(Status::Warning);
         assert_ne!(inst.machine_state(), MachineState::Error);
