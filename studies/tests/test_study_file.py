@@ -62,6 +62,8 @@ BAD = [
     ("too many steps", edit(**{"maneuver/duration": 1e9}), "is more than 1000000 steps"),
     ("zigzag without a turn rate", edit(**{"maneuver/kind": "zigzag", "maneuver/turn_rate": 0.0}),
      "maneuver.turn_rate = 0.0: a zigzag needs a turn rate other than 0"),
+    ("a zigzag of countless legs", edit(**{"maneuver/kind": "zigzag", "maneuver/heading_change": "1e-6deg"}),
+     "maneuver.heading_change = '1e-6deg': more than 10000 zigzag legs in 60.0 s"),
     ("output interval off the step grid", edit(output_interval="0.3s"), "output_interval = '0.3s': must be a whole"),
     ("misspelt system-file key", edit(**{"uncertain/cable.normal_drag_coeff": {"normal": [0.05, 0.01]}}),
      'uncertain."cable.normal_drag_coeff": neither a numeric key of the default system (towsim default-system) '
@@ -168,4 +170,27 @@ def test_every_problem_is_reported_at_once_and_nothing_runs(fmu_path, tmp_path):
     done = towsim_study("run", path, "-o", tmp_path / "out", "--fmu", fmu_path, "--local", 1)
     assert done.returncode == 2
     assert "mode = 'fastest'" in done.stderr and "maneuver.speed = '15furlongs'" in done.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_value_the_fmu_rejects_is_found_before_anything_runs(fmu_path, tmp_path):
+    # The FMU's own range check (the system-file loader's) finds it: the FMU is initialised with
+    # each bounded variable at its extremes before the study starts.
+    path = tmp_path / "study.toml"
+    path.write_text(tomli_w.dumps(edit(**{"uncertain/cable.normal_drag_coefficient": {"values": [0.05, -1.0]}})))
+    done = towsim_study("run", path, "-o", tmp_path / "out", "--fmu", fmu_path, "--local", 1)
+    assert done.returncode == 2
+    assert 'uncertain."cable.normal_drag_coefficient": one of [0.05, -1.0] reaches -1.0, which the FMU rejects' \
+        in done.stderr
+    assert "cable.normal_drag_coefficient = -1 is outside the allowed range" in done.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_missing_scheduler_file_is_an_error_naming_it(fmu_path, tmp_path):
+    path = tmp_path / "study.toml"
+    path.write_text(tomli_w.dumps(VALID))
+    missing = tmp_path / "scheduler.json"
+    done = towsim_study("run", path, "-o", tmp_path / "out", "--fmu", fmu_path, "--scheduler-file", missing)
+    assert done.returncode == 2
+    assert f"--scheduler-file {missing}: no such file" in done.stderr
     assert not (tmp_path / "out").exists()

@@ -3,13 +3,16 @@
 import argparse
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 from .interface import Interface
+from .preflight import preflight
 from .study import StudyError, load
 
 DEFAULT_FMU = Path("target") / "fmu" / "TowedSystem.fmu"
 MAX_FMU_BYTES = 1_000_000_000
+CONNECT_TIMEOUT = 30  # s
 
 
 def parser() -> argparse.ArgumentParser:
@@ -49,16 +52,31 @@ def main(argv=None) -> int:
     except StudyError as error:
         return fail(f"{arguments.study}:\n  " + "\n  ".join(error.problems))
 
+    with tempfile.TemporaryDirectory(prefix="towsim-study-") as directory:
+        problems = preflight(study, interface, fmu_bytes, directory)
+    if problems is None:
+        print(f"towsim-study: note: {fmu} has no binary for this machine; values are checked on the workers only",
+              file=sys.stderr)
+    elif problems:
+        return fail(f"{arguments.study}:\n  " + "\n  ".join(problems))
+
     from distributed import Client, LocalCluster
 
     from .runner import run_study
 
     cluster = None
-    if arguments.scheduler:
-        client = Client(arguments.scheduler)
-    elif arguments.scheduler_file:
-        client = Client(scheduler_file=arguments.scheduler_file)
-    else:
+    try:
+        if arguments.scheduler:
+            client = Client(arguments.scheduler, timeout=CONNECT_TIMEOUT)
+        elif arguments.scheduler_file:
+            if not os.path.isfile(arguments.scheduler_file):
+                return fail(f"--scheduler-file {arguments.scheduler_file}: no such file (`dask scheduler "
+                            "--scheduler-file F` writes it)")
+            client = Client(scheduler_file=arguments.scheduler_file, timeout=CONNECT_TIMEOUT)
+    except (OSError, TimeoutError, ValueError) as error:
+        given = arguments.scheduler or arguments.scheduler_file
+        return fail(f"cannot reach the scheduler {given}: {error}")
+    if not (arguments.scheduler or arguments.scheduler_file):
         workers = arguments.local or os.cpu_count() or 1
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                                dashboard_address=None)

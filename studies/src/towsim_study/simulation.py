@@ -9,6 +9,7 @@ import hashlib
 import io
 import math
 import os
+import shutil
 import threading
 import time
 import zipfile
@@ -33,6 +34,7 @@ from .maneuvers import INPUTS, Maneuver
 STATUS_NAMES = {0: "ok", 1: "clamped", 2: "held"}
 RECORDED = ("headingDifference", "body.depth", "cable.towpointTension")
 MAX_MESSAGES = 20
+FMI2_ERROR = 3
 
 
 @dataclass(frozen=True)
@@ -92,7 +94,6 @@ class UnpackedFmu:
         self.directory = directory
         self.interface = Interface(directory)
         self.threads = threading.local()
-        self.lock = threading.Lock()
 
     @classmethod
     def from_bytes(cls, fmu_bytes: bytes, directory: str) -> "UnpackedFmu":
@@ -103,7 +104,7 @@ class UnpackedFmu:
             try:
                 os.rename(partial, directory)
             except OSError:  # another process of the same machine got there first
-                pass
+                shutil.rmtree(partial, ignore_errors=True)
         return cls(directory)
 
     def system_file(self, text: str) -> str:
@@ -123,9 +124,9 @@ class UnpackedFmu:
             local.messages = []
 
             def logger(environment, instance, status, category, message):
-                if len(local.messages) < MAX_MESSAGES:
-                    local.messages.append(f"{(category or b'').decode(errors='replace')}: "
-                                          f"{(message or b'').decode(errors='replace')}")
+                # Only errors: a run's failure text; warnings (clamped inputs) show in its status.
+                if status >= FMI2_ERROR and len(local.messages) < MAX_MESSAGES:
+                    local.messages.append((message or b"").decode(errors="replace"))
 
             callbacks = fmi2CallbackFunctions()
             callbacks.logger = fmi2CallbackLoggerTYPE(logger)
@@ -166,7 +167,7 @@ def simulate(fmu: UnpackedFmu, spec: RunSpec) -> RunResult:
                          float(depth.max()), float(tension.max()), recorded, time.perf_counter() - started)
     except Exception as error:  # an FMU error must not stop the study: it is this run's result
         detail = "; ".join(messages) if messages else ""
-        text = f"{error}" + (f": {detail}" if detail else "")
+        text = str(error).rstrip(".") + (f": {detail}" if detail else "")
         nan = math.nan
         return RunResult(spec.condition, spec.sample, "failed", text, nan, nan, nan, nan, nan,
                          np.full(spec.steps // spec.output_every + 1, nan), time.perf_counter() - started)
