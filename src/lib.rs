@@ -6,6 +6,8 @@
 //! of FMI; the `fmi` module is the thin layer that exports it.
 
 pub mod body;
+pub mod calibration;
+pub mod corrections;
 pub mod dynamic;
 pub mod error;
 pub mod fmi;

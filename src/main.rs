@@ -74,6 +74,71 @@ enum Command {
         #[arg(long, default_value_t = 300)]
         evaluations: usize,
     },
+    /// Calibrate to a sea-trial log: the static offset, the current and chosen system-file
+    /// coefficients and filter constants, fitted to the logged body heading (format in
+    /// docs/calibration.md).
+    Calibrate {
+        /// Trial log (CSV: `time [s]`, `ship.heading [deg]`, `ship.speed [kn]`,
+        /// `cablePayedOut [ft]`, `body.heading [deg]`, ...).
+        #[arg(long)]
+        trials: PathBuf,
+        /// Towed-system file (TOML) to start from; default: the built-in system.
+        #[arg(long)]
+        system: Option<PathBuf>,
+        /// What to fit, comma-separated: staticOffset, current (= current.speedDifference and
+        /// current.direction), filter.stage1|attack|release (fast mode), or system-file keys
+        /// such as cable.normal_drag_coefficient, each optionally with bounds KEY=LO:HI (SI).
+        #[arg(long, value_delimiter = ',', required = true)]
+        fit: Vec<String>,
+        /// The model run through the log.
+        #[arg(long, value_enum, default_value = "dynamic")]
+        mode: ModeChoice,
+        /// Metamodel file whose filter constants fast mode starts from; default: the built-in
+        /// constants.
+        #[arg(long)]
+        metamodel: Option<PathBuf>,
+        /// Largest number of optimiser iterations.
+        #[arg(long, default_value_t = 30)]
+        iterations: usize,
+        /// The calibrated system file to write.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// The report (JSON) to write.
+        #[arg(long)]
+        report: Option<PathBuf>,
+        /// The picture (PNG) to write; default: the output's name with .png.
+        #[arg(long)]
+        plot: Option<PathBuf>,
+    },
+    /// Write a synthetic trial log: the dynamic model through the paper's master maneuver
+    /// (legs N, E, S, W; 360 deg turns both ways at 0.3, 0.6, 1 deg/s) at 15 kn with 520 ft
+    /// payed out, an offset and a current, recorded as paper Table 6 (1 deg, 1 kn, 1 ft).
+    SyntheticTrial {
+        /// Towed-system file (TOML); default: the built-in system.
+        #[arg(long)]
+        system: Option<PathBuf>,
+        /// Static offset, e.g. 4.69deg.
+        #[arg(long, default_value = "4.69deg", allow_hyphen_values = true)]
+        static_offset: String,
+        /// Current speed difference, e.g. 1.13kn.
+        #[arg(long, default_value = "1.13kn")]
+        current_speed_difference: String,
+        /// Direction the current sets toward, e.g. 346deg.
+        #[arg(long, default_value = "346deg")]
+        current_direction: String,
+        /// Sample interval [s].
+        #[arg(long, default_value_t = 2.0)]
+        interval: f64,
+        /// Output CSV.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ModeChoice {
+    Dynamic,
+    Fast,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -190,7 +255,250 @@ fn run(cli: Cli) -> Result<(), String> {
             output,
             evaluations,
         } => tune_filter(system, output, evaluations),
+        Command::Calibrate {
+            trials,
+            system,
+            fit,
+            mode,
+            metamodel,
+            iterations,
+            output,
+            report,
+            plot,
+        } => calibrate(CalibrateArgs {
+            trials,
+            system,
+            fit,
+            mode,
+            metamodel,
+            iterations,
+            output,
+            report,
+            plot,
+        }),
+        Command::SyntheticTrial {
+            system,
+            static_offset,
+            current_speed_difference,
+            current_direction,
+            interval,
+            output,
+        } => {
+            use towsim::calibration::synthetic::{self, Recording};
+            use towsim::corrections::{OceanCurrent, SeaTrialCorrections};
+            let system = load_system(system)?;
+            let corrections = SeaTrialCorrections {
+                static_offset: units::parse_quantity(&static_offset, Quantity::Angle)
+                    .map_err(|e| format!("--static-offset: {e}"))?,
+                current: Some(OceanCurrent {
+                    speed_difference: units::parse_quantity(
+                        &current_speed_difference,
+                        Quantity::Speed,
+                    )
+                    .map_err(|e| format!("--current-speed-difference: {e}"))?,
+                    direction: units::parse_quantity(&current_direction, Quantity::Angle)
+                        .map_err(|e| format!("--current-direction: {e}"))?,
+                }),
+            };
+            if !(interval.is_finite() && (0.2..=60.0).contains(&interval)) {
+                return Err(format!(
+                    "--interval = {interval} s is outside the allowed range [0.2, 60] s"
+                ));
+            }
+            let csv = synthetic::trial_log(
+                &system,
+                &synthetic::master_maneuver(),
+                15.0 * KNOT,
+                520.0 * FOOT,
+                &corrections,
+                &Recording::table6(interval),
+            )
+            .map_err(|e| e.to_string())?;
+            std::fs::write(&output, csv)
+                .map_err(|e| format!("cannot write {}: {e}", output.display()))
+        }
     }
+}
+
+/// The system file given, or the built-in system.
+fn load_system(path: Option<PathBuf>) -> Result<TowedSystem, String> {
+    match path {
+        Some(path) => TowedSystem::from_file(&path).map_err(|e| e.to_string()),
+        None => Ok(TowedSystem::default_system()),
+    }
+}
+
+/// The `calibrate` subcommand's arguments.
+struct CalibrateArgs {
+    trials: PathBuf,
+    system: Option<PathBuf>,
+    fit: Vec<String>,
+    mode: ModeChoice,
+    metamodel: Option<PathBuf>,
+    iterations: usize,
+    output: PathBuf,
+    report: Option<PathBuf>,
+    plot: Option<PathBuf>,
+}
+
+/// `towsim calibrate`: read, fit with a progress bar, write the system file, report and plot.
+fn calibrate(args: CalibrateArgs) -> Result<(), String> {
+    use towsim::calibration::{self, Mode, Setup, TrialLog, plot, report};
+    let source = args.trials.display().to_string();
+    let size = std::fs::metadata(&args.trials)
+        .map_err(|e| format!("cannot read {source}: {e}"))?
+        .len();
+    const MAX_LOG_BYTES: u64 = 512 * 1024 * 1024;
+    if size > MAX_LOG_BYTES {
+        return Err(format!(
+            "{source} is {size} bytes, more than the {MAX_LOG_BYTES} a trial log may have"
+        ));
+    }
+    let text =
+        std::fs::read_to_string(&args.trials).map_err(|e| format!("cannot read {source}: {e}"))?;
+    let log = TrialLog::parse(&text, &source).map_err(|e| e.to_string())?;
+    let system = load_system(args.system)?;
+    let mut parameters = Vec::new();
+    for entry in &args.fit {
+        parameters.extend(calibration::parse_fit(entry, &system)?);
+    }
+    let filter = match &args.metamodel {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            Metamodel::from_json(&text, &path.display().to_string())
+                .map_err(|e| e.to_string())?
+                .turn_filter
+        }
+        None => towsim::turn_rate::TurnFilterConstants::default(),
+    };
+    let mode = match args.mode {
+        ModeChoice::Dynamic => Mode::Dynamic,
+        ModeChoice::Fast => Mode::Fast,
+    };
+    if !(1..=1000).contains(&args.iterations) {
+        return Err(format!(
+            "--iterations = {} is outside the allowed range [1, 1000]",
+            args.iterations
+        ));
+    }
+    let setup = Setup {
+        system: system.clone(),
+        filter,
+        mode,
+        parameters,
+        max_iterations: args.iterations,
+    };
+    let start = std::time::Instant::now();
+    let bar = indicatif::ProgressBar::new(1);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:40}] {pos}/{len} model runs (at most), {msg}",
+        )
+        .expect("a valid template")
+        .progress_chars("=> "),
+    );
+    let progress = |p: calibration::Progress| {
+        bar.set_length(p.expected as u64);
+        bar.set_position(p.simulations as u64);
+        bar.set_message(format!("RMS {:.3} deg", p.rms.to_degrees()));
+    };
+    let result = calibration::calibrate(&log, &setup, &progress).map_err(|e| e.to_string())?;
+    bar.finish_and_clear();
+    let when = utc_now();
+    std::fs::write(
+        &args.output,
+        report::calibrated_system_toml(&result, &system, &log, mode, &when),
+    )
+    .map_err(|e| format!("cannot write {}: {e}", args.output.display()))?;
+    let json = report::report_json(&result, &log, mode, &when);
+    if let Some(path) = &args.report {
+        std::fs::write(
+            path,
+            serde_json::to_string_pretty(&json).expect("JSON of numbers") + "\n",
+        )
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    let plot_path = args
+        .plot
+        .unwrap_or_else(|| args.output.with_extension("png"));
+    let has_text = plot::write_plot(&result, &log, &plot_path)?;
+    eprintln!(
+        "calibrated in {:.1} s ({} model runs, {} mode, optimiser: {}):",
+        start.elapsed().as_secs_f64(),
+        result.simulations,
+        mode.name(),
+        result.termination
+    );
+    for (name, e) in json["estimates"].as_object().expect("an object") {
+        eprintln!(
+            "  {name:<40} {:>12.5} {:<6} 95 % [{:.5}, {:.5}]",
+            e["value"].as_f64().unwrap_or(f64::NAN),
+            e["unit"].as_str().unwrap_or(""),
+            e["interval95"][0].as_f64().unwrap_or(f64::NAN),
+            e["interval95"][1].as_f64().unwrap_or(f64::NAN)
+        );
+    }
+    for n in &result.not_identifiable {
+        eprintln!(
+            "  not identifiable: {}: {}",
+            n.parameters.join(" and "),
+            n.reason
+        );
+    }
+    eprintln!(
+        "  body-heading error RMS {:.3} -> {:.3} deg, worst {:.3} -> {:.3} deg",
+        json["residuals"]["before"]["rms"]
+            .as_f64()
+            .unwrap_or(f64::NAN),
+        json["residuals"]["after"]["rms"]
+            .as_f64()
+            .unwrap_or(f64::NAN),
+        json["residuals"]["before"]["worst"]
+            .as_f64()
+            .unwrap_or(f64::NAN),
+        json["residuals"]["after"]["worst"]
+            .as_f64()
+            .unwrap_or(f64::NAN)
+    );
+    eprintln!(
+        "wrote {}{}, {}{}",
+        args.output.display(),
+        args.report
+            .as_ref()
+            .map_or(String::new(), |p| format!(", {}", p.display())),
+        plot_path.display(),
+        if has_text {
+            ""
+        } else {
+            " (without text: no font at /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)"
+        }
+    );
+    Ok(())
+}
+
+/// The time now, UTC, as ISO 8601 to the second.
+fn utc_now() -> String {
+    let seconds = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs()) as i64;
+    let (days, rest) = (seconds.div_euclid(86_400), seconds.rem_euclid(86_400));
+    // Civil date from days since 1970-01-01 (the proleptic Gregorian calendar).
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z",
+        rest / 3600,
+        rest % 3600 / 60,
+        rest % 60
+    )
 }
 
 /// `towsim tune-filter`: references in parallel, then the tuning, a table and the constants.

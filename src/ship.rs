@@ -20,12 +20,10 @@ pub struct TurnGeometry {
     pub towpoint_lag: f64,
 }
 
-/// Drift angle magnitude from the PNA average at `length_over_radius` = Ls/Rs [rad]
-/// (paper Eq. 27).
-fn pna_drift(length_over_radius: f64) -> f64 {
-    let beta1 = 22.5 * length_over_radius + 1.45;
-    let beta2 = 18.0 * length_over_radius;
-    (0.5 * (beta1 + beta2)).to_radians()
+/// Drift angle magnitude at `length_over_radius` = Ls/Rs [rad]: linear in Ls/Rs with the
+/// ship's constants, by default the PNA average of paper Eq. 27.
+fn pna_drift(ship: &Ship, length_over_radius: f64) -> f64 {
+    ship.drift_intercept() + ship.drift_slope() * length_over_radius
 }
 
 /// Drift angle (bow inside the turn), signed like `yaw_rate` [rad]; zero in straight tow.
@@ -35,10 +33,10 @@ pub fn drift_angle(ship: &Ship, speed: f64, yaw_rate: f64) -> f64 {
     }
     let rate = yaw_rate.abs();
     let magnitude = if rate >= DRIFT_TAPER_RATE {
-        pna_drift(ship.length * rate / speed)
+        pna_drift(ship, ship.length * rate / speed)
     } else {
         // Linear to zero at r = 0 so that DH stays continuous and odd.
-        pna_drift(ship.length * DRIFT_TAPER_RATE / speed) * rate / DRIFT_TAPER_RATE
+        pna_drift(ship, ship.length * DRIFT_TAPER_RATE / speed) * rate / DRIFT_TAPER_RATE
     };
     magnitude.copysign(yaw_rate)
 }
@@ -69,6 +67,8 @@ mod tests {
             length: 414.5 * FOOT,
             towpoint_aft_of_cg: None,
             drift_model: DriftModel::Pna,
+            drift_angle_slope: None,
+            drift_angle_intercept: None,
             drum_to_water: 3.048,
         }
     }

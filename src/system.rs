@@ -48,6 +48,15 @@ pub struct Ship {
     /// Drift-angle model.
     #[serde(default = "default_drift")]
     pub drift_model: DriftModel,
+    /// Drift model `pna`: drift angle per unit of `Ls/Rs` (ship length over the centre of
+    /// gravity's turn radius) [rad]; default the PNA average of paper Eq. 27, 20.25 deg
+    /// ([`PNA_DRIFT_SLOPE`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drift_angle_slope: Option<f64>,
+    /// Drift model `pna`: drift angle as `Ls/Rs` goes to zero [rad]; default the PNA average
+    /// of paper Eq. 27, 0.725 deg ([`PNA_DRIFT_INTERCEPT`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drift_angle_intercept: Option<f64>,
     /// Cable between the drum and the water surface [m]; scope = payed out - this (paper Eq. 34).
     pub drum_to_water: f64,
 }
@@ -56,10 +65,27 @@ fn default_drift() -> DriftModel {
     DriftModel::Pna
 }
 
+/// Drift angle per unit `Ls/Rs` of the PNA average (paper Eq. 27: the mean of
+/// `22.5 Ls/Rs + 1.45` and `18.0 Ls/Rs` deg) [rad].
+pub const PNA_DRIFT_SLOPE: f64 = 20.25 * std::f64::consts::PI / 180.0;
+
+/// Drift angle at `Ls/Rs` -> 0 of the PNA average (paper Eq. 27: half of 1.45 deg) [rad].
+pub const PNA_DRIFT_INTERCEPT: f64 = 0.725 * std::f64::consts::PI / 180.0;
+
 impl Ship {
     /// Tow point aft of the centre of gravity [m].
     pub fn towpoint_offset(&self) -> f64 {
         self.towpoint_aft_of_cg.unwrap_or(0.5 * self.length)
+    }
+
+    /// Drift angle per unit `Ls/Rs` of the `pna` drift model [rad].
+    pub fn drift_slope(&self) -> f64 {
+        self.drift_angle_slope.unwrap_or(PNA_DRIFT_SLOPE)
+    }
+
+    /// Drift angle at `Ls/Rs` -> 0 of the `pna` drift model [rad].
+    pub fn drift_intercept(&self) -> f64 {
+        self.drift_angle_intercept.unwrap_or(PNA_DRIFT_INTERCEPT)
     }
 }
 
@@ -497,6 +523,14 @@ fn line_checks(prefix: &str, line: &LineSpec, out: &mut Vec<Check>) {
     }
 }
 
+/// Allowed drift angle per unit `Ls/Rs` [rad]: 0 (no drift) to 0.6 rad (34 deg), half again the
+/// steepest PNA estimate (22.5 deg, paper Eq. 27).
+const DRIFT_SLOPE_RANGE: Rule = Rule::Within(0.0, 0.6);
+
+/// Allowed drift angle at `Ls/Rs` -> 0 [rad]: 0 to 0.05 rad (2.9 deg, twice the larger PNA
+/// estimate's 1.45 deg).
+const DRIFT_INTERCEPT_RANGE: Rule = Rule::Within(0.0, 0.05);
+
 /// Largest offset of a body point from the tow point [m].
 const BODY_EXTENT: f64 = 50.0;
 
@@ -566,6 +600,16 @@ impl TowedSystem {
                 Rule::Within(0.0, 100.0),
             ),
         ];
+        if let Some(slope) = self.ship.drift_angle_slope {
+            out.push(check("ship.drift_angle_slope", slope, DRIFT_SLOPE_RANGE));
+        }
+        if let Some(intercept) = self.ship.drift_angle_intercept {
+            out.push(check(
+                "ship.drift_angle_intercept",
+                intercept,
+                DRIFT_INTERCEPT_RANGE,
+            ));
+        }
         if let Some(x) = self.ship.towpoint_aft_of_cg {
             out.push(check(
                 "ship.towpoint_aft_of_cg",
@@ -715,6 +759,8 @@ impl TowedSystem {
                 // Paper Eq. 30: tow point at Ls/2 aft of the centre of gravity.
                 towpoint_aft_of_cg: None,
                 drift_model: DriftModel::Pna,
+                drift_angle_slope: None,
+                drift_angle_intercept: None,
                 // Paper Eq. 34: 10 ft between drum and water.
                 drum_to_water: 10.0 * FOOT,
             },

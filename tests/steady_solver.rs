@@ -40,6 +40,8 @@ fn tractrix_system(length: f64) -> TowedSystem {
             length: 100.0,
             towpoint_aft_of_cg: Some(0.0),
             drift_model: DriftModel::None,
+            drift_angle_slope: None,
+            drift_angle_intercept: None,
             drum_to_water: 0.0,
         },
         cable: LineSpec::General {

@@ -14,6 +14,8 @@ use super::variables::{
     VarId, Variable,
 };
 use super::{LogCategory, Status};
+pub use crate::corrections::current_corrected;
+use crate::corrections::{OceanCurrent, SeaTrialCorrections};
 use crate::dynamic::{
     DynamicError, DynamicInputs, DynamicModel, DynamicOptions, DynamicOutputs, Steering,
 };
@@ -1186,18 +1188,14 @@ impl Instance {
     fn apply_outputs(&mut self, solution: &ModelOutputs, speed: f64) {
         let s = &self.state;
         let symmetric = solution.heading_difference;
-        let offset = symmetric + s.real(VarId::StaticOffset);
-        let corrected = if s.boolean(VarId::CurrentCorrection) {
-            current_corrected(
-                offset,
-                s.real(VarId::ShipHeading),
-                speed,
-                s.real(VarId::CurrentDirection),
-                s.real(VarId::CurrentSpeedDifference),
-            )
-        } else {
-            offset
+        let corrections = SeaTrialCorrections {
+            static_offset: s.real(VarId::StaticOffset),
+            current: s.boolean(VarId::CurrentCorrection).then(|| OceanCurrent {
+                speed_difference: s.real(VarId::CurrentSpeedDifference),
+                direction: s.real(VarId::CurrentDirection),
+            }),
         };
+        let corrected = corrections.apply(symmetric, s.real(VarId::ShipHeading), speed);
         let outputs = [
             (VarId::HeadingDifference, corrected),
             (VarId::HeadingDifferenceSymmetric, symmetric),
@@ -1415,18 +1413,6 @@ impl Instance {
             | DynamicError::BadState { .. }) => self.error(&format!("dynamic mode: {e}")),
         }
     }
-}
-
-/// Version C (physics.md Sec. 7, paper Eqs. 41-45): the heading difference `dh` [rad] (with
-/// the Version B offset) corrected for a current setting toward `set` [rad] whose speed at the
-/// surface exceeds that at the body's depth by `difference` [m/s], for the ship at `heading`
-/// [rad] and `speed` [m/s].
-pub fn current_corrected(dh: f64, heading: f64, speed: f64, set: f64, difference: f64) -> f64 {
-    let body_heading = heading - dh;
-    let u = set - body_heading;
-    let a = (difference * u.sin() / (speed + difference * u.cos())).atan();
-    let corrected_body_heading = body_heading + a;
-    heading - corrected_body_heading
 }
 
 /// The system the FMU uses: `system` (built-in or from `systemFile`) with the FMU's fixed
@@ -1918,20 +1904,6 @@ mod tests {
         inst.error("silenced");
         assert_eq!(last_message(&messages), "shown");
         assert_eq!(inst.set_debug_logging(true, &["logNothing"]), Status::Error);
-    }
-
-    #[test]
-    fn version_c_follows_the_paper_equations() {
-        let deg = std::f64::consts::PI / 180.0;
-        // No current difference: unchanged.
-        assert!((current_corrected(5.0 * deg, 1.0, 7.7, 0.3, 0.0) - 5.0 * deg).abs() < 1e-15);
-        // Current setting 90 deg to starboard of the body heading pushes the body's heading
-        // toward it: DH'' = DH' - atan(dUc / U).
-        let dh = 5.0 * deg;
-        let heading = 0.0;
-        let set = (heading - dh) + 90.0 * deg;
-        let corrected = current_corrected(dh, heading, 7.7, set, 1.0);
-        assert!((corrected - (dh - (1.0_f64 / 7.7).atan())).abs() < 1e-12);
     }
 
     #[test]
