@@ -1,4 +1,4 @@
-//! The sea-trial corrections of the heading difference (physics.md Sec. 7): Version B adds the
+//! The sea-trial corrections of the heading difference (docs/physics.md Sec. 7): Version B adds the
 //! static offset, Version C corrects for an ocean current whose speed differs between the
 //! surface and the body's depth (paper Eqs. 41-45). Every mode's DH goes through them, in the
 //! FMU and in the calibration alike.
@@ -35,7 +35,7 @@ impl SeaTrialCorrections {
     }
 }
 
-/// Version C (physics.md Sec. 7, paper Eqs. 41-45): the heading difference `dh` [rad] (with
+/// Version C (docs/physics.md Sec. 7, paper Eqs. 41-45): the heading difference `dh` [rad] (with
 /// the Version B offset) corrected for a current setting toward `set` [rad] whose speed at the
 /// surface exceeds that at the body's depth by `difference` [m/s], for the ship at `heading`
 /// [rad] and `speed` [m/s].
