@@ -29,8 +29,9 @@ use command::{cargo, run};
 /// Debian packages the loader crate needs: libclang for `fmi-sys`'s bindgen, DejaVu Sans for
 /// the plots' text.
 pub const LOADER_PACKAGES: &[&str] = &["libclang-dev", "fonts-dejavu-core"];
-/// Debian's Wine, which runs the win64 binary in the tests.
-const WINE_PACKAGE: &str = "wine64";
+/// Debian packages the tests need besides: Wine, which runs the win64 binary, and oneTBB,
+/// which ecos's library (Python package ecospy) links against.
+const TEST_PACKAGES: &[&str] = &["wine64", "libtbb12"];
 
 const USAGE: &str = "usage: cargo xtask <command>
 
@@ -104,8 +105,7 @@ fn test() -> Result<()> {
     let started = Instant::now();
     let root = workspace_root();
     fmu::build(&root)?;
-    // The platform tests run the win64 binary under Wine.
-    apt::ensure_installed(&[WINE_PACKAGE])?;
+    apt::ensure_installed(TEST_PACKAGES)?;
     // Every suite runs even when an earlier one fails, so that one run shows every failure.
     let mut failures = Vec::new();
     if let Err(error) = run(cargo(&root).args(["test", "--workspace", "--no-fail-fast"])) {
