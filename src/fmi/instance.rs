@@ -395,7 +395,8 @@ impl Instance {
     /// categories and not `logging_on`, the named ones go off and the others stay as they were.
     /// Names that are not categories are skipped with a warning that names them, given before
     /// the known ones are applied (so that switching `logStatusWarning` off in the same call
-    /// cannot hide it); the known ones still take effect.
+    /// cannot hide it); the known ones still take effect, and a call naming none changes
+    /// nothing.
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
         if categories.is_empty() {
             self.enabled = [logging_on; 6];
@@ -422,13 +423,15 @@ impl Instance {
                 allowed.join(", ")
             ))
         };
-        if logging_on {
-            self.enabled = [false; 6];
-        }
-        for category in categories
+        let known: Vec<LogCategory> = categories
             .iter()
             .filter_map(|name| LogCategory::from_name(name))
-        {
+            .collect();
+        // Only unknown names change nothing: a misspelt category must not silence the rest.
+        if logging_on && !known.is_empty() {
+            self.enabled = [false; 6];
+        }
+        for category in known {
             self.enabled[category as usize] = logging_on;
         }
         status
@@ -1448,6 +1451,11 @@ mod tests {
     type Messages = Arc<Mutex<Vec<(Status, String, String)>>>;
 
     fn instance() -> (Instance, Messages) {
+        instance_with_logging(false)
+    }
+
+    /// An instance whose messages are collected, instantiated with `loggingOn` = `debug`.
+    fn instance_with_logging(debug: bool) -> (Instance, Messages) {
         let messages: Messages = Arc::default();
         let sink = messages.clone();
         let logger: LogSink = Box::new(move |status, category, message| {
@@ -1455,7 +1463,7 @@ mod tests {
                 .unwrap()
                 .push((status, category.to_string(), message.to_string()));
         });
-        (Instance::new("test", None, Some(logger), false), messages)
+        (Instance::new("test", None, Some(logger), debug), messages)
     }
 
     fn vr(id: VarId) -> u32 {
@@ -1924,14 +1932,7 @@ mod tests {
         // Instantiated with loggingOn = fmi2True (events and solver on), then
         // fmi2SetDebugLogging(fmi2True, {"logEvents"}): FMI 2.0 Sec. 2.1.5, "only debug
         // messages according to the categories argument shall be output".
-        let messages: Messages = Arc::default();
-        let sink = messages.clone();
-        let logger: LogSink = Box::new(move |status, category, message| {
-            sink.lock()
-                .unwrap()
-                .push((status, category.to_string(), message.to_string()));
-        });
-        let mut inst = Instance::new("test", None, Some(logger), true);
+        let (mut inst, messages) = instance_with_logging(true);
         assert!(categories_logged(&inst, &messages).contains(&"logSolver".to_string()));
         assert_eq!(inst.set_debug_logging(true, &["logEvents"]), Status::Ok);
         assert_eq!(categories_logged(&inst, &messages), ["logEvents"]);
@@ -1972,7 +1973,11 @@ mod tests {
             message.contains("logStatusError, logStatusFatal"),
             "{message}"
         );
-        assert!(!categories_logged(&inst, &messages).contains(&"logStatusError".to_string()));
+        let logged = categories_logged(&inst, &messages);
+        assert!(!logged.contains(&"logStatusError".to_string()));
+        // A call naming only unknown categories changes nothing.
+        assert_eq!(inst.set_debug_logging(true, &["logEvent"]), Status::Warning);
+        assert_eq!(categories_logged(&inst, &messages), logged);
         // The instance goes on: a warning is not an error state.
         inst.after_call(Status::Warning);
         assert_ne!(inst.machine_state(), MachineState::Error);
