@@ -43,7 +43,7 @@ def dask_command(*arguments):
 @pytest.fixture(scope="module")
 def cluster(tmp_path_factory):
     """`dask scheduler` and two `dask worker`s (no nanny: a killed worker stays dead), on
-    127.0.0.1; yields the scheduler file and the worker processes."""
+    127.0.0.1; yields the scheduler file, the worker processes and their local directories."""
     directory = tmp_path_factory.mktemp("cluster")
     scheduler_file = directory / "scheduler.json"
     quiet = dict(stdout=subprocess.DEVNULL, stderr=open(directory / "log.txt", "w"))
@@ -62,7 +62,7 @@ def cluster(tmp_path_factory):
 
         with Client(scheduler_file=str(scheduler_file), timeout=CLUSTER_START_TIMEOUT) as client:
             client.wait_for_workers(2, timeout=CLUSTER_START_TIMEOUT)
-        yield scheduler_file, workers
+        yield scheduler_file, workers, [directory / f"worker-{i}" for i in range(2)]
     finally:
         for process in reversed(processes):
             if process.poll() is None:

@@ -85,16 +85,23 @@ def test_a_local_cluster_gives_every_run_with_physical_results(local_run):
 
 def test_separate_scheduler_and_worker_processes_give_identical_files(local_run, study_file, fmu_path, cluster,
                                                                       tmp_path):
-    scheduler_file, _ = cluster
-    done = towsim_study("run", study_file, "-o", tmp_path, "--fmu", fmu_path, "--scheduler-file", scheduler_file,
-                        "--no-progress")
-    assert done.returncode == 0, done.stderr
-    for name in ("results.csv", "band.csv"):
-        assert (tmp_path / name).read_bytes() == (local_run / name).read_bytes(), name
+    scheduler_file, _, local_directories = cluster
+    for _ in range(2):  # the same study twice: the FMU stays unpacked once per worker
+        done = towsim_study("run", study_file, "-o", tmp_path, "--fmu", fmu_path, "--scheduler-file",
+                            scheduler_file, "--no-progress")
+        assert done.returncode == 0, done.stderr
+        for name in ("results.csv", "band.csv"):
+            assert (tmp_path / name).read_bytes() == (local_run / name).read_bytes(), name
+    for directory in local_directories:
+        unpacked = [path for path in directory.rglob("towsim-fmu-*") if path.is_dir()]
+        assert len(unpacked) == 1, unpacked
+        assert (unpacked[0] / "modelDescription.xml").exists()
+        # Each run's system file, written on the worker from the base system and its samples.
+        assert list(unpacked[0].glob("system-*.toml"))
 
 
 def test_a_run_the_fmu_rejects_is_reported_and_the_others_complete(fmu_path, cluster, tmp_path):
-    scheduler_file, _ = cluster
+    scheduler_file, _, _ = cluster
     study = tmp_path / "study.toml"
     study.write_text("""
 mode = "accurate"
@@ -131,7 +138,7 @@ def test_a_worker_killed_mid_study_costs_no_sample(local_run, study_file, fmu_pa
     from towsim_study.runner import run_study
     from towsim_study.study import load
 
-    scheduler_file, workers = cluster
+    scheduler_file, workers, _ = cluster
     killed = []
     with Client(scheduler_file=str(scheduler_file)) as client:
         client.wait_for_workers(2, timeout=60)
