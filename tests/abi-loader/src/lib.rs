@@ -11,7 +11,7 @@ use std::path::Path;
 
 use libloading::{Library, Symbol};
 
-/// `mode` codes (fmu-interface: 1 fast, 2 accurate, 3 dynamic).
+/// `mode` codes (docs/interface.md Sec. 2.2).
 pub const MODES: [(i32, &str); 3] = [(1, "fast"), (2, "accurate"), (3, "dynamic")];
 
 const MODE: c_uint = 1;
