@@ -104,8 +104,16 @@ fn icon() -> Result<()> {
 fn test() -> Result<()> {
     let started = Instant::now();
     let root = workspace_root();
+    // Every Debian package of the run in one go (one `apt-get update` on a fresh machine).
+    apt::ensure_installed(
+        &[
+            LOADER_PACKAGES,
+            TEST_PACKAGES,
+            &[platforms::WINDOWS_LINKER_PACKAGE],
+        ]
+        .concat(),
+    )?;
     fmu::build(&root)?;
-    apt::ensure_installed(TEST_PACKAGES)?;
     // Every suite runs even when an earlier one fails, so that one run shows every failure.
     let mut failures = Vec::new();
     if let Err(error) = run(cargo(&root).args(["test", "--workspace", "--no-fail-fast"])) {

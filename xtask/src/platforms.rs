@@ -27,7 +27,7 @@ const ZIGLANG_REQUIREMENT: &str = "ziglang==0.15.2";
 pub const LINUX_GLIBC: &str = "2.17";
 /// The Windows target and Debian's linker for it.
 pub const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
-const WINDOWS_LINKER_PACKAGE: &str = "gcc-mingw-w64-x86-64";
+pub const WINDOWS_LINKER_PACKAGE: &str = "gcc-mingw-w64-x86-64";
 
 /// One platform of the FMU.
 #[derive(Debug, Clone, Copy)]
