@@ -59,8 +59,18 @@ fn fly_on(text: String, name: &str) -> (Status, String) {
 #[test]
 fn values_that_once_gave_non_finite_outputs_are_refused_naming_key_and_range() {
     let text = shipped();
-    let coefficient = "        0.5488821140731547,";
-    assert!(text.contains(coefficient));
+    // The first coefficient of the degree-4 paper form, whatever the current fit's value.
+    let after = text.find("\"heading_difference_degree4\"").unwrap();
+    let after = after + text[after..].find("\"coefficients\"").unwrap();
+    let (start, end, _) = *numbers(&text)
+        .iter()
+        .find(|(start, _, _)| *start > after)
+        .unwrap();
+    let coefficient = &text[start..end];
+    let with_coefficient = |x: &str| format!("{}{x}{}", &text[..start], &text[end..]);
+    let stage1 = text.find("\"stage1\": ").unwrap() + "\"stage1\": ".len();
+    let stage1 = &text[stage1..stage1 + text[stage1..].find(',').unwrap()];
+    let stage1 = format!("\"stage1\": {stage1},");
     for (from, to, key) in [
         (
             "\"drum_to_water_ft\": 10.0,",
@@ -77,14 +87,16 @@ fn values_that_once_gave_non_finite_outputs_are_refused_naming_key_and_range() {
             "\"smallest_turn_rate_deg_per_s\": 1e308,",
             "smallest_turn_rate_deg_per_s",
         ),
-        (coefficient, "        1e308,", "coefficients[0][0]"),
-        (
-            "\"stage1\": 0.138,",
-            "\"stage1\": 1e308,",
-            "turn_filter.stage1",
-        ),
+        (coefficient, "1e308", "coefficients[0][0]"),
+        (&stage1, "\"stage1\": 1e308,", "turn_filter.stage1"),
     ] {
-        let (status, message) = fly_on(text.replacen(from, to, 1), key);
+        let mutated = if from == coefficient {
+            with_coefficient(to)
+        } else {
+            text.replacen(from, to, 1)
+        };
+        assert_ne!(mutated, text, "{from}");
+        let (status, message) = fly_on(mutated, key);
         assert_eq!(status, Status::Error, "{to}: {message}");
         assert!(
             message.contains(key) && message.contains("outside the allowed range"),
@@ -92,7 +104,7 @@ fn values_that_once_gave_non_finite_outputs_are_refused_naming_key_and_range() {
         );
     }
     // Within every bound, yet no fit: DH of half a turn and more at the fitted conditions.
-    let (status, message) = fly_on(text.replacen(coefficient, "        900000.0,", 1), "wild");
+    let (status, message) = fly_on(with_coefficient("900000.0"), "wild");
     assert_eq!(status, Status::Error, "{message}");
     assert!(message.contains("allowed: [-180, 180] deg"), "{message}");
     // A drum-to-water length that is not the system's, though in range.
