@@ -72,6 +72,31 @@ pub const PNA_DRIFT_SLOPE: f64 = 20.25 * std::f64::consts::PI / 180.0;
 /// Drift angle at `Ls/Rs` -> 0 of the PNA average (paper Eq. 27: half of 1.45 deg) [rad].
 pub const PNA_DRIFT_INTERCEPT: f64 = 0.725 * std::f64::consts::PI / 180.0;
 
+/// The default system's drift angle per unit `Ls/Rs` [rad]: 1/6 rad (9.55 deg), calibrated to
+/// the paper's Table 8.
+///
+/// A ship turning ahead pivots about a point of its hull that has no drift; the drift at the
+/// centre of gravity is then `atan(xp / Rs)`, `xp` the pivot point's distance ahead of it, so
+/// the slope is `xp / Ls`. Ship-handling references put the pivot point between about a sixth
+/// and a third of the length aft of the bow (Crenshaw, Naval Shiphandling, 4th ed., 1975;
+/// Principles of Naval Architecture, 2nd rev., Vol. III, 1989, Controllability): `xp` between
+/// `Ls/6` and `Ls/3` ahead of a centre of gravity near midships, slopes from 9.55 to 19.1 deg.
+/// Paper Eq. 27's 20.25 deg lies just beyond the steep end. Fitted within that range to the
+/// paper's two USS Brown conditions (Table 8, Version A, 520 ft payed out: 12.825 kn at
+/// -0.81 deg/s, DH -25.10 deg; 12.798 kn at +1.022 deg/s, DH 31.21 deg), the least-squares
+/// value is the range's gentle end, the pivot a third of the length aft of the bow: the
+/// accurate mode then gives -25.60 and 32.11 deg (0.50 and 0.90 deg beyond the paper), where
+/// Eq. 27's constants give -29.06 and 36.19 deg. The rest is carried by the body lag (eta,
+/// 18.67 deg at the starboard condition), which the faired cable's normal drag sets: 0.036
+/// instead of the representative 0.05 would close it (-25.00 and 31.33 deg), but no published
+/// range for this fairing narrows the drag that far, so it stays representative.
+pub const CALIBRATED_DRIFT_SLOPE: f64 = 1.0 / 6.0;
+
+/// The default system's drift angle as `Ls/Rs` goes to zero [rad]: 0, as the pivot-point model
+/// and the second of Eq. 27's estimates have it (the first has 1.45 deg); fitted within
+/// [0, 1.45] deg together with [`CALIBRATED_DRIFT_SLOPE`], it goes to the bound.
+pub const CALIBRATED_DRIFT_INTERCEPT: f64 = 0.0;
+
 impl Ship {
     /// Tow point aft of the centre of gravity [m].
     pub fn towpoint_offset(&self) -> f64 {
@@ -759,8 +784,10 @@ impl TowedSystem {
                 // Paper Eq. 30: tow point at Ls/2 aft of the centre of gravity.
                 towpoint_aft_of_cg: None,
                 drift_model: DriftModel::Pna,
-                drift_angle_slope: None,
-                drift_angle_intercept: None,
+                // Paper Eq. 27's linear form, its constants calibrated to paper Table 8 within
+                // the pivot-point range (see CALIBRATED_DRIFT_SLOPE).
+                drift_angle_slope: Some(CALIBRATED_DRIFT_SLOPE),
+                drift_angle_intercept: Some(CALIBRATED_DRIFT_INTERCEPT),
                 // Paper Eq. 34: 10 ft between drum and water.
                 drum_to_water: 10.0 * FOOT,
             },
