@@ -23,19 +23,21 @@ pub enum TurnRateSource {
 /// The paper gives no values. The defaults are tuned against the time-domain model
 /// (docs/physics.md Sec. 8.3) by `towsim tune-filter` over the standard maneuvers (turn entry and
 /// exit, 10-20 kn, 200-600 ft, 0.25-1.0 deg/s, both directions) for the default system: worst
-/// DH error 2.98 deg (2.99 rounded as below; RMS 0.63 deg), against 9.30 deg (RMS 1.34 deg)
-/// with the provisional constants (0.3, 0.6, 0.15) and 44.3 deg (RMS 5.09 deg) unfiltered.
+/// DH error 2.25 deg (RMS 0.515 deg; the same rounded as below), against 9.03 deg (RMS
+/// 1.28 deg) with the provisional constants (0.3, 0.6, 0.15) and 39.5 deg (RMS 4.35 deg)
+/// unfiltered. (Before the default system's drift constants were calibrated to paper Table 8
+/// the tuned constants were 0.138, 0.551, 0.530; with the calibrated system they give 3.47 deg.)
 /// Stored in the metamodel file (keys `stage1`, `attack`, `release`), so that fast mode reads
 /// the constants tuned for its fit.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TurnFilterConstants {
-    /// Stage 1, linear low-pass: `tau1 = stage1 * scope / speed` (default 0.138).
+    /// Stage 1, linear low-pass: `tau1 = stage1 * scope / speed` (default 0.605).
     pub stage1: f64,
     /// Stage 2 while |r| grows (entering a turn, slow attack): `tau = attack * scope / speed`
-    /// (default 0.551).
+    /// (default 0.084).
     pub attack: f64,
     /// Stage 2 while |r| shrinks (leaving a turn, release): `tau = release * scope / speed`
-    /// (default 0.530: tuned, release is barely faster than attack).
+    /// (default 0.084: tuned, as fast as the attack).
     pub release: f64,
 }
 
@@ -44,9 +46,9 @@ impl Default for TurnFilterConstants {
         // `towsim tune-filter` on the default system, rounded to three digits (the rounding
         // moves the worst DH error by less than 0.01 deg).
         TurnFilterConstants {
-            stage1: 0.138,
-            attack: 0.551,
-            release: 0.530,
+            stage1: 0.605,
+            attack: 0.084,
+            release: 0.084,
         }
     }
 }

@@ -229,8 +229,8 @@ fn heading_quantised_to_1_deg_at_2_s_sampling_gives_a_smooth_dh() {
     // the largest change of DH between consecutive 0.2 s steps is under 0.75 deg and under a
     // twentieth of the unfiltered one (which jumps between straight tow and the envelope's
     // 1 deg/s turn, about 30 deg). The bound was set with the provisional constants (release
-    // 0.15 transit times, 3 s here); the tuned ones (stage 1 0.138, stage 2 0.551 / 0.530
-    // transit times, 2.8 s and 11 s here) pass it unchanged.
+    // 0.15 transit times, 3 s here); the tuned ones (stage 1 0.605, stage 2 0.084 / 0.084
+    // transit times, 12 s and 1.7 s here) pass it unchanged.
     let rate = 0.6; // deg/s
     let quantised = |t: f64| {
         let sampled_at = (t / 2.0).floor() * 2.0;
