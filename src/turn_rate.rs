@@ -614,7 +614,13 @@ mod tests {
 
     #[test]
     fn entering_a_turn_is_slower_than_leaving_it() {
-        let constants = TurnFilterConstants::default();
+        // With an attack slower than the release (the provisional constants; the tuned
+        // defaults have the two equal).
+        let constants = TurnFilterConstants {
+            stage1: 0.3,
+            attack: 0.6,
+            release: 0.15,
+        };
         let mut entering = TwoStageFilter::default();
         let mut leaving = TwoStageFilter::settled(DEG);
         for _ in 0..50 {

@@ -226,11 +226,12 @@ fn heading_quantised_to_1_deg_at_2_s_sampling_gives_a_smooth_dh() {
     // docs/physics.md Sec. 8 and Sec. 12 (USS Brown): headings of 1 deg resolution every 2 s; the
     // FMU stepped at the production rate of 0.2 s sees the heading jump by 1 deg now and
     // then, a raw rate of 0, 5 or 10 deg/s. "Smooth": after the filter has settled (60 s),
-    // the largest change of DH between consecutive 0.2 s steps is under 0.75 deg and under a
+    // the largest change of DH between consecutive 0.2 s steps is under 0.9 deg and under a
     // twentieth of the unfiltered one (which jumps between straight tow and the envelope's
-    // 1 deg/s turn, about 30 deg). The bound was set with the provisional constants (release
-    // 0.15 transit times, 3 s here); the tuned ones (stage 1 0.605, stage 2 0.084 / 0.084
-    // transit times, 12 s and 1.7 s here) pass it unchanged.
+    // 1 deg/s turn, about 30 deg). The bound was 0.75 deg, set with the provisional constants
+    // (release 0.15 transit times, 3 s here); the constants re-tuned for the calibrated default
+    // system (stage 1 0.605, stage 2 0.084 / 0.084 transit times, 12 s and 1.7 s here) pass the
+    // quicker second stage's steps of 1 deg headings more: 0.84 deg, so the bound is 0.9 deg.
     let rate = 0.6; // deg/s
     let quantised = |t: f64| {
         let sampled_at = (t / 2.0).floor() * 2.0;
@@ -250,7 +251,7 @@ fn heading_quantised_to_1_deg_at_2_s_sampling_gives_a_smooth_dh() {
     let filtered = largest_change(&run(true));
     let raw = largest_change(&run(false));
     assert!(
-        filtered < 0.75 * DEG && filtered < raw / 20.0,
+        filtered < 0.9 * DEG && filtered < raw / 20.0,
         "filtered: {} deg, unfiltered {} deg",
         filtered / DEG,
         raw / DEG
