@@ -77,39 +77,7 @@ enum Command {
     /// Calibrate to a sea-trial log: the static offset, the current and chosen system-file
     /// coefficients and filter constants, fitted to the logged body heading (format in
     /// docs/calibration.md).
-    Calibrate {
-        /// Trial log (CSV: `time [s]`, `ship.heading [deg]`, `ship.speed [kn]`,
-        /// `cablePayedOut [ft]`, `body.heading [deg]`, ...).
-        #[arg(long)]
-        trials: PathBuf,
-        /// Towed-system file (TOML) to start from; default: the built-in system.
-        #[arg(long)]
-        system: Option<PathBuf>,
-        /// What to fit, comma-separated: staticOffset, current (= current.speedDifference and
-        /// current.direction), filter.stage1|attack|release (fast mode), or system-file keys
-        /// such as cable.normal_drag_coefficient, each optionally with bounds KEY=LO:HI (SI).
-        #[arg(long, value_delimiter = ',', required = true)]
-        fit: Vec<String>,
-        /// The model run through the log.
-        #[arg(long, value_enum, default_value = "dynamic")]
-        mode: ModeChoice,
-        /// Metamodel file whose filter constants fast mode starts from; default: the built-in
-        /// constants.
-        #[arg(long)]
-        metamodel: Option<PathBuf>,
-        /// Largest number of optimiser iterations.
-        #[arg(long, default_value_t = 30)]
-        iterations: usize,
-        /// The calibrated system file to write.
-        #[arg(short, long)]
-        output: PathBuf,
-        /// The report (JSON) to write.
-        #[arg(long)]
-        report: Option<PathBuf>,
-        /// The picture (PNG) to write; default: the output's name with .png.
-        #[arg(long)]
-        plot: Option<PathBuf>,
-    },
+    Calibrate(CalibrateArgs),
     /// Write a synthetic trial log: the dynamic model through the paper's master maneuver
     /// (legs N, E, S, W; 360 deg turns both ways at 0.3, 0.6, 1 deg/s) at 15 kn with 520 ft
     /// payed out, an offset and a current, recorded as paper Table 6 (1 deg, 1 kn, 1 ft).
@@ -255,27 +223,7 @@ fn run(cli: Cli) -> Result<(), String> {
             output,
             evaluations,
         } => tune_filter(system, output, evaluations),
-        Command::Calibrate {
-            trials,
-            system,
-            fit,
-            mode,
-            metamodel,
-            iterations,
-            output,
-            report,
-            plot,
-        } => calibrate(CalibrateArgs {
-            trials,
-            system,
-            fit,
-            mode,
-            metamodel,
-            iterations,
-            output,
-            report,
-            plot,
-        }),
+        Command::Calibrate(args) => calibrate(args),
         Command::SyntheticTrial {
             system,
             static_offset,
@@ -329,15 +277,38 @@ fn load_system(path: Option<PathBuf>) -> Result<TowedSystem, String> {
 }
 
 /// The `calibrate` subcommand's arguments.
+#[derive(clap::Args)]
 struct CalibrateArgs {
+    /// Trial log (CSV: `time [s]`, `ship.heading [deg]`, `ship.speed [kn]`,
+    /// `cablePayedOut [ft]`, `body.heading [deg]`, ...).
+    #[arg(long)]
     trials: PathBuf,
+    /// Towed-system file (TOML) to start from; default: the built-in system.
+    #[arg(long)]
     system: Option<PathBuf>,
+    /// What to fit, comma-separated: staticOffset, current (= current.speedDifference and
+    /// current.direction), filter.stage1|attack|release (fast mode), or system-file keys
+    /// such as cable.normal_drag_coefficient, each optionally with bounds KEY=LO:HI (SI).
+    #[arg(long, value_delimiter = ',', required = true)]
     fit: Vec<String>,
+    /// The model run through the log.
+    #[arg(long, value_enum, default_value = "dynamic")]
     mode: ModeChoice,
+    /// Metamodel file whose filter constants fast mode starts from; default: the built-in
+    /// constants.
+    #[arg(long)]
     metamodel: Option<PathBuf>,
+    /// Largest number of optimiser iterations.
+    #[arg(long, default_value_t = 30)]
     iterations: usize,
+    /// The calibrated system file to write.
+    #[arg(short, long)]
     output: PathBuf,
+    /// The report (JSON) to write.
+    #[arg(long)]
     report: Option<PathBuf>,
+    /// The picture (PNG) to write; default: the output's name with .png.
+    #[arg(long)]
     plot: Option<PathBuf>,
 }
 
