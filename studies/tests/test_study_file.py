@@ -3,6 +3,7 @@ runs."""
 
 import copy
 import json
+import tomllib
 
 import pytest
 import tomli_w
@@ -194,3 +195,25 @@ def test_a_missing_scheduler_file_is_an_error_naming_it(fmu_path, tmp_path):
     assert done.returncode == 2
     assert f"--scheduler-file {missing}: no such file" in done.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_a_calibration_reports_estimates_load_as_towsim_calibrate_writes_them(interface, tmp_path):
+    # System-file values in the file's SI units whatever unit they name, an optional key the
+    # default system leaves out, and the filter constants, which no FMU parameter takes.
+    report = {"estimates": {
+        "staticOffset": {"value": 4.75, "unit": "deg", "interval95": [4.1, 5.4]},
+        "body.side_force_slope": {"value": -3.0, "unit": "1/rad", "interval95": [-3.5, -2.5]},
+        "ship.drift_angle_slope": {"value": 0.3, "unit": "rad", "interval95": [0.25, 0.35]},
+        "filter.attack": {"value": 0.5, "unit": "-", "interval95": [0.4, 0.6]},
+    }}
+    (tmp_path / "report.json").write_text(json.dumps(report))
+    path = tmp_path / "study.toml"
+    path.write_text(tomli_w.dumps(edit(uncertain={"calibration_report": "report.json"})))
+    study = load(path, interface)
+    assert {u.name: (u.target, u.distribution.nominal) for u in study.uncertain} == {
+        "body.side_force_slope": ("system", -3.0), "ship.drift_angle_slope": ("system", 0.3),
+        "staticOffset": ("fmu", pytest.approx(0.08290313946973066))}
+    assert study.uncertain[1].distribution.sd == pytest.approx(0.05 / 1.959963984540054)
+    assert any("filter.attack" in note and "not sampled" in note for note in study.notes)
+    written = tomllib.loads(study.system.with_values({"ship.drift_angle_slope": 0.31}))
+    assert written["ship"]["drift_angle_slope"] == 0.31

@@ -52,6 +52,8 @@ def main(argv=None) -> int:
     except StudyError as error:
         return fail(f"{arguments.study}:\n  " + "\n  ".join(error.problems))
 
+    for note in study.notes:
+        print(f"towsim-study: note: {note}", file=sys.stderr)
     with tempfile.TemporaryDirectory(prefix="towsim-study-") as directory:
         problems = preflight(study, interface, fmu_bytes, directory)
     if problems is None:

@@ -96,6 +96,7 @@ class Study:
     conditions: tuple
     uncertain: tuple
     parameters: dict  # FMU variable name -> value set at every run (SI, codes, booleans, text)
+    notes: tuple = ()  # what the study leaves out, said before it runs
 
     @property
     def steps(self) -> int:
@@ -162,7 +163,8 @@ def load(path, interface: Interface) -> Study:
 
     parameters = read_parameters(raw.get("parameters", {}), interface, here, problems)
     base = system if system is not None else BaseSystem.default()
-    uncertain = read_uncertain(raw.get("uncertain", {}), interface, base, here, problems)
+    notes = []
+    uncertain = read_uncertain(raw.get("uncertain", {}), interface, base, here, problems, notes)
     if mode == "fast":
         refit = [u.name for u in uncertain if u.target == "system" or u.name in FITTED_FOR]
         if refit:
@@ -178,7 +180,7 @@ def load(path, interface: Interface) -> Study:
     if system is None and any(u.target == "system" for u in uncertain):
         system = base
     return Study(str(path), mode, samples, seed, step, output_interval, system, maneuver, tuple(conditions),
-                 tuple(uncertain), parameters)
+                 tuple(uncertain), parameters, tuple(notes))
 
 
 def read_maneuver(table, here: Path, problems) -> dict:
@@ -375,7 +377,7 @@ def read_parameters(table, interface: Interface, here: Path, problems) -> dict:
     return out
 
 
-def read_uncertain(table, interface: Interface, base: BaseSystem, here: Path, problems) -> list:
+def read_uncertain(table, interface: Interface, base: BaseSystem, here: Path, problems, notes) -> list:
     if not isinstance(table, dict):
         problems.append(f"uncertain: expected a table, got {table!r}")
         return []
@@ -402,10 +404,14 @@ def read_uncertain(table, interface: Interface, base: BaseSystem, here: Path, pr
                 problems.append(f"{where}: {reason}")
                 continue
             target, quantity_of, unit = "fmu", variable.quantity, variable.unit
-        elif name in base.values:
+        elif name in base.keys:
             target, quantity_of, unit = "system", None, ""
+        elif source == "report" and name.startswith("filter."):
+            notes.append(f"{where}: the filter constants are fast mode's metamodel's, not FMU parameters: "
+                         "not sampled")
+            continue
         else:
-            known = list(base.values) + [v for v in interface.variables if not not_settable(v, interface.variables[v],
+            known = sorted(base.keys) + [v for v in interface.variables if not not_settable(v, interface.variables[v],
                                                                                            interface, sampled=True)]
             problems.append(f"{where}: neither a numeric key of {base.shown} nor an FMU parameter"
                             f"{suggest(name, known)}")
@@ -451,11 +457,13 @@ def value_converter(quantity_of):
 
 
 def report_converter(unit: str, quantity_of):
-    """SI from a report's value in `unit` (for system-file keys, any unit of the suffix tables)."""
+    """SI from a report's value in `unit`. A system-file key's value is in the file's SI unit,
+    whichever it names ("1/rad", "kg/m"), unless the unit is one of the suffixes (deg, kn, ft)."""
     if quantity_of is None:
-        matches = [q for q, units in SUFFIXES.items() if unit in units and q != "temperature"]
+        matches = [q for q in ("angle", "speed", "length", "angular rate", "force")
+                   if unit in SUFFIXES[q] and unit not in ("", "-")]
         if not matches:
-            raise UnitError(f"unknown unit '{unit}'")
+            return lambda value: float(value)
         quantity_of = matches[0]
     return lambda value: to_si(f"{value!r}{unit}" if unit not in ("", "-") else value, quantity_of)
 

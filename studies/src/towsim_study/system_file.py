@@ -31,6 +31,8 @@ class BaseSystem:
             raise SystemFileError(f"{shown}: not TOML: {error}") from None
         self.shown = shown
         self.values = dict(numeric_leaves(self.tree, ""))
+        # What a study may set: the numbers in the file and the optional keys it leaves out.
+        self.keys = set(self.values) | optional_keys(self.tree)
 
     @classmethod
     def default(cls) -> "BaseSystem":
@@ -57,6 +59,22 @@ class BaseSystem:
             container, last = locate(tree, key)
             container[last] = float(value)
         return tomli_w.dumps(tree)
+
+
+# Optional numeric keys the loader takes and `towsim default-system` leaves out when unset.
+OPTIONAL_SHIP_KEYS = ("towpoint_aft_of_cg", "drift_angle_slope", "drift_angle_intercept")
+OPTIONAL_LINE_KEYS = ("axial_stiffness",)
+
+
+def optional_keys(tree) -> set:
+    keys = set()
+    if isinstance(tree.get("ship"), dict):
+        keys |= {f"ship.{key}" for key in OPTIONAL_SHIP_KEYS}
+    lines = ["cable"] if isinstance(tree.get("cable"), dict) else []
+    trailing = tree.get("trailing")
+    if isinstance(trailing, list):
+        lines += [f"trailing[{i}]" for i, line in enumerate(trailing) if isinstance(line, dict)]
+    return keys | {f"{line}.{key}" for line in lines for key in OPTIONAL_LINE_KEYS}
 
 
 def numeric_leaves(node, prefix: str):
