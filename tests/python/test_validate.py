@@ -78,7 +78,7 @@ def test_real_variable_has_the_contract_causality_and_units(model, name):
 
 
 # The coded choices: Integers (libcosim and ecos ignore Enumerations), bounded by their codes,
-# each code named in the description (fmu-interface.md, Parameters).
+# each code named in the description (docs/interface.md Sec. 2.2).
 CHOICES = {
     "mode": {1: "fast", 2: "accurate", 3: "dynamic"},
     "turnRateSource": {1: "heading", 2: "yawRate"},
