@@ -2149,32 +2149,10 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("towsim-drum-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let mut system = TowedSystem::default_system();
-        system.cable = match system.cable {
-            crate::system::LineSpec::General {
-                name,
-                mass_per_length,
-                wet_weight_per_length,
-                normal_drag_width,
-                normal_drag_coefficient,
-                tangential_drag_diameter,
-                tangential_drag_coefficient,
-                normal_added_mass,
-                axial_stiffness,
-                ..
-            } => crate::system::LineSpec::General {
-                name,
-                length: 100.0,
-                mass_per_length,
-                wet_weight_per_length,
-                normal_drag_width,
-                normal_drag_coefficient,
-                tangential_drag_diameter,
-                tangential_drag_coefficient,
-                normal_added_mass,
-                axial_stiffness,
-            },
-            other => other,
-        };
+        match &mut system.cable {
+            crate::system::LineSpec::General { length, .. } => *length = 100.0,
+            other => panic!("the default cable is a general line, not {other:?}"),
+        }
         let path = dir.join("short.toml");
         std::fs::write(&path, system.to_toml_string()).unwrap();
         let (mut inst, messages) = instance();
