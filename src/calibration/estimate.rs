@@ -125,7 +125,25 @@ pub enum CalibrationError {
     /// The setup is not usable (what, in words).
     Setup(String),
     /// The model failed for the values tried.
-    Model(String),
+    Model(ModelFailure),
+}
+
+/// Why the model could not run for the values tried.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelFailure {
+    /// The values make a system the file checks refuse (what, in words).
+    System(String),
+    /// The run through the log failed.
+    Simulation(SimulationError),
+}
+
+impl std::fmt::Display for ModelFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ModelFailure::System(e) => write!(f, "{e}"),
+            ModelFailure::Simulation(e) => write!(f, "{e}"),
+        }
+    }
 }
 
 impl std::fmt::Display for CalibrationError {
@@ -184,17 +202,21 @@ impl Context<'_> {
     fn system_and_filter(
         &self,
         theta: &[f64],
-    ) -> Result<(TowedSystem, TurnFilterConstants), String> {
+    ) -> Result<(TowedSystem, TurnFilterConstants), ModelFailure> {
         let mut system = self.setup.system.clone();
         let mut filter = self.setup.filter;
         for (p, &v) in self.setup.parameters.iter().zip(theta) {
             match &p.key {
-                ParameterKey::System(key) => system = with_system_value(&system, key, v)?,
+                ParameterKey::System(key) => {
+                    system = with_system_value(&system, key, v).map_err(ModelFailure::System)?;
+                }
                 ParameterKey::Filter(which) => filter = with_filter_constant(filter, *which, v),
                 _ => {}
             }
         }
-        system.validate().map_err(|e| e.to_string())?;
+        system
+            .validate()
+            .map_err(|e| ModelFailure::System(e.to_string()))?;
         Ok((system, filter))
     }
 
@@ -204,7 +226,7 @@ impl Context<'_> {
     }
 
     /// The model's run for the values `theta` (cached).
-    fn simulation(&self, theta: &[f64]) -> Result<std::sync::Arc<Simulation>, String> {
+    fn simulation(&self, theta: &[f64]) -> Result<std::sync::Arc<Simulation>, ModelFailure> {
         let key: Vec<u64> = self
             .setup
             .parameters
@@ -218,7 +240,7 @@ impl Context<'_> {
         }
         let (system, filter) = self.system_and_filter(theta)?;
         let simulation = run_model(self.setup.mode, &system, filter, self.track, &self.log.time)
-            .map_err(|e| e.to_string())?;
+            .map_err(ModelFailure::Simulation)?;
         let simulation = std::sync::Arc::new(simulation);
         let mut cache = self.cache.lock().expect("cache");
         if cache.len() > 64 {
@@ -242,7 +264,7 @@ impl Context<'_> {
     }
 
     /// Residuals at the used rows for the values `theta` [rad].
-    fn residuals(&self, theta: &[f64]) -> Result<Vec<f64>, String> {
+    fn residuals(&self, theta: &[f64]) -> Result<Vec<f64>, ModelFailure> {
         let simulation = self.simulation(theta)?;
         Ok(residuals_of(
             self.log,
@@ -273,10 +295,10 @@ impl Context<'_> {
 
     /// Jacobian of the residuals in the values (columns: d residual / d value) at `theta`,
     /// the model runs of the columns in parallel.
-    fn jacobian(&self, theta: &[f64]) -> Result<DMatrix<f64>, String> {
+    fn jacobian(&self, theta: &[f64]) -> Result<DMatrix<f64>, ModelFailure> {
         use rayon::prelude::*;
         let base = self.residuals(theta)?;
-        let columns: Vec<Result<Vec<f64>, String>> = (0..theta.len())
+        let columns: Vec<Result<Vec<f64>, ModelFailure>> = (0..theta.len())
             .into_par_iter()
             .map(|j| {
                 let h = self.step(j, theta[j]);
@@ -374,7 +396,7 @@ pub fn worst(values: &[f64]) -> f64 {
 struct Problem<'a, 'b> {
     context: &'b Context<'a>,
     phi: DVector<f64>,
-    failure: &'b Mutex<Option<String>>,
+    failure: &'b Mutex<Option<ModelFailure>>,
 }
 
 impl Problem<'_, '_> {
@@ -388,7 +410,7 @@ impl Problem<'_, '_> {
             .collect()
     }
 
-    fn fail(&self, e: String) {
+    fn fail(&self, e: ModelFailure) {
         self.failure.lock().expect("failure").get_or_insert(e);
     }
 }
@@ -736,7 +758,7 @@ pub fn calibrate(
         .collect();
     let (system, filter) = context
         .system_and_filter(&theta)
-        .map_err(CalibrationError::Setup)?;
+        .map_err(|e| CalibrationError::Setup(e.to_string()))?;
     let after = context
         .simulation(&theta)
         .map_err(CalibrationError::Model)?;

@@ -17,7 +17,7 @@ pub mod simulate;
 pub mod synthetic;
 pub mod track;
 
-pub use estimate::{Calibration, CalibrationError, Progress, Setup, calibrate};
+pub use estimate::{Calibration, CalibrationError, ModelFailure, Progress, Setup, calibrate};
 pub use log::{LogError, TrialLog};
 pub use parameters::{Parameter, ParameterKey, parse_fit};
 pub use simulate::Mode;
