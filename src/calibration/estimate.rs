@@ -717,12 +717,12 @@ pub fn calibrate(
         .parameters
         .iter()
         .position(|p| p.key == ParameterKey::CurrentDirection);
-    if let Some(s) = speed {
-        if theta[s] < 0.0 {
-            theta[s] = -theta[s];
-            if let Some(d) = direction {
-                theta[d] += PI;
-            }
+    if let Some(s) = speed
+        && theta[s] < 0.0
+    {
+        theta[s] = -theta[s];
+        if let Some(d) = direction {
+            theta[d] += PI;
         }
     }
     if let Some(d) = direction {

@@ -275,20 +275,19 @@ impl TrialLog {
                     }
                     si
                 };
-                if k == 0 {
-                    if let Some(&last) = values[0].last() {
-                        if value <= last {
-                            return Err(err(
-                                line,
-                                column,
-                                format!(
-                                    "time {cell} is not after the previous row's ({} in the \
+                if k == 0
+                    && let Some(&last) = values[0].last()
+                    && value <= last
+                {
+                    return Err(err(
+                        line,
+                        column,
+                        format!(
+                            "time {cell} is not after the previous row's ({} in the \
                                      column's unit): rows must be in time order",
-                                    last / factor
-                                ),
-                            ));
-                        }
-                    }
+                            last / factor
+                        ),
+                    ));
                 }
                 values[k].push(value);
             }

@@ -44,10 +44,10 @@ pub fn write_plot(calibration: &Calibration, log: &TrialLog, path: &Path) -> Res
                 continue;
             }
             let w = wrapped(v);
-            if let Some(l) = last {
-                if (w - l).abs() > 180.0 {
-                    out.push(Vec::new());
-                }
+            if let Some(l) = last
+                && (w - l).abs() > 180.0
+            {
+                out.push(Vec::new());
             }
             out.last_mut().expect("one").push((t[i], w));
             last = Some(w);
