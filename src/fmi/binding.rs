@@ -8,15 +8,8 @@ use crate::simulation::parameters::HeadingDifferenceModel;
 use crate::simulation::{Mode, OutputStatus, RangeError, Variables};
 use crate::turn_rate::TurnRateSource;
 
-/// One variable's value, as FMI types it.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Value {
-    Real(f64),
-    /// Integers and the coded choices.
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
+/// One variable's value, as FMI types it (the generic layer's).
+pub use fmi_layer::variables::Value;
 
 /// The value of variable `id`.
 pub fn get(v: &Variables, id: VarId) -> Value {

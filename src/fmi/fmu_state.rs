@@ -2,6 +2,7 @@
 //! format.
 //!
 //! ```text
+//! the generic layer's frame (fmi_layer::state_format), magic "TOWSIMFS":
 //! magic "TOWSIMFS" (8 bytes) | format version u32 | body length u64 | body | checksum u64
 //! checksum: FNV-1a 64 of every byte before it (magic, version, length and body)
 //! body: machine state u8
@@ -25,17 +26,21 @@
 use super::binding::{self, Value};
 use super::state_machine::MachineState;
 use super::variables::{VARIABLES, ValueType};
-use crate::digest::fnv1a;
 use crate::simulation::{Snapshot, Variables};
 use crate::snapshot::{Reader, SnapshotError, Writer};
+use fmi_layer::state_format::Format;
 
 /// First bytes of every serialized state.
 pub const MAGIC: &[u8; 8] = b"TOWSIMFS";
 /// The format version written (4: the checksum was added; 5: the simulation's state written
 /// by its parts, without the unused stop time and has-solution flag).
 pub const FORMAT_VERSION: u32 = 5;
-const HEADER_LEN: usize = 8 + 4 + 8;
-const CHECKSUM_LEN: usize = 8;
+/// The frame of the towed system's states.
+const FORMAT: Format = Format {
+    magic: MAGIC,
+    version: FORMAT_VERSION,
+    product: "towsim",
+};
 
 /// Longest string variable a state may hold [bytes].
 const MAX_STRING_BYTES: usize = 4096;
@@ -100,15 +105,7 @@ pub fn serialize(state: &ModelState) -> Vec<u8> {
     w.bool(state.initial_outputs_current);
     state.simulation.write_state(&mut w);
 
-    let body = w.into_bytes();
-    let mut out = Vec::with_capacity(HEADER_LEN + body.len() + CHECKSUM_LEN);
-    out.extend_from_slice(MAGIC);
-    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&(body.len() as u64).to_le_bytes());
-    out.extend_from_slice(&body);
-    let checksum = fnv1a(&out);
-    out.extend_from_slice(&checksum.to_le_bytes());
-    out
+    FORMAT.frame(&w.into_bytes())
 }
 
 /// The state from bytes written by [`serialize`]; a message saying what is wrong otherwise.
@@ -118,49 +115,9 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
     Ok(state)
 }
 
-/// The body of `bytes` after the header and checksum checks.
-fn body(bytes: &[u8]) -> Result<&[u8], String> {
-    if bytes.len() < HEADER_LEN || &bytes[..8] != MAGIC {
-        return Err("not a towsim FMU state (wrong magic number)".into());
-    }
-    let version = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]);
-    if version < FORMAT_VERSION {
-        return Err(format!(
-            "FMU state format version {version} was written by an older towsim and is not \
-             supported (allowed: {FORMAT_VERSION}); save the state again with this FMU"
-        ));
-    }
-    if version != FORMAT_VERSION {
-        return Err(format!(
-            "FMU state format version {version} is not supported (allowed: {FORMAT_VERSION})"
-        ));
-    }
-    let mut length = [0; 8];
-    length.copy_from_slice(&bytes[12..20]);
-    let length = u64::from_le_bytes(length);
-    let expected = (HEADER_LEN + CHECKSUM_LEN) as u64;
-    if Some(bytes.len() as u64) != length.checked_add(expected) {
-        return Err(format!(
-            "FMU state length {} bytes does not match its header ({HEADER_LEN} + {length} + \
-             {CHECKSUM_LEN} bytes)",
-            bytes.len(),
-        ));
-    }
-    let (content, checksum) = bytes.split_at(bytes.len() - CHECKSUM_LEN);
-    let stored = u64::from_le_bytes(checksum.try_into().expect("8 bytes"));
-    let computed = fnv1a(content);
-    if stored != computed {
-        return Err(format!(
-            "FMU state checksum {stored:016x} does not match its content ({computed:016x}): \
-             the bytes were changed after fmi2SerializeFMUstate wrote them"
-        ));
-    }
-    Ok(&content[HEADER_LEN..])
-}
-
 /// The state the bytes hold, checked for integrity and structure.
 fn read(bytes: &[u8]) -> Result<ModelState, String> {
-    let mut r = Reader::new(body(bytes)?);
+    let mut r = Reader::new(FORMAT.body(bytes)?);
     let text = |e: SnapshotError| e.to_string();
     let code = r.u8().map_err(text)?;
     let machine = MachineState::from_code(code)
@@ -237,11 +194,13 @@ pub fn check_values(state: &ModelState) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::digest::fnv1a;
     use crate::fmi::Status;
     use crate::fmi::instance::Instance;
     use crate::fmi::variables::{
         Causality, MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST, SOURCE_YAW_RATE, VarId,
     };
+    use fmi_layer::state_format::{CHECKSUM_LEN, HEADER_LEN};
     use std::path::PathBuf;
 
     const MODES: [i32; 3] = [MODE_FAST, MODE_ACCURATE, MODE_DYNAMIC];

@@ -9,23 +9,24 @@
 
 use super::binding::{self, Value};
 pub use super::fmu_state::ModelState;
-use super::state_machine::{Call, MachineState, is_allowed, may_set};
+use super::state_machine::{Call, MachineState, check_experiment, check_settable, check_step};
 use super::variables::{self, Causality, ValueType, VarId, Variable};
 use super::{LogCategory, Status};
 use crate::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE};
 use crate::simulation::{Event, EventKind, Failure, RangeError, Report, Simulation};
+use fmi_layer::fmi2::Fmi2Model;
+use fmi_layer::logger::Logger;
 use std::path::PathBuf;
 
 /// Receives each log message: status, category name, message.
-pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
+pub use fmi_layer::logger::LogSink;
 
 /// One FMU instance.
 pub struct Instance {
     /// `instanceName` of fmi2Instantiate.
     name: String,
-    logger: Option<LogSink>,
-    /// Enabled log categories, by [`LogCategory`] index.
-    enabled: [bool; 6],
+    /// The importer's logger and the enabled categories.
+    logger: Logger,
     /// Place in the calling sequence.
     machine: MachineState,
     /// `startTime` of fmi2SetupExperiment [s].
@@ -62,8 +63,7 @@ impl Instance {
     ) -> Instance {
         Instance {
             name: name.to_string(),
-            logger,
-            enabled: [true, true, true, debug_logging, debug_logging, false],
+            logger: Logger::new(logger, debug_logging),
             machine: MachineState::Instantiated,
             start_time: 0.0,
             initial_outputs_current: false,
@@ -89,26 +89,17 @@ impl Instance {
     /// Whether a message under `category` would reach the logger (so that a message is only
     /// formatted when it will be read).
     pub fn logs(&self, category: LogCategory) -> bool {
-        self.logger.is_some()
-            && (self.enabled[category as usize] || self.enabled[LogCategory::All as usize])
+        self.logger.logs(category)
     }
 
     /// Logs `message` under `category` if that category (or logAll) is enabled.
     pub fn log(&self, status: Status, category: LogCategory, message: &str) {
-        if let (true, Some(logger)) = (self.logs(category), &self.logger) {
-            logger(status, category.name(), message);
-        }
+        self.logger.log(status, category, message);
     }
 
     /// Logs `message` as an error and returns [`Status::Error`].
     pub fn error(&self, message: &str) -> Status {
-        self.log(Status::Error, LogCategory::StatusError, message);
-        Status::Error
-    }
-
-    fn warning(&self, message: &str) -> Status {
-        self.log(Status::Warning, LogCategory::StatusWarning, message);
-        Status::Warning
+        self.logger.error(message)
     }
 
     /// Logs each event under its category; [`Status::Warning`] if one is a warning.
@@ -142,100 +133,24 @@ impl Instance {
     /// Checks that `call` is allowed now; logs and gives [`Status::Error`] if not. Every
     /// exported function goes through here first.
     pub fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
-        if is_allowed(call, self.machine) {
-            Ok(())
-        } else if self.machine == MachineState::Fatal {
-            // fmi2Fatal sticks (FMI 2.0.4 Sec. 2.1.3): only fmi2FreeInstance is left.
-            self.log(
-                Status::Fatal,
-                LogCategory::StatusFatal,
-                &format!(
-                    "{function}: the instance returned fmi2Fatal before and cannot continue \
-                     (allowed: fmi2FreeInstance)"
-                ),
-            );
-            Err(Status::Fatal)
-        } else {
-            Err(self.error(&format!(
-                "{function} is not allowed in state {:?}",
-                self.machine
-            )))
-        }
+        super::state_machine::check_call(self.machine, &self.logger, call, function)
     }
 
     /// Moves to the error or fatal state after a call returned `status`.
     pub fn after_call(&mut self, status: Status) {
-        if self.machine == MachineState::Fatal {
-            return;
-        }
-        match status {
-            Status::Error => self.machine = MachineState::Error,
-            Status::Fatal => self.machine = MachineState::Fatal,
-            _ => {}
-        }
+        self.machine = self.machine.after(status);
     }
 
-    /// fmi2SetDebugLogging (FMI 2.0 Sec. 2.1.5). With no categories, every category goes on or
-    /// off. With categories and `logging_on`, exactly the named ones are on afterwards (the
-    /// status categories too: an importer that names only `logEvents` gets only those); with
-    /// categories and not `logging_on`, the named ones go off and the others stay as they were.
-    /// Names that are not categories are skipped with a warning that names them, given before
-    /// the known ones are applied (so that switching `logStatusWarning` off in the same call
-    /// cannot hide it); the known ones still take effect, and a call naming none changes
-    /// nothing.
+    /// fmi2SetDebugLogging (FMI 2.0 Sec. 2.1.5), as [`Logger::set_debug_logging`] says.
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
-        if categories.is_empty() {
-            self.enabled = [logging_on; 6];
-            return Status::Ok;
-        }
-        let unknown: Vec<&str> = categories
-            .iter()
-            .copied()
-            .filter(|name| LogCategory::from_name(name).is_none())
-            .collect();
-        let status = if unknown.is_empty() {
-            Status::Ok
-        } else {
-            let allowed: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
-            self.warning(&format!(
-                "fmi2SetDebugLogging: unknown log categor{} {} skipped (allowed: {}); the \
-                 others are applied",
-                if unknown.len() == 1 { "y" } else { "ies" },
-                unknown
-                    .iter()
-                    .map(|name| format!("'{name}'"))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-                allowed.join(", ")
-            ))
-        };
-        let known: Vec<LogCategory> = categories
-            .iter()
-            .filter_map(|name| LogCategory::from_name(name))
-            .collect();
-        // Only unknown names change nothing: a misspelt category must not silence the rest.
-        if logging_on && !known.is_empty() {
-            self.enabled = [false; 6];
-        }
-        for category in known {
-            self.enabled[category as usize] = logging_on;
-        }
-        status
+        self.logger.set_debug_logging(logging_on, categories)
     }
 
     /// fmi2SetupExperiment. The stop time is checked and otherwise not used: the FMU runs
     /// for as long as it is stepped.
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
-        if !start_time.is_finite() {
-            return self.error(&format!(
-                "fmi2SetupExperiment: startTime = {start_time} s is not a finite number"
-            ));
-        }
-        if let Some(stop) = stop_time.filter(|s| !(s.is_finite() && *s >= start_time)) {
-            return self.error(&format!(
-                "fmi2SetupExperiment: stopTime = {stop} s is outside the allowed range \
-                 [startTime = {start_time} s, inf)"
-            ));
+        if let Err(message) = check_experiment(start_time, stop_time) {
+            return self.error(&message);
         }
         self.start_time = start_time;
         self.simulation.set_time(start_time);
@@ -290,17 +205,8 @@ impl Instance {
         value_reference: u32,
         value_type: ValueType,
     ) -> Result<&'static Variable, Status> {
-        match variables::by_value_reference(value_reference) {
-            Some(v) if v.value_type == value_type => Ok(v),
-            Some(v) => Err(self.error(&format!(
-                "value reference {value_reference} is {} of type {:?}, not {value_type:?}",
-                v.name, v.value_type
-            ))),
-            None => Err(self.error(&format!(
-                "value reference {value_reference} is unknown (allowed: the valueReferences of \
-                 modelDescription.xml)"
-            ))),
-        }
+        fmi_layer::variables::lookup(variables::VARIABLES, value_reference, value_type)
+            .map_err(|message| self.error(&message))
     }
 
     /// The value of `value_reference` of `value_type`, the outputs brought up to date first
@@ -371,17 +277,7 @@ impl Instance {
 
     /// Whether `variable` may be set now; logs why not.
     fn check_settable(&self, variable: &Variable) -> Result<(), Status> {
-        if may_set(variable, self.machine) {
-            return Ok(());
-        }
-        let why = match (variable.causality, self.machine) {
-            (Causality::Output, _) => "it is an output".to_string(),
-            (Causality::Parameter, MachineState::StepComplete) => {
-                "it is a fixed parameter and initialization has ended".to_string()
-            }
-            (_, state) => format!("nothing may be set in state {state:?}"),
-        };
-        Err(self.error(&format!("{} cannot be set: {why}", variable.name)))
+        check_settable(variable, self.machine).map_err(|message| self.error(&message))
     }
 
     /// fmi2SetXXX for one value reference of `value_type`: settable now, and `check` passes.
@@ -523,17 +419,8 @@ impl Instance {
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
         let t = current_communication_point;
         let h = step_size;
-        if !(h.is_finite() && h > 0.0) {
-            return self.error(&format!(
-                "fmi2DoStep: communicationStepSize = {h} s is outside the allowed range (0, inf) s"
-            ));
-        }
-        let last = self.simulation.time();
-        if !t.is_finite() || (t - last).abs() > 1e-9 * last.abs().max(1.0) {
-            return self.error(&format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} s does not continue the last step, \
-                 which ended at {last} s (allowed: {last} s within 1e-9 relative)"
-            ));
+        if let Err(message) = check_step(t, h, self.simulation.time()) {
+            return self.error(&message);
         }
         let result = self.simulation.step(t, h);
         self.conclude(result)
@@ -593,6 +480,120 @@ impl Instance {
             }
         }
         Ok(())
+    }
+}
+
+/// The towed system as the generic FMI 2.0 functions drive it (`super::ffi` exports them).
+impl Fmi2Model for Instance {
+    type State = ModelState;
+
+    const WITHOUT_RESOURCES: &'static str = "relative systemFile paths cannot be found";
+
+    fn guid() -> &'static str {
+        super::model_description::guid()
+    }
+
+    fn instantiate(
+        name: &str,
+        resource_dir: Option<PathBuf>,
+        logger: Option<LogSink>,
+        debug_logging: bool,
+    ) -> Self {
+        Instance::new(name, resource_dir, logger, debug_logging)
+    }
+
+    fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
+        Instance::check_call(self, call, function)
+    }
+
+    fn after_call(&mut self, status: Status) {
+        Instance::after_call(self, status)
+    }
+
+    fn log(&self, status: Status, category: LogCategory, message: &str) {
+        Instance::log(self, status, category, message)
+    }
+
+    fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
+        Instance::set_debug_logging(self, logging_on, categories)
+    }
+
+    fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
+        Instance::setup_experiment(self, start_time, stop_time)
+    }
+
+    fn enter_initialization_mode(&mut self) -> Status {
+        Instance::enter_initialization_mode(self)
+    }
+
+    fn exit_initialization_mode(&mut self) -> Status {
+        Instance::exit_initialization_mode(self)
+    }
+
+    fn terminate(&mut self) -> Status {
+        Instance::terminate(self)
+    }
+
+    fn reset(&mut self) -> Status {
+        Instance::reset(self)
+    }
+
+    fn get_real(&mut self, value_reference: u32) -> Result<f64, Status> {
+        Instance::get_real(self, value_reference)
+    }
+
+    fn get_integer(&mut self, value_reference: u32) -> Result<i32, Status> {
+        Instance::get_integer(self, value_reference)
+    }
+
+    fn get_boolean(&mut self, value_reference: u32) -> Result<bool, Status> {
+        Instance::get_boolean(self, value_reference)
+    }
+
+    fn get_string(&mut self, value_reference: u32) -> Result<String, Status> {
+        Instance::get_string(self, value_reference)
+    }
+
+    fn set_real(&mut self, value_reference: u32, value: f64) -> Status {
+        Instance::set_real(self, value_reference, value)
+    }
+
+    fn set_integer(&mut self, value_reference: u32, value: i32) -> Status {
+        Instance::set_integer(self, value_reference, value)
+    }
+
+    fn set_boolean(&mut self, value_reference: u32, value: bool) -> Status {
+        Instance::set_boolean(self, value_reference, value)
+    }
+
+    fn set_string(&mut self, value_reference: u32, value: &str) -> Status {
+        Instance::set_string(self, value_reference, value)
+    }
+
+    fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
+        Instance::do_step(self, current_communication_point, step_size)
+    }
+
+    fn time(&self) -> f64 {
+        Instance::time(self)
+    }
+
+    fn get_state(&self) -> ModelState {
+        Instance::get_state(self)
+    }
+
+    fn set_state(&mut self, state: &ModelState) -> Status {
+        Instance::set_state(self, state)
+    }
+
+    fn serialize_state(state: &ModelState) -> Vec<u8> {
+        super::fmu_state::serialize(state)
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<ModelState, String> {
+        let state = super::fmu_state::deserialize(bytes)?;
+        self.check_state(&state)?;
+        Ok(state)
     }
 }
 

@@ -27,60 +27,9 @@ pub mod saved_states;
 pub mod state_machine;
 pub mod variables;
 
-/// `fmi2Status`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-#[repr(i32)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
-}
-
-/// The log categories of the modelDescription (same order as
-/// [`variables::LOG_CATEGORIES`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum LogCategory {
-    StatusWarning,
-    StatusError,
-    StatusFatal,
-    Events,
-    Solver,
-    All,
-}
-
-impl LogCategory {
-    pub const ALL: [LogCategory; 6] = [
-        LogCategory::StatusWarning,
-        LogCategory::StatusError,
-        LogCategory::StatusFatal,
-        LogCategory::Events,
-        LogCategory::Solver,
-        LogCategory::All,
-    ];
-
-    /// The name the importer sees.
-    pub fn name(self) -> &'static str {
-        variables::LOG_CATEGORIES[self as usize].0
-    }
-
-    /// The category named `name`, if any.
-    pub fn from_name(name: &str) -> Option<LogCategory> {
-        Self::ALL.into_iter().find(|c| c.name() == name)
-    }
-
-    /// The category a message of `status` is logged under.
-    pub fn for_status(status: Status) -> LogCategory {
-        match status {
-            Status::Warning => LogCategory::StatusWarning,
-            Status::Error | Status::Discard => LogCategory::StatusError,
-            Status::Fatal => LogCategory::StatusFatal,
-            Status::Ok | Status::Pending => LogCategory::Events,
-        }
-    }
-}
+/// `fmi2Status` and the log categories: the generic layer's, shared by every FMU of the
+/// workspace.
+pub use fmi_layer::{LogCategory, Status};
 
 /// The `modelIdentifier`: the shared library's name inside the FMU.
 pub const MODEL_IDENTIFIER: &str = "TowedSystem";

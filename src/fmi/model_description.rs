@@ -12,14 +12,12 @@
 //! interface does, and the same sources always give the same file.
 
 use super::MODEL_IDENTIFIER;
-use super::variables::{
-    Causality, Initial, LOG_CATEGORIES, Start, UNITS, Unit, VARIABLES, ValueType, Variability,
-    Variable,
-};
-use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, Event};
-use std::io;
+use super::variables::{LOG_CATEGORIES, UNITS, VARIABLES, VarId};
+use fmi_layer::fmi2::model_description::{Description, guid_and_xml};
 use std::sync::LazyLock;
+
+/// The guid's hash, shared with the FMI 3.0 instantiation token.
+pub(super) use fmi_layer::digest::guid_of;
 
 /// Where the committed copy lives, relative to the crate root.
 pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
@@ -27,304 +25,43 @@ pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
 /// DefaultExperiment: start, stop, step [s] (the production system's 0.2 s data rate).
 pub(super) const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 600.0, 0.2);
 
+/// What the towed system's modelDescription is written from: the variable table.
+fn description() -> Description<VarId> {
+    let version = env!("CARGO_PKG_VERSION");
+    Description {
+        model_identifier: MODEL_IDENTIFIER,
+        description: env!("CARGO_PKG_DESCRIPTION"),
+        version,
+        license: env!("CARGO_PKG_LICENSE"),
+        generation_tool: format!("towsim {version} (src/fmi/model_description.rs)"),
+        units: UNITS,
+        log_categories: LOG_CATEGORIES,
+        default_experiment: DEFAULT_EXPERIMENT,
+        variables: VARIABLES,
+    }
+}
+
+/// The guid and the generated modelDescription.xml.
+fn generated() -> &'static (String, String) {
+    static GENERATED: LazyLock<(String, String)> = LazyLock::new(|| guid_and_xml(&description()));
+    &GENERATED
+}
+
 /// The generated modelDescription.xml.
 pub fn model_description() -> &'static str {
-    static XML: LazyLock<String> = LazyLock::new(|| {
-        let unsigned = write_xml("").expect("writing XML to memory cannot fail");
-        write_xml(&guid_of(&unsigned)).expect("writing XML to memory cannot fail")
-    });
-    &XML
+    &generated().1
 }
 
 /// The guid in [`model_description`], which fmi2Instantiate checks.
 pub fn guid() -> &'static str {
-    static GUID: LazyLock<String> =
-        LazyLock::new(|| guid_of(&write_xml("").expect("writing XML to memory cannot fail")));
-    &GUID
-}
-
-/// FNV-1a, 128 bits, of `text`, written as `{8-4-4-4-12}` hex digits. (The standard
-/// algorithm in four lines; the `fnv` crate has only the 64-bit variant, and std's hasher is
-/// not stable across Rust releases.)
-pub(super) fn guid_of(text: &str) -> String {
-    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
-    const PRIME: u128 = 0x0000000001000000000000000000013b;
-    let h = text
-        .bytes()
-        .fold(OFFSET, |h, b| (h ^ b as u128).wrapping_mul(PRIME));
-    let hex = format!("{h:032x}");
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    )
-}
-
-pub(super) fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    }
-}
-
-pub(super) fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-/// The 1-based modelDescription index of `v`.
-fn index_of(v: &Variable) -> usize {
-    v.id.index() + 1
-}
-
-fn indices(ids: &[super::variables::VarId]) -> String {
-    let mut list: Vec<usize> = ids.iter().map(|id| id.index() + 1).collect();
-    list.sort_unstable();
-    list.iter()
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
-fn write_xml(guid: &str) -> io::Result<String> {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let version = env!("CARGO_PKG_VERSION");
-    let tool = format!("towsim {version} (src/fmi/model_description.rs)");
-    w.create_element("fmiModelDescription")
-        .with_attributes([
-            ("fmiVersion", "2.0"),
-            ("modelName", MODEL_IDENTIFIER),
-            ("guid", guid),
-            ("description", env!("CARGO_PKG_DESCRIPTION")),
-            ("version", version),
-            ("license", env!("CARGO_PKG_LICENSE")),
-            ("generationTool", tool.as_str()),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
-        ])
-        .write_inner_content(|w| {
-            write_co_simulation(w)?;
-            write_units(w, UNITS)?;
-            write_log_categories(w)?;
-            let (start, stop, step) = DEFAULT_EXPERIMENT;
-            w.create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", start.to_string().as_str()),
-                    ("stopTime", stop.to_string().as_str()),
-                    ("stepSize", step.to_string().as_str()),
-                ])
-                .write_empty()?;
-            write_variables(w)?;
-            write_structure(w)
-        })?;
-    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-    text.push('\n');
-    Ok(text)
-}
-
-fn write_co_simulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("CoSimulation")
-        .with_attributes([
-            ("modelIdentifier", MODEL_IDENTIFIER),
-            ("needsExecutionTool", "false"),
-            ("canHandleVariableCommunicationStepSize", "true"),
-            ("canInterpolateInputs", "false"),
-            ("maxOutputDerivativeOrder", "0"),
-            ("canBeInstantiatedOnlyOncePerProcess", "false"),
-            // The FMU allocates with Rust's allocator, never through the callbacks.
-            ("canNotUseMemoryManagementFunctions", "true"),
-            ("canGetAndSetFMUstate", "true"),
-            ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "false"),
-        ])
-        .write_empty()?;
-    Ok(())
-}
-
-/// `UnitDefinitions` with `units` (the same element in FMI 2.0 and 3.0).
-pub(super) fn write_units(w: &mut Writer<Vec<u8>>, units: &[Unit]) -> io::Result<()> {
-    w.create_element("UnitDefinitions")
-        .write_inner_content(|w| {
-            for unit in units {
-                w.create_element("Unit")
-                    .with_attribute(("name", unit.name))
-                    .write_inner_content(|w| {
-                        let exponents = [
-                            ("kg", unit.kg),
-                            ("m", unit.m),
-                            ("s", unit.s),
-                            ("K", unit.kelvin),
-                            ("rad", unit.rad),
-                        ];
-                        let attributes: Vec<(&str, String)> = exponents
-                            .iter()
-                            .filter(|(_, e)| *e != 0)
-                            .map(|(n, e)| (*n, e.to_string()))
-                            .collect();
-                        w.create_element("BaseUnit")
-                            .with_attributes(attributes.iter().map(|(n, e)| (*n, e.as_str())))
-                            .write_empty()?;
-                        for display in unit.display {
-                            let factor = display.factor.to_string();
-                            let offset = display.offset.to_string();
-                            let mut element = w
-                                .create_element("DisplayUnit")
-                                .with_attribute(("name", display.name))
-                                .with_attribute(("factor", factor.as_str()));
-                            if display.offset != 0.0 {
-                                element = element.with_attribute(("offset", offset.as_str()));
-                            }
-                            element.write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
-    Ok(())
-}
-
-/// `LogCategories` (the same element in FMI 2.0 and 3.0).
-pub(super) fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("LogCategories").write_inner_content(|w| {
-        for (name, description) in LOG_CATEGORIES {
-            w.create_element("Category")
-                .with_attributes([("name", *name), ("description", *description)])
-                .write_empty()?;
-        }
-        Ok(())
-    })?;
-    Ok(())
-}
-
-fn write_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("ModelVariables")
-        .write_inner_content(|w| {
-            for v in VARIABLES {
-                let vr = v.value_reference.to_string();
-                let description = match v.choice {
-                    Some(choice) => choice.description(),
-                    None => v.description.to_string(),
-                };
-                let mut element = w.create_element("ScalarVariable").with_attributes([
-                    ("name", v.name),
-                    ("valueReference", vr.as_str()),
-                    ("description", description.as_str()),
-                    ("causality", causality(v.causality)),
-                    ("variability", variability(v.variability)),
-                ]);
-                match v.initial {
-                    Some(Initial::Exact) => element = element.with_attribute(("initial", "exact")),
-                    Some(Initial::Calculated) => {
-                        element = element.with_attribute(("initial", "calculated"))
-                    }
-                    None => {}
-                }
-                element.write_inner_content(|w| write_type_element(w, v))?;
-            }
-            Ok(())
-        })?;
-    Ok(())
-}
-
-fn write_type_element(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
-    let tag = match v.value_type {
-        ValueType::Real => "Real",
-        ValueType::Integer => "Integer",
-        ValueType::Boolean => "Boolean",
-        ValueType::String => "String",
-    };
-    let mut attributes: Vec<(&str, String)> = Vec::new();
-    if let Some(unit) = v.unit {
-        attributes.push(("unit", unit.to_string()));
-    }
-    if let Some(display) = v.display_unit {
-        attributes.push(("displayUnit", display.to_string()));
-    }
-    match v.start {
-        Some(Start::Real(x)) => attributes.push(("start", x.to_string())),
-        Some(Start::Integer(i)) => attributes.push(("start", i.to_string())),
-        Some(Start::Boolean(b)) => attributes.push(("start", b.to_string())),
-        Some(Start::String(s)) => attributes.push(("start", s.to_string())),
-        None => {}
-    }
-    // FMI 2.0 Sec. 2.2.7: min and max of an Integer are integers.
-    let bound = |x: f64| match v.value_type {
-        ValueType::Integer => (x as i32).to_string(),
-        _ => x.to_string(),
-    };
-    if let Some(min) = v.min {
-        attributes.push(("min", bound(min)));
-    }
-    if let Some(max) = v.max {
-        attributes.push(("max", bound(max)));
-    }
-    w.create_element(tag)
-        .with_attributes(attributes.iter().map(|(n, x)| (*n, x.as_str())))
-        .write_empty()?;
-    Ok(())
-}
-
-fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let outputs: Vec<&Variable> = VARIABLES
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .collect();
-    w.create_element("ModelStructure")
-        .write_inner_content(|w| {
-            // An output changes only in fmi2DoStep (from the inputs the step started with):
-            // no output depends directly on an input, so none closes an algebraic loop
-            // through a master's connections (FMI 2.0 Sec. 2.2.8: an empty list).
-            w.create_element("Outputs").write_inner_content(|w| {
-                for v in &outputs {
-                    write_unknown(w, v, &[])?;
-                }
-                Ok(())
-            })?;
-            // FMI 2.0 Sec. 2.2.8: for Co-Simulation, the outputs with initial = approx or
-            // calculated (no calculated parameters, no states here).
-            w.create_element("InitialUnknowns")
-                .write_inner_content(|w| {
-                    for v in outputs
-                        .iter()
-                        .filter(|v| v.initial == Some(Initial::Calculated))
-                    {
-                        write_unknown(w, v, v.initial_depends_on)?;
-                    }
-                    Ok(())
-                })?;
-            Ok(())
-        })?;
-    Ok(())
-}
-
-fn write_unknown(
-    w: &mut Writer<Vec<u8>>,
-    v: &Variable,
-    depends_on: &[super::variables::VarId],
-) -> io::Result<()> {
-    let index = index_of(v).to_string();
-    w.create_element("Unknown")
-        .with_attributes([
-            ("index", index.as_str()),
-            ("dependencies", indices(depends_on).as_str()),
-        ])
-        .write_empty()?;
-    Ok(())
+    &generated().0
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::variables::Causality;
+    use quick_xml::events::Event;
     use std::collections::HashMap;
     use std::path::Path;
 

@@ -9,35 +9,17 @@
 //! TOWSIM_BLESS=1 cargo test -p towsim --lib osp_model_description
 //! ```
 
-use super::variables::{UNITS, VarId};
-use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, Event};
-use std::io;
+use super::variables::{UNITS, VARIABLES, VarId};
 
 /// Where the committed copy lives, relative to the crate root.
 pub const COMMITTED_PATH: &str = "modelDescription/OspModelDescription.xml";
 
-/// The OSP-IS 1.0 namespace.
-const NAMESPACE: &str = "https://open-simulation-platform.com/OspModelDescription/1.0.0";
-
-/// One OSP-IS variable group: its type (the element name, a quantity of the OSP ontology), a
-/// name unique in the file, and its variables (a vector's components in order); or, for a
-/// `Generic` group, the groups inside it.
-#[derive(Debug, Clone, Copy)]
-pub struct Group {
-    pub kind: &'static str,
-    pub name: &'static str,
-    pub variables: &'static [VarId],
-    pub groups: &'static [Group],
-}
+/// One OSP-IS variable group of the towed system's variables (the generic layer's
+/// [`fmi_layer::osp::Group`]).
+pub type Group = fmi_layer::osp::Group<VarId>;
 
 const fn group(kind: &'static str, name: &'static str, variables: &'static [VarId]) -> Group {
-    Group {
-        kind,
-        name,
-        variables,
-        groups: &[],
-    }
+    fmi_layer::osp::group(kind, name, variables)
 }
 
 /// The quantities in the order the OSP-IS schema's sequences take them (the ones used here).
@@ -118,82 +100,12 @@ pub const GROUPS: &[Group] = &[
 
 /// The generated OspModelDescription.xml.
 pub fn osp_model_description() -> String {
-    write_xml().expect("writing XML to memory cannot fail")
-}
-
-fn write_xml() -> io::Result<String> {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    w.create_element("OspModelDescription")
-        .with_attributes([("xmlns", NAMESPACE), ("version", "1.0")])
-        .write_inner_content(|w| {
-            w.create_element("UnitDefinitions")
-                .write_inner_content(|w| {
-                    for unit in UNITS {
-                        let exponents = [
-                            ("kg", unit.kg),
-                            ("m", unit.m),
-                            ("s", unit.s),
-                            ("A", 0),
-                            ("K", unit.kelvin),
-                            ("mol", 0),
-                            ("cd", 0),
-                            ("rad", unit.rad),
-                        ]
-                        .map(|(name, exponent)| (name, exponent.to_string()));
-                        w.create_element("Unit")
-                            .with_attribute(("name", unit.name))
-                            .write_inner_content(|w| {
-                                w.create_element("BaseUnit")
-                                    .with_attributes(
-                                        exponents.iter().map(|(n, e)| (*n, e.as_str())),
-                                    )
-                                    .with_attributes([("factor", "1.0"), ("offset", "0.0")])
-                                    .write_empty()?;
-                                Ok(())
-                            })?;
-                    }
-                    Ok(())
-                })?;
-            w.create_element("VariableGroups")
-                .write_inner_content(|w| {
-                    for group in GROUPS {
-                        write_group(w, group)?;
-                    }
-                    Ok(())
-                })?;
-            Ok(())
-        })?;
-    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-    text.push('\n');
-    Ok(text)
-}
-
-fn write_group(w: &mut Writer<Vec<u8>>, group: &Group) -> io::Result<()> {
-    w.create_element(group.kind)
-        .with_attribute(("name", group.name))
-        .write_inner_content(|w| {
-            for id in group.variables {
-                let variable = id.variable();
-                let mut element = w
-                    .create_element("Variable")
-                    .with_attribute(("ref", variable.name));
-                if let Some(unit) = variable.unit {
-                    element = element.with_attribute(("unit", unit));
-                }
-                element.write_empty()?;
-            }
-            for inner in group.groups {
-                write_group(w, inner)?;
-            }
-            Ok(())
-        })?;
-    Ok(())
+    fmi_layer::osp::write(UNITS, GROUPS, VARIABLES)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::variables::{Causality, VARIABLES};
+    use super::super::variables::Causality;
     use super::*;
     use std::path::Path;
 

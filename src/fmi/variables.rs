@@ -58,100 +58,13 @@ impl VarId {
     }
 }
 
-/// The FMI base type a variable is accessed with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ValueType {
-    Real,
-    /// Integers and enumerations (both use fmi2Get/SetInteger).
-    Integer,
-    Boolean,
-    String,
-}
+// The table's mechanics (the row type, kinds, units, choices) are the generic layer's.
+pub use fmi_layer::variables::{
+    Causality, Choice, DisplayUnit, Initial, Start, Unit, ValueType, Variability,
+};
 
-/// FMI 2.0 causality.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-}
-
-/// FMI 2.0 variability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-/// FMI 2.0 `initial`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Calculated,
-}
-
-/// A start value, SI.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Start {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(&'static str),
-}
-
-/// One scalar variable.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Variable {
-    pub id: VarId,
-    /// Structured name, exactly as in the interface contract.
-    pub name: &'static str,
-    pub value_reference: u32,
-    pub value_type: ValueType,
-    /// For the coded choices (`mode`, `turnRateSource`, `fastHeadingDifference`): the codes and
-    /// what each means.
-    pub choice: Option<&'static Choice>,
-    pub causality: Causality,
-    pub variability: Variability,
-    /// `None` where FMI forbids the attribute (inputs).
-    pub initial: Option<Initial>,
-    /// SI unit, one of [`UNITS`].
-    pub unit: Option<&'static str>,
-    pub display_unit: Option<&'static str>,
-    pub start: Option<Start>,
-    /// Smallest and largest value the FMU accepts (SI), declared so that importers can check
-    /// before they set; `None` where there is no fixed bound.
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    pub description: &'static str,
-    /// Outputs: the inputs and exact parameters the value in initialization mode depends on.
-    /// (After initialization an output changes only in fmi2DoStep, from the inputs the step
-    /// started with, so no output depends directly on an input: `ModelStructure/Outputs`
-    /// declares empty dependencies.)
-    pub initial_depends_on: &'static [VarId],
-}
-
-/// A display unit: `display = factor * value + offset`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DisplayUnit {
-    pub name: &'static str,
-    pub factor: f64,
-    pub offset: f64,
-}
-
-/// An SI unit with its base-unit exponents and display units.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Unit {
-    pub name: &'static str,
-    /// Exponents of kg, m, s, K, rad.
-    pub kg: i32,
-    pub m: i32,
-    pub s: i32,
-    pub kelvin: i32,
-    pub rad: i32,
-    pub display: &'static [DisplayUnit],
-}
+/// One scalar variable of the towed system.
+pub type Variable = fmi_layer::variables::Variable<VarId>;
 
 const DEGREES_PER_RADIAN: f64 = 180.0 / std::f64::consts::PI;
 
@@ -252,52 +165,6 @@ pub const TIME_UNIT: Unit = Unit {
 
 /// Value reference of `time` in the FMI 3.0 FMU (free in [`VARIABLES`], which starts at 1).
 pub const TIME_VALUE_REFERENCE: u32 = 0;
-
-/// A parameter whose Integer values are codes for named choices. FMI 2.0 `Enumeration`
-/// would carry the names, but libcosim and ecos (the Open Simulation Platform) ignore
-/// Enumeration variables, so these are `Integer`s with `min`/`max` and the meaning of each code
-/// in their description, as maritime FMUs declare them.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Choice {
-    /// What is chosen.
-    pub summary: &'static str,
-    /// (code, name, what it means), codes consecutive and increasing.
-    pub items: &'static [(i32, &'static str, &'static str)],
-}
-
-impl Choice {
-    /// The smallest and largest code.
-    pub const fn range(&self) -> (i32, i32) {
-        (self.items[0].0, self.items[self.items.len() - 1].0)
-    }
-
-    /// Whether `code` names one of the choices.
-    pub fn contains(&self, code: i32) -> bool {
-        self.items.iter().any(|item| item.0 == code)
-    }
-
-    /// The codes as a message lists them: `{fast = 1, accurate = 2, dynamic = 3}`.
-    pub fn allowed(&self) -> String {
-        let items: Vec<String> = self
-            .items
-            .iter()
-            .map(|(code, name, _)| format!("{name} = {code}"))
-            .collect();
-        format!("{{{}}}", items.join(", "))
-    }
-
-    /// The variable's description in modelDescription.xml: the summary, then each code as
-    /// `1 = fast (meaning)`, separated by `; ` (the documentation's variable table reads the
-    /// names back from this form).
-    pub fn description(&self) -> String {
-        let items: Vec<String> = self
-            .items
-            .iter()
-            .map(|(code, name, meaning)| format!("{code} = {name} ({meaning})"))
-            .collect();
-        format!("{}: {}", self.summary, items.join("; "))
-    }
-}
 
 /// `mode`.
 pub const TOW_MODE: Choice = Choice {
@@ -422,45 +289,29 @@ const fn parameter(
     start: Start,
     description: &'static str,
 ) -> Variable {
-    Variable {
+    Variable::parameter(
         id,
         name,
         value_reference,
         value_type,
-        choice: None,
-        causality: Causality::Parameter,
         variability,
-        initial: Some(Initial::Exact),
-        unit: None,
-        display_unit: None,
-        start: Some(start),
-        min: None,
-        max: None,
+        start,
         description,
-        initial_depends_on: &[],
-    }
+    )
 }
 
-const fn with_unit(mut v: Variable, unit: &'static str, display: &'static str) -> Variable {
-    v.unit = Some(unit);
-    v.display_unit = Some(display);
-    v
+const fn with_unit(v: Variable, unit: &'static str, display: &'static str) -> Variable {
+    v.with_unit(unit, display)
 }
 
 /// `v` as the coded choice `choice`, its codes declared as `min`/`max`.
-const fn coded(mut v: Variable, choice: &'static Choice) -> Variable {
-    let (min, max) = choice.range();
-    v.choice = Some(choice);
-    v.min = Some(min as f64);
-    v.max = Some(max as f64);
-    v
+const fn coded(v: Variable, choice: &'static Choice) -> Variable {
+    v.coded(choice)
 }
 
 /// `v` with the bounds the FMU checks when it is set.
-const fn bounded(mut v: Variable, min: Option<f64>, max: Option<f64>) -> Variable {
-    v.min = min;
-    v.max = max;
-    v
+const fn bounded(v: Variable, min: Option<f64>, max: Option<f64>) -> Variable {
+    v.bounded(min, max)
 }
 
 const fn input(
@@ -472,23 +323,7 @@ const fn input(
     start: f64,
     description: &'static str,
 ) -> Variable {
-    Variable {
-        id,
-        name,
-        value_reference,
-        value_type: ValueType::Real,
-        choice: None,
-        causality: Causality::Input,
-        variability: Variability::Continuous,
-        initial: None,
-        unit: Some(unit),
-        display_unit: Some(display),
-        start: Some(Start::Real(start)),
-        min: None,
-        max: None,
-        description,
-        initial_depends_on: &[],
-    }
+    Variable::input(id, name, value_reference, unit, display, start, description)
 }
 
 const fn output(
@@ -500,23 +335,15 @@ const fn output(
     initial_depends_on: &'static [VarId],
     description: &'static str,
 ) -> Variable {
-    Variable {
+    Variable::output(
         id,
         name,
         value_reference,
-        value_type: ValueType::Real,
-        choice: None,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: Some(Initial::Calculated),
-        unit: Some(unit),
-        display_unit: Some(display),
-        start: None,
-        min: None,
-        max: None,
-        description,
+        unit,
+        display,
         initial_depends_on,
-    }
+        description,
+    )
 }
 
 /// Every variable, in modelDescription order (position = [`VarId`] discriminant).
@@ -917,14 +744,12 @@ pub const STATUS_NOT_CONVERGED: i32 = OutputStatus::NotConverged.code();
 
 /// The variable with value reference `value_reference`, if any.
 pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {
-    VARIABLES
-        .iter()
-        .find(|v| v.value_reference == value_reference)
+    fmi_layer::variables::by_value_reference(VARIABLES, value_reference)
 }
 
 /// The variable named `name`, if any.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.name == name)
+    fmi_layer::variables::by_name(VARIABLES, name)
 }
 
 #[cfg(test)]
@@ -1009,6 +834,12 @@ mod tests {
                 assert!(u.display.iter().any(|d| d.name == display), "{}", v.name);
             }
         }
+    }
+
+    #[test]
+    fn log_categories_are_the_generic_layers_in_its_order() {
+        let names: Vec<&str> = LOG_CATEGORIES.iter().map(|(name, _)| *name).collect();
+        assert_eq!(names, fmi_layer::LOG_CATEGORY_NAMES);
     }
 
     #[test]

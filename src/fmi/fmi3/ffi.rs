@@ -2,7 +2,7 @@
 //! crate is built with the feature `fmi3-abi` (the FMI 3.0 FMU's binary). This is the only
 //! module of the FMI 3.0 shell with `unsafe`: it checks every pointer, turns C data into Rust
 //! data, and calls the safe [`Fmi3Instance`]. Every call with an instance goes through
-//! [`guarded`]: null check, calling-sequence check, `catch_unwind` (a panic becomes `fmi3Fatal`
+//! [`guarded3`], the layer's `guarded`: null check, calling-sequence check, `catch_unwind` (a panic becomes `fmi3Fatal`
 //! with a message), and the move to the error state after `fmi3Error`.
 //!
 //! The FMU is Co-Simulation only, without event mode, clocks, intermediate update or
@@ -17,7 +17,6 @@
 #![allow(non_snake_case, non_camel_case_types)]
 #![allow(clippy::not_unsafe_ptr_arg_deref, clippy::too_many_arguments)]
 
-use super::super::ffi::{c_string, input_slice, output_slice, panic_message, read_string};
 use super::super::fmu_state::{deserialize, serialize};
 use super::super::instance::LogSink;
 use super::super::resource::resource_directory;
@@ -26,6 +25,7 @@ use super::super::{LogCategory, Status};
 use super::instance::Fmi3Instance;
 use super::model_description::instantiation_token;
 use super::state_machine::Call;
+use fmi_layer::ffi::{Guard, c_string, guarded, input_slice, output_slice, read_string};
 use std::ffi::{CString, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
@@ -108,51 +108,38 @@ fn call_logger(
     };
 }
 
-/// Runs `body` for the instance `c`: null check, calling-sequence check for `call`, panic
-/// catching, and the move to the error or fatal state after the call.
-fn guarded(
+impl Guard for Component {
+    type Call = Call;
+
+    fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
+        self.fmu.check_call(call, function)
+    }
+
+    fn log_fatal(&self, message: &str) {
+        self.fmu
+            .instance()
+            .log(Status::Fatal, LogCategory::StatusFatal, message);
+    }
+
+    fn after_call(&mut self, status: Status) {
+        self.fmu.after_call(status);
+    }
+}
+
+/// Runs `body` for the instance `c` through the layer's [`guarded`] (null check,
+/// calling-sequence check, panic catching, the move to the error or fatal state).
+fn guarded3(
     c: fmi3Instance,
     call: Call,
     function: &str,
     body: impl FnOnce(&mut Component) -> Status,
 ) -> fmi3Status {
-    if c.is_null() {
-        // No instance, so no logger to tell.
-        return Status::Error as fmi3Status;
-    }
-    // SAFETY: a non-null fmi3Instance is, by the FMI contract, a pointer
-    // fmi3InstantiateCoSimulation returned (a leaked Box<Component>) and not yet freed, used by
-    // one thread at a time.
-    let component = unsafe { &mut *(c as *mut Component) };
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        match component.fmu.check_call(call, function) {
-            Ok(()) => body(component),
-            Err(status) => status,
-        }
-    }));
-    let status = match result {
-        Ok(status) => status,
-        Err(payload) => {
-            let message = format!(
-                "{function}: internal error (panic): {}; the instance cannot continue",
-                panic_message(payload.as_ref())
-            );
-            component
-                .fmu
-                .instance()
-                .log(Status::Fatal, LogCategory::StatusFatal, &message);
-            Status::Fatal
-        }
-    };
-    component.fmu.after_call(status);
     // FMI 3.0 has no fmi3Pending.
-    status.min(Status::Fatal) as fmi3Status
+    guarded(c, call, function, body).min(Status::Fatal) as fmi3Status
 }
 
 fn null_argument(fmu: &Fmi3Instance, function: &str, argument: &str) -> Status {
-    fmu.error(&format!(
-        "{function}: argument {argument} is a null pointer (allowed: a valid pointer)"
-    ))
+    fmu.error(&fmi_layer::ffi::null_argument_message(function, argument))
 }
 
 // ---------------------------------------------------------------------------------------
@@ -170,7 +157,7 @@ pub extern "C" fn fmi3SetDebugLogging(
     nCategories: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::SetDebugLogging,
         "fmi3SetDebugLogging",
@@ -379,7 +366,7 @@ pub extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::EnterConfigurationMode,
         "fmi3EnterConfigurationMode",
@@ -389,7 +376,7 @@ pub extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Stat
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::ExitConfigurationMode,
         "fmi3ExitConfigurationMode",
@@ -406,7 +393,7 @@ pub extern "C" fn fmi3EnterInitializationMode(
     stopTimeDefined: fmi3Boolean,
     stopTime: fmi3Float64,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::EnterInitializationMode,
         "fmi3EnterInitializationMode",
@@ -419,7 +406,7 @@ pub extern "C" fn fmi3EnterInitializationMode(
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::ExitInitializationMode,
         "fmi3ExitInitializationMode",
@@ -429,14 +416,14 @@ pub extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Stat
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-    guarded(instance, Call::Terminate, "fmi3Terminate", |c| {
+    guarded3(instance, Call::Terminate, "fmi3Terminate", |c| {
         c.fmu.terminate()
     })
 }
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-    guarded(instance, Call::Reset, "fmi3Reset", |c| c.fmu.reset())
+    guarded3(instance, Call::Reset, "fmi3Reset", |c| c.fmu.reset())
 }
 
 // ---------------------------------------------------------------------------------------
@@ -486,7 +473,7 @@ pub extern "C" fn fmi3GetFloat64(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetFloat64", |c| match get_arrays(
+    guarded3(instance, Call::Get, "fmi3GetFloat64", |c| match get_arrays(
         c,
         "fmi3GetFloat64",
         valueReferences,
@@ -507,7 +494,7 @@ pub extern "C" fn fmi3GetInt32(
     values: *mut fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetInt32", |c| {
+    guarded3(instance, Call::Get, "fmi3GetInt32", |c| {
         match get_arrays(
             c,
             "fmi3GetInt32",
@@ -530,7 +517,7 @@ pub extern "C" fn fmi3GetBoolean(
     values: *mut fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetBoolean", |c| match get_arrays(
+    guarded3(instance, Call::Get, "fmi3GetBoolean", |c| match get_arrays(
         c,
         "fmi3GetBoolean",
         valueReferences,
@@ -560,7 +547,7 @@ pub extern "C" fn fmi3GetString(
     values: *mut fmi3String,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetString", |c| {
+    guarded3(instance, Call::Get, "fmi3GetString", |c| {
         match get_arrays(
             c,
             "fmi3GetString",
@@ -594,7 +581,7 @@ pub extern "C" fn fmi3SetFloat64(
     values: *const fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetFloat64", |c| match set_arrays(
+    guarded3(instance, Call::Set, "fmi3SetFloat64", |c| match set_arrays(
         c,
         "fmi3SetFloat64",
         valueReferences,
@@ -615,7 +602,7 @@ pub extern "C" fn fmi3SetInt32(
     values: *const fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetInt32", |c| {
+    guarded3(instance, Call::Set, "fmi3SetInt32", |c| {
         match set_arrays(
             c,
             "fmi3SetInt32",
@@ -638,7 +625,7 @@ pub extern "C" fn fmi3SetBoolean(
     values: *const fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetBoolean", |c| match set_arrays(
+    guarded3(instance, Call::Set, "fmi3SetBoolean", |c| match set_arrays(
         c,
         "fmi3SetBoolean",
         valueReferences,
@@ -662,7 +649,7 @@ pub extern "C" fn fmi3SetString(
     values: *const fmi3String,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetString", |c| {
+    guarded3(instance, Call::Set, "fmi3SetString", |c| {
         match set_arrays(
             c,
             "fmi3SetString",
@@ -699,7 +686,7 @@ pub extern "C" fn fmi3GetUInt64(
     values: *mut fmi3UInt64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetUInt64", |c| {
+    guarded3(instance, Call::Get, "fmi3GetUInt64", |c| {
         match get_arrays(
             c,
             "fmi3GetUInt64",
@@ -722,7 +709,7 @@ pub extern "C" fn fmi3SetUInt64(
     values: *const fmi3UInt64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetUInt64", |c| {
+    guarded3(instance, Call::Set, "fmi3SetUInt64", |c| {
         match set_arrays(
             c,
             "fmi3SetUInt64",
@@ -748,7 +735,7 @@ macro_rules! no_variables_of_type {
             _values: *mut $ty,
             _nValues: usize,
         ) -> fmi3Status {
-            guarded(
+            guarded3(
                 instance,
                 Call::Get,
                 stringify!($get),
@@ -770,7 +757,7 @@ macro_rules! no_variables_of_type {
             _values: *const $ty,
             _nValues: usize,
         ) -> fmi3Status {
-            guarded(
+            guarded3(
                 instance,
                 Call::Set,
                 stringify!($set),
@@ -803,7 +790,7 @@ pub extern "C" fn fmi3GetBinary(
     _values: *mut fmi3Binary,
     _nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetBinary", |c| match input_slice(
+    guarded3(instance, Call::Get, "fmi3GetBinary", |c| match input_slice(
         valueReferences,
         nValueReferences,
     ) {
@@ -823,7 +810,7 @@ pub extern "C" fn fmi3SetBinary(
     _values: *const fmi3Binary,
     _nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetBinary", |c| match input_slice(
+    guarded3(instance, Call::Set, "fmi3SetBinary", |c| match input_slice(
         valueReferences,
         nValueReferences,
     ) {
@@ -849,7 +836,7 @@ pub extern "C" fn fmi3GetFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    guarded(instance, Call::GetFmuState, "fmi3GetFMUState", |c| {
+    guarded3(instance, Call::GetFmuState, "fmi3GetFMUState", |c| {
         let Some(slot) = state_slot(FMUState) else {
             return null_argument(&c.fmu, "fmi3GetFMUState", "FMUState");
         };
@@ -861,7 +848,7 @@ pub extern "C" fn fmi3GetFMUState(
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::SetFmuState,
         "fmi3SetFMUState",
@@ -880,7 +867,7 @@ pub extern "C" fn fmi3FreeFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    guarded(instance, Call::FreeFmuState, "fmi3FreeFMUState", |c| {
+    guarded3(instance, Call::FreeFmuState, "fmi3FreeFMUState", |c| {
         let Some(slot) = state_slot(FMUState) else {
             return Status::Ok;
         };
@@ -904,7 +891,7 @@ pub extern "C" fn fmi3SerializedFMUStateSize(
     FMUState: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::SerializedFmuStateSize,
         "fmi3SerializedFMUStateSize",
@@ -930,7 +917,7 @@ pub extern "C" fn fmi3SerializeFMUState(
     serializedState: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::SerializeFmuState,
         "fmi3SerializeFMUState",
@@ -964,7 +951,7 @@ pub extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::DeserializeFmuState,
         "fmi3DeserializeFMUState",
@@ -1003,7 +990,7 @@ pub extern "C" fn fmi3DoStep(
     earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
-    guarded(instance, Call::DoStep, "fmi3DoStep", |c| {
+    guarded3(instance, Call::DoStep, "fmi3DoStep", |c| {
         let status = c
             .fmu
             .do_step(currentCommunicationPoint, communicationStepSize);
@@ -1031,7 +1018,7 @@ macro_rules! not_provided {
         #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
         pub extern "C" fn $name(instance: fmi3Instance, $($argument: $type),*) -> fmi3Status {
             $(let _ = $argument;)*
-            guarded(instance, Call::NotProvided, stringify!($name), |c| {
+            guarded3(instance, Call::NotProvided, stringify!($name), |c| {
                 c.fmu.not_provided(stringify!($name), $why)
             })
         }

@@ -18,13 +18,12 @@
 //! hash of the file with an empty token, as the FMI 2.0 guid is.
 
 use super::super::MODEL_IDENTIFIER;
-use super::super::model_description::{
-    DEFAULT_EXPERIMENT, causality, guid_of, variability, write_log_categories, write_units,
-};
+use super::super::model_description::{DEFAULT_EXPERIMENT, guid_of};
 use super::super::variables::{
-    Causality, Initial, SHAPE_POINTS_RANGE, SHAPES, ShapeVariables, Start, TIME_UNIT,
-    TIME_VALUE_REFERENCE, UNITS, Unit, VARIABLES, ValueType, VarId, Variable,
+    Causality, Initial, LOG_CATEGORIES, SHAPE_POINTS_RANGE, SHAPES, ShapeVariables, Start,
+    TIME_UNIT, TIME_VALUE_REFERENCE, UNITS, Unit, VARIABLES, ValueType, VarId, Variable,
 };
+use fmi_layer::xml::{causality, variability, write_log_categories, write_units};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 use std::io;
@@ -79,7 +78,7 @@ fn write_xml(token: &str) -> io::Result<String> {
             let units: Vec<Unit> = UNITS.iter().copied().chain([TIME_UNIT]).collect();
             write_units(w, &units)?;
             write_type_definitions(w, &units)?;
-            write_log_categories(w)?;
+            write_log_categories(w, LOG_CATEGORIES)?;
             let (start, stop, step) = DEFAULT_EXPERIMENT;
             w.create_element("DefaultExperiment")
                 .with_attributes([

@@ -1,0 +1,98 @@
+//! The model-independent FMI Co-Simulation layer: what every FMU of the workspace shares, as
+//! Reference-FMUs keep `fmi2Functions.c` apart from each model's `model.c`. A model crate
+//! brings its variable table, its instance (the [`fmi2::Fmi2Model`] trait) and one
+//! `export_fmi2!` line; everything here is generic over the model.
+//!
+//! - [`variables`]: the variable table's mechanics (the [`variables::Variable`] row, kinds,
+//!   units, coded choices, values, lookup by value reference);
+//! - [`logger`]: the importer's logger with FMI's debug-logging categories;
+//! - [`fmi2`]: the FMI 2.0 calling sequence, the 34 C functions' bodies over any
+//!   [`fmi2::Fmi2Model`] and the macro that exports them, the `modelDescription.xml` writer;
+//! - [`fmi3`]: the FMI 3.0 calling sequence;
+//! - [`ffi`]: the pointer helpers and [`ffi::guarded`] every C function goes through;
+//! - [`saved_states`]: the FMU states an instance handed out;
+//! - [`state_format`]: the framing of a serialized FMU state (magic, version, length,
+//!   checksum);
+//! - [`osp`]: the `OspModelDescription.xml` writer;
+//! - [`resource`]: `fmuResourceLocation` URIs;
+//! - [`digest`]: FNV-1a, the states' checksum and the guids' hash.
+//!
+//! Nothing here has a C name: this crate exports no symbol, so any number of model cdylibs
+//! can depend on it.
+
+pub mod digest;
+pub mod ffi;
+pub mod fmi2;
+pub mod fmi3;
+pub mod logger;
+pub mod osp;
+pub mod resource;
+pub mod saved_states;
+pub mod state_format;
+pub mod variables;
+pub mod xml;
+
+/// `fmi2Status` (FMI 3.0's `fmi3Status` is the same list without `Pending`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// The log categories every FMU of the layer declares (same order as [`LOG_CATEGORY_NAMES`];
+/// each model gives their descriptions in its modelDescription).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LogCategory {
+    StatusWarning,
+    StatusError,
+    StatusFatal,
+    Events,
+    Solver,
+    All,
+}
+
+/// The names of the [`LogCategory`]s, as the importer sees them.
+pub const LOG_CATEGORY_NAMES: [&str; 6] = [
+    "logStatusWarning",
+    "logStatusError",
+    "logStatusFatal",
+    "logEvents",
+    "logSolver",
+    "logAll",
+];
+
+impl LogCategory {
+    pub const ALL: [LogCategory; 6] = [
+        LogCategory::StatusWarning,
+        LogCategory::StatusError,
+        LogCategory::StatusFatal,
+        LogCategory::Events,
+        LogCategory::Solver,
+        LogCategory::All,
+    ];
+
+    /// The name the importer sees.
+    pub fn name(self) -> &'static str {
+        LOG_CATEGORY_NAMES[self as usize]
+    }
+
+    /// The category named `name`, if any.
+    pub fn from_name(name: &str) -> Option<LogCategory> {
+        Self::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    /// The category a message of `status` is logged under.
+    pub fn for_status(status: Status) -> LogCategory {
+        match status {
+            Status::Warning => LogCategory::StatusWarning,
+            Status::Error | Status::Discard => LogCategory::StatusError,
+            Status::Fatal => LogCategory::StatusFatal,
+            Status::Ok | Status::Pending => LogCategory::Events,
+        }
+    }
+}

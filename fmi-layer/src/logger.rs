@@ -1,0 +1,108 @@
+//! The importer's logger as an instance sees it: a sink for messages and FMI's debug-logging
+//! categories, switched by fmi2SetDebugLogging (FMI 2.0 Sec. 2.1.5) or fmi3SetDebugLogging.
+
+use crate::{LogCategory, Status};
+
+/// Receives each log message: status, category name, message.
+pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
+
+/// An instance's logger and the categories it lets through.
+pub struct Logger {
+    sink: Option<LogSink>,
+    /// Enabled log categories, by [`LogCategory`] index.
+    enabled: [bool; 6],
+}
+
+impl std::fmt::Debug for Logger {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Logger")
+            .field("sink", &self.sink.is_some())
+            .field("enabled", &self.enabled)
+            .finish()
+    }
+}
+
+impl Logger {
+    /// A logger over `sink`: the status categories on, the debug ones (events, solver) on when
+    /// `debug_logging` (the `loggingOn` of instantiation).
+    pub fn new(sink: Option<LogSink>, debug_logging: bool) -> Logger {
+        Logger {
+            sink,
+            enabled: [true, true, true, debug_logging, debug_logging, false],
+        }
+    }
+
+    /// Whether a message under `category` would reach the sink (so that a message is only
+    /// formatted when it will be read).
+    pub fn logs(&self, category: LogCategory) -> bool {
+        self.sink.is_some()
+            && (self.enabled[category as usize] || self.enabled[LogCategory::All as usize])
+    }
+
+    /// Logs `message` under `category` if that category (or logAll) is enabled.
+    pub fn log(&self, status: Status, category: LogCategory, message: &str) {
+        if let (true, Some(sink)) = (self.logs(category), &self.sink) {
+            sink(status, category.name(), message);
+        }
+    }
+
+    /// Logs `message` as an error and returns [`Status::Error`].
+    pub fn error(&self, message: &str) -> Status {
+        self.log(Status::Error, LogCategory::StatusError, message);
+        Status::Error
+    }
+
+    /// Logs `message` as a warning and returns [`Status::Warning`].
+    pub fn warning(&self, message: &str) -> Status {
+        self.log(Status::Warning, LogCategory::StatusWarning, message);
+        Status::Warning
+    }
+
+    /// fmi2SetDebugLogging (FMI 2.0 Sec. 2.1.5). With no categories, every category goes on or
+    /// off. With categories and `logging_on`, exactly the named ones are on afterwards (the
+    /// status categories too: an importer that names only `logEvents` gets only those); with
+    /// categories and not `logging_on`, the named ones go off and the others stay as they were.
+    /// Names that are not categories are skipped with a warning that names them, given before
+    /// the known ones are applied (so that switching `logStatusWarning` off in the same call
+    /// cannot hide it); the known ones still take effect, and a call naming none changes
+    /// nothing.
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
+        if categories.is_empty() {
+            self.enabled = [logging_on; 6];
+            return Status::Ok;
+        }
+        let unknown: Vec<&str> = categories
+            .iter()
+            .copied()
+            .filter(|name| LogCategory::from_name(name).is_none())
+            .collect();
+        let status = if unknown.is_empty() {
+            Status::Ok
+        } else {
+            let allowed: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
+            self.warning(&format!(
+                "fmi2SetDebugLogging: unknown log categor{} {} skipped (allowed: {}); the \
+                 others are applied",
+                if unknown.len() == 1 { "y" } else { "ies" },
+                unknown
+                    .iter()
+                    .map(|name| format!("'{name}'"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                allowed.join(", ")
+            ))
+        };
+        let known: Vec<LogCategory> = categories
+            .iter()
+            .filter_map(|name| LogCategory::from_name(name))
+            .collect();
+        // Only unknown names change nothing: a misspelt category must not silence the rest.
+        if logging_on && !known.is_empty() {
+            self.enabled = [false; 6];
+        }
+        for category in known {
+            self.enabled[category as usize] = logging_on;
+        }
+        status
+    }
+}
