@@ -1,0 +1,146 @@
+//! The ship FMU's `modelDescription.xml` and `OspModelDescription.xml`, written from the
+//! variable table by the generic layer. The committed copies are
+//! `ship-manoeuvring/modelDescription/`; the tests fail when they differ from what the code
+//! generates. Regenerate them with
+//!
+//! ```text
+//! TOWSIM_BLESS=1 cargo test -p ship-manoeuvring --lib model_description
+//! ```
+
+use super::MODEL_IDENTIFIER;
+use super::variables::{LOG_CATEGORIES, UNITS, VARIABLES, VarId};
+use fmi_layer::fmi2::model_description::{Description, guid_and_xml};
+use fmi_layer::osp::{Group, group};
+use std::sync::LazyLock;
+
+/// Where the committed copies live, relative to the crate root.
+pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
+pub const OSP_COMMITTED_PATH: &str = "modelDescription/OspModelDescription.xml";
+
+fn description() -> Description<VarId> {
+    let version = env!("CARGO_PKG_VERSION");
+    Description {
+        model_identifier: MODEL_IDENTIFIER,
+        description: env!("CARGO_PKG_DESCRIPTION"),
+        version,
+        license: env!("CARGO_PKG_LICENSE"),
+        generation_tool: format!(
+            "ship-manoeuvring {version} (ship-manoeuvring/src/fmu/model_description.rs)"
+        ),
+        units: UNITS,
+        log_categories: LOG_CATEGORIES,
+        // Ten minutes at the towed system's 0.2 s step.
+        default_experiment: (0.0, 600.0, 0.2),
+        variables: VARIABLES,
+    }
+}
+
+fn generated() -> &'static (String, String) {
+    static GENERATED: LazyLock<(String, String)> = LazyLock::new(|| guid_and_xml(&description()));
+    &GENERATED
+}
+
+/// The generated modelDescription.xml.
+pub fn model_description() -> &'static str {
+    &generated().1
+}
+
+/// Its guid, which fmi2Instantiate checks.
+pub fn guid() -> &'static str {
+    &generated().0
+}
+
+/// The OSP-IS variable groups: the external force and its point (a tow's loads), the motion
+/// a tow reads.
+pub const GROUPS: &[Group<VarId>] = &[
+    Group {
+        kind: "Generic",
+        name: "additionalBodyForce",
+        variables: &[],
+        groups: &[
+            group(
+                "Force",
+                "additionalBodyForce.force",
+                &[VarId::ForceSurge, VarId::ForceSway, VarId::ForceHeave],
+            ),
+            group(
+                "LinearDisplacement",
+                "additionalBodyForce.pointOfAttackRelCG",
+                &[VarId::PointX, VarId::PointY, VarId::PointZ],
+            ),
+        ],
+    },
+    group("Force", "propulsion.thrust", &[VarId::Thrust]),
+    group(
+        "LinearVelocity",
+        "cgShipMotion.linearVelocity",
+        &[VarId::Surge, VarId::Sway],
+    ),
+    group("LinearVelocity", "cgShipMotion.speed", &[VarId::Speed]),
+    group(
+        "LinearVelocity",
+        "propulsion.speedDemand",
+        &[VarId::SpeedDemand],
+    ),
+    group(
+        "AngularVelocity",
+        "cgShipMotion.angularVelocity",
+        &[VarId::YawRate],
+    ),
+    group(
+        "LinearDisplacement",
+        "cgShipMotion.ned",
+        &[VarId::North, VarId::East],
+    ),
+    group(
+        "AngularDisplacement",
+        "cgShipMotion.angularDisplacement",
+        &[VarId::Heading],
+    ),
+    group(
+        "AngularDisplacement",
+        "rudder.angleCommand",
+        &[VarId::RudderCommand],
+    ),
+    group("AngularDisplacement", "rudder.angle", &[VarId::RudderAngle]),
+];
+
+/// The generated OspModelDescription.xml.
+pub fn osp_model_description() -> String {
+    fmi_layer::osp::write(UNITS, GROUPS, VARIABLES)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    /// Fails when the committed copy at `relative` differs from `generated` (writes it with
+    /// TOWSIM_BLESS set).
+    fn check_committed(relative: &str, generated: &str) {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
+        if std::env::var_os("TOWSIM_BLESS").is_some() {
+            std::fs::write(&path, generated).expect("write the committed copy");
+            return;
+        }
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == generated,
+            "{} differs from the XML the variable table generates.\nRegenerate it with:\n    \
+             TOWSIM_BLESS=1 cargo test -p ship-manoeuvring --lib model_description\nand commit it.",
+            path.display()
+        );
+    }
+
+    #[test]
+    fn committed_model_description_is_current() {
+        check_committed(COMMITTED_PATH, model_description());
+        assert!(model_description().contains(&format!("guid=\"{}\"", guid())));
+        assert!(model_description().contains("modelIdentifier=\"ShipManoeuvring\""));
+    }
+
+    #[test]
+    fn committed_osp_model_description_is_current() {
+        check_committed(OSP_COMMITTED_PATH, &osp_model_description());
+    }
+}
