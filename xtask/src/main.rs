@@ -46,6 +46,9 @@ commands:
          (FMI 3.0; x86_64-linux and x86_64-windows binaries)
   demo   build the FMU and show where the demo maneuver's results are (target/demo/demo.csv,
          demo.png)
+  demo-ship
+         build the FMUs and fly the paper's Table 8 rudder runs with ShipManoeuvring.fmu
+         towing TowedSystem.fmu (target/demo/ship-demo.csv, ship-demo.png)
   test   all Rust tests of the workspace (two hostile-input tests under valgrind), then the
          Python tests against both FMUs
   hostile [--long]
@@ -58,6 +61,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("fmu") => fmu::build(&workspace_root()).map(|_| ()),
         Some("demo") => demo(&args[1..]),
+        Some("demo-ship") => fmu::demo_ship(&workspace_root()),
         Some("test") => test(),
         Some("hostile") => hostile_campaign(&args[1..]),
         Some("icon") => icon(),

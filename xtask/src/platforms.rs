@@ -65,8 +65,8 @@ pub struct Platform {
     pub fmi3_name: &'static str,
     /// Rust's target triple.
     pub target: &'static str,
-    /// The file cargo writes for the `towsim` cdylib.
-    library: &'static str,
+    /// The file name cargo writes for a cdylib named `{}` (its `[lib] name`).
+    library: fn(&str) -> String,
     /// The extension of the library inside the FMU.
     pub extension: &'static str,
 }
@@ -75,7 +75,7 @@ pub const LINUX64: Platform = Platform {
     fmi_name: "linux64",
     fmi3_name: "x86_64-linux",
     target: "x86_64-unknown-linux-gnu",
-    library: "libtowsim.so",
+    library: |name| format!("lib{name}.so"),
     extension: "so",
 };
 
@@ -83,7 +83,7 @@ pub const WIN64: Platform = Platform {
     fmi_name: "win64",
     fmi3_name: "x86_64-windows",
     target: WINDOWS_TARGET,
-    library: "towsim.dll",
+    library: |name| format!("{name}.dll"),
     extension: "dll",
 };
 
@@ -108,9 +108,31 @@ impl Platform {
     }
 }
 
-/// Builds the library exporting `abi`'s functions for every platform (installing what the
-/// builds need first); returns (path inside the FMU, bytes) of each.
+/// A model's cdylib: its cargo package, its `[lib] name`, and the `modelIdentifier` its
+/// binaries are named after inside the FMU.
+#[derive(Debug, Clone, Copy)]
+pub struct Library {
+    pub package: &'static str,
+    pub name: &'static str,
+    pub model_identifier: &'static str,
+}
+
+/// The towed system's library (`TowedSystem.fmu`, `TowedSystem-fmi3.fmu`).
+pub const TOWED_SYSTEM: Library = Library {
+    package: "towsim",
+    name: "towsim",
+    model_identifier: crate::fmu::MODEL_IDENTIFIER,
+};
+
+/// Builds the towed system's library exporting `abi`'s functions for every platform
+/// (installing what the builds need first); returns (path inside the FMU, bytes) of each.
 pub fn build(root: &Path, abi: &Abi) -> Result<Vec<(String, Vec<u8>)>> {
+    build_library(root, abi, &TOWED_SYSTEM)
+}
+
+/// Builds `library` with `abi`'s profile and features for every platform; returns (path inside
+/// the FMU, bytes) of each.
+pub fn build_library(root: &Path, abi: &Abi, library: &Library) -> Result<Vec<(String, Vec<u8>)>> {
     let zig_python = ensure_zig(root)?;
     ensure_cargo_zigbuild(root)?;
     ensure_windows_target()?;
@@ -129,19 +151,24 @@ pub fn build(root: &Path, abi: &Abi) -> Result<Vec<(String, Vec<u8>)>> {
                 .arg(format!("--target={}", platform.target));
         }
         run(command
-            .args(["--profile", abi.profile, "--package", "towsim", "--lib"])
+            .args([
+                "--profile",
+                abi.profile,
+                "--package",
+                library.package,
+                "--lib",
+            ])
             .args(abi.features))?;
-        let library = target_dir(root)
+        let file = target_dir(root)
             .join(platform.target)
             .join(abi.profile)
-            .join(platform.library);
-        let bytes =
-            std::fs::read(&library).with_context(|| format!("reading {}", library.display()))?;
+            .join((platform.library)(library.name));
+        let bytes = std::fs::read(&file).with_context(|| format!("reading {}", file.display()))?;
         binaries.push((
             format!(
                 "binaries/{}/{}.{}",
                 platform.folder(abi),
-                crate::fmu::MODEL_IDENTIFIER,
+                library.model_identifier,
                 platform.extension
             ),
             bytes,
