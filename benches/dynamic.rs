@@ -24,6 +24,7 @@ fn ten_seconds(model: &mut DynamicModel, rate_deg_per_s: f64) {
         ship_speed: c.ship_speed,
         steering: Steering::YawRate(c.turn_rate),
         cable_payed_out: c.cable_payed_out,
+        drift_angle: None,
     };
     for _ in 0..10 {
         model.advance(black_box(&inputs), 1.0).unwrap();

@@ -16,6 +16,9 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2" A="0" K="0" mol="0" cd="0" rad="0" factor="1.0" offset="0.0"/>
     </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2" A="0" K="0" mol="0" cd="0" rad="0" factor="1.0" offset="0.0"/>
+    </Unit>
     <Unit name="K">
       <BaseUnit kg="0" m="0" s="0" A="0" K="1" mol="0" cd="0" rad="0" factor="1.0" offset="0.0"/>
     </Unit>
@@ -47,11 +50,22 @@
         <Variable ref="current.direction" unit="rad"/>
       </AngularDisplacement>
     </Generic>
+    <Force name="towpoint.force">
+      <Variable ref="towpoint.force.surge" unit="N"/>
+      <Variable ref="towpoint.force.sway" unit="N"/>
+      <Variable ref="towpoint.force.heave" unit="N"/>
+    </Force>
     <Force name="cable.towpointTension">
       <Variable ref="cable.towpointTension" unit="N"/>
     </Force>
+    <Torque name="towpoint.moment">
+      <Variable ref="towpoint.moment.yaw" unit="N.m"/>
+    </Torque>
     <LinearVelocity name="ship.speed">
       <Variable ref="ship.speed" unit="m/s"/>
+    </LinearVelocity>
+    <LinearVelocity name="ship.swayVelocity">
+      <Variable ref="ship.swayVelocity" unit="m/s"/>
     </LinearVelocity>
     <AngularVelocity name="ship.yawRate">
       <Variable ref="ship.yawRate" unit="rad/s"/>
@@ -61,6 +75,11 @@
     </AngularVelocity>
     <LinearDisplacement name="cablePayedOut">
       <Variable ref="cablePayedOut" unit="m"/>
+    </LinearDisplacement>
+    <LinearDisplacement name="towpoint.position">
+      <Variable ref="towpoint.position.x" unit="m"/>
+      <Variable ref="towpoint.position.y" unit="m"/>
+      <Variable ref="towpoint.position.z" unit="m"/>
     </LinearDisplacement>
     <AngularDisplacement name="ship.heading">
       <Variable ref="ship.heading" unit="rad"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TowedSystem" instantiationToken="{c4f03eec-b0e4-b60f-6200-aa70da3d1c7b}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/fmi3/model_description.rs)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TowedSystem" instantiationToken="{bf35d6ad-e398-0f82-474b-eaca1bd1dc24}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/fmi3/model_description.rs)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -22,6 +22,10 @@
       <BaseUnit kg="1" m="1" s="-2"/>
       <DisplayUnit name="lbf" factor="0.2248089430997105"/>
     </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="lbf.ft" factor="0.7375621492772654"/>
+    </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
       <DisplayUnit name="degF" factor="1.8" offset="-459.67"/>
@@ -36,6 +40,7 @@
     <Float64Type name="Angle" quantity="Angle" unit="rad" displayUnit="deg"/>
     <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     <Float64Type name="Force" quantity="Force" unit="N" displayUnit="lbf"/>
+    <Float64Type name="Torque" quantity="Torque" unit="N.m" displayUnit="lbf.ft"/>
     <Float64Type name="ThermodynamicTemperature" quantity="ThermodynamicTemperature" unit="K" displayUnit="degF"/>
     <Float64Type name="Time" quantity="Time" unit="s"/>
   </TypeDefinitions>
@@ -64,12 +69,14 @@
     <Float64 name="ship.length" valueReference="8" description="ship length used by the drift-angle model (overrides the system file&apos;s); &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="Length" min="0" start="126.3396"/>
     <Float64 name="waterTemperature" valueReference="9" description="seawater temperature (scales the water density; -2 to 40 deg C, the density formula&apos;s range)" causality="parameter" variability="fixed" initial="exact" declaredType="ThermodynamicTemperature" min="271.15" max="313.15" start="288.15"/>
     <Int32 name="fastHeadingDifference" valueReference="10" description="which metamodel gives fast mode&apos;s heading difference (every other output comes from the tables): 1 = paperDegree2 (the paper&apos;s form A + B log10 U with quadratics in scope); 2 = paperDegree4 (the paper&apos;s form with quartics in scope, QUICKTOW); 3 = table (tensor-product cubic table of the accurate solver, the most accurate)" causality="parameter" variability="fixed" initial="exact" min="1" max="3" start="2"/>
+    <Int32 name="driftAngleSource" valueReference="11" description="where the ship&apos;s drift angle (its bow&apos;s angle to starboard of its track) comes from: 1 = formula (the paper&apos;s empirical formula of the turn rate, ship.speed the speed through the water); 2 = swayVelocity (the ship&apos;s own: -atan2(ship.swayVelocity, ship.speed), ship.speed then the surge velocity and the speed through the water their hypotenuse)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
     <Float64 name="ship.speed" valueReference="100" description="speed through the water" causality="input" variability="continuous" declaredType="Velocity" min="0" start="7.716666666666667"/>
     <Float64 name="ship.heading" valueReference="101" description="heading, clockwise from north; may be unwrapped (continuous) or wrapped" causality="input" variability="continuous" declaredType="Angle" start="0"/>
     <Float64 name="ship.yawRate" valueReference="102" description="yaw rate, positive to starboard; used when turnRateSource = yawRate" causality="input" variability="continuous" declaredType="AngularVelocity" start="0"/>
     <Float64 name="cablePayedOut" valueReference="103" description="cable payed out from the drum; immersed scope = this - the drum-to-water length; allowed: more than the drum-to-water length and at most that plus the cable&apos;s length, of the towed system in use" causality="input" variability="continuous" declaredType="Length" min="0" start="158.496"/>
     <Float64 name="current.direction" valueReference="104" description="direction toward which the current sets" causality="input" variability="continuous" declaredType="Angle" start="0"/>
     <Float64 name="current.speedDifference" valueReference="105" description="current speed at the surface minus at the body&apos;s depth" causality="input" variability="continuous" declaredType="Velocity" start="0"/>
+    <Float64 name="ship.swayVelocity" valueReference="106" description="the centre of gravity&apos;s velocity to starboard (a coupled ship model&apos;s); used when driftAngleSource = swayVelocity" causality="input" variability="continuous" declaredType="Velocity" start="0"/>
     <Float64 name="headingDifference" valueReference="200" description="ship heading minus body heading, with the corrections that are on" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
     <Float64 name="headingDifferenceSymmetric" valueReference="201" description="Version A heading difference (no offset, no current)" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
     <Float64 name="body.heading" valueReference="202" description="ship.heading - headingDifference: continuous wherever ship.heading is (not wrapped, so it jumps only where a wrapped ship.heading does)" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
@@ -83,6 +90,13 @@
     <Float64 name="body.speed" valueReference="210" description="body speed through the water" causality="output" variability="continuous" initial="calculated" declaredType="Velocity"/>
     <Float64 name="cable.towpointTension" valueReference="211" description="tension at the ship&apos;s tow point" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
     <Int32 name="status" valueReference="212" description="0 ok; 1 an input is outside the model&apos;s valid range and was clamped; 2 the steady solve did not converge and the last good values are held" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="towpoint.force.surge" valueReference="213" description="force of the cable on the ship at the tow point, ship axes: forward (surge) component; negative: the tow holds the ship back" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="towpoint.force.sway" valueReference="214" description="force of the cable on the ship at the tow point, ship axes: starboard (sway) component" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="towpoint.force.heave" valueReference="215" description="force of the cable on the ship at the tow point, ship axes: downward (heave) component" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="towpoint.moment.yaw" valueReference="216" description="yaw moment of the tow point&apos;s force about the ship&apos;s centre of gravity, bow to starboard positive" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="towpoint.position.x" valueReference="217" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: forward (negative: aft)" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
+    <Float64 name="towpoint.position.y" valueReference="218" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: to starboard (0, on the centreline)" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
+    <Float64 name="towpoint.position.z" valueReference="219" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: down (0: the model has no heights)" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
     <UInt64 name="cable.shapePoints" valueReference="300" description="number of points of cable.shape: its two ends and equally spaced points between" causality="structuralParameter" variability="fixed" initial="exact" min="2" max="10000" start="21"/>
     <Float64 name="cable.shape" valueReference="310" description="the faired cable&apos;s shape: points from the ship&apos;s tow point on the water surface (first) to the body&apos;s tow point (last), equally spaced along the cable, each (x aft, y to starboard, z down) in the axes of body.trail, body.crossTrail, body.depth; fast mode gives the straight chord (an approximation: the metamodel solves no line)" causality="output" variability="continuous" initial="calculated" declaredType="Length">
       <Dimension valueReference="300"/>
@@ -108,22 +122,36 @@
     <Output valueReference="210" dependencies=""/>
     <Output valueReference="211" dependencies=""/>
     <Output valueReference="212" dependencies=""/>
+    <Output valueReference="213" dependencies=""/>
+    <Output valueReference="214" dependencies=""/>
+    <Output valueReference="215" dependencies=""/>
+    <Output valueReference="216" dependencies=""/>
+    <Output valueReference="217" dependencies=""/>
+    <Output valueReference="218" dependencies=""/>
+    <Output valueReference="219" dependencies=""/>
     <Output valueReference="310" dependencies=""/>
     <Output valueReference="311" dependencies=""/>
-    <InitialUnknown valueReference="200" dependencies="1 2 3 4 5 6 8 9 10 100 101 102 103 104 105"/>
-    <InitialUnknown valueReference="201" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="202" dependencies="1 2 3 4 5 6 8 9 10 100 101 102 103 104 105"/>
-    <InitialUnknown valueReference="203" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="204" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="205" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="206" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="207" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="208" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="209" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="210" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="211" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="212" dependencies="1 2 3 4 8 9 10 100 101 102 103"/>
-    <InitialUnknown valueReference="310" dependencies="1 2 3 4 8 9 10 100 101 102 103 300"/>
-    <InitialUnknown valueReference="311" dependencies="1 2 3 4 8 9 10 100 101 102 103 301"/>
+    <InitialUnknown valueReference="200" dependencies="1 2 3 4 5 6 8 9 10 11 100 101 102 103 104 105 106"/>
+    <InitialUnknown valueReference="201" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="202" dependencies="1 2 3 4 5 6 8 9 10 11 100 101 102 103 104 105 106"/>
+    <InitialUnknown valueReference="203" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="204" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="205" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="206" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="207" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="208" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="209" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="210" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="211" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="212" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="213" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="214" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="215" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="216" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="217" dependencies="3 8"/>
+    <InitialUnknown valueReference="218" dependencies="3 8"/>
+    <InitialUnknown valueReference="219" dependencies="3 8"/>
+    <InitialUnknown valueReference="310" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106 300"/>
+    <InitialUnknown valueReference="311" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106 301"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{68a503b5-6e12-4a31-999d-1cd6d076a009}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{c680c9c6-e9b9-b2f1-05cf-745821d4abe6}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -21,6 +21,10 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
       <DisplayUnit name="lbf" factor="0.2248089430997105"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="lbf.ft" factor="0.7375621492772654"/>
     </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
@@ -67,6 +71,9 @@
     <ScalarVariable name="fastHeadingDifference" valueReference="10" description="which metamodel gives fast mode&apos;s heading difference (every other output comes from the tables): 1 = paperDegree2 (the paper&apos;s form A + B log10 U with quadratics in scope); 2 = paperDegree4 (the paper&apos;s form with quartics in scope, QUICKTOW); 3 = table (tensor-product cubic table of the accurate solver, the most accurate)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2" min="1" max="3"/>
     </ScalarVariable>
+    <ScalarVariable name="driftAngleSource" valueReference="11" description="where the ship&apos;s drift angle (its bow&apos;s angle to starboard of its track) comes from: 1 = formula (the paper&apos;s empirical formula of the turn rate, ship.speed the speed through the water); 2 = swayVelocity (the ship&apos;s own: -atan2(ship.swayVelocity, ship.speed), ship.speed then the surge velocity and the speed through the water their hypotenuse)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
     <ScalarVariable name="ship.speed" valueReference="100" description="speed through the water" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="kn" start="7.716666666666667" min="0"/>
     </ScalarVariable>
@@ -83,6 +90,9 @@
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="current.speedDifference" valueReference="105" description="current speed at the surface minus at the body&apos;s depth" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="kn" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ship.swayVelocity" valueReference="106" description="the centre of gravity&apos;s velocity to starboard (a coupled ship model&apos;s); used when driftAngleSource = swayVelocity" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="kn" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="headingDifference" valueReference="200" description="ship heading minus body heading, with the corrections that are on" causality="output" variability="continuous" initial="calculated">
@@ -124,11 +134,30 @@
     <ScalarVariable name="status" valueReference="212" description="0 ok; 1 an input is outside the model&apos;s valid range and was clamped; 2 the steady solve did not converge and the last good values are held" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <ScalarVariable name="towpoint.force.surge" valueReference="213" description="force of the cable on the ship at the tow point, ship axes: forward (surge) component; negative: the tow holds the ship back" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="lbf"/>
+    </ScalarVariable>
+    <ScalarVariable name="towpoint.force.sway" valueReference="214" description="force of the cable on the ship at the tow point, ship axes: starboard (sway) component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="lbf"/>
+    </ScalarVariable>
+    <ScalarVariable name="towpoint.force.heave" valueReference="215" description="force of the cable on the ship at the tow point, ship axes: downward (heave) component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="lbf"/>
+    </ScalarVariable>
+    <ScalarVariable name="towpoint.moment.yaw" valueReference="216" description="yaw moment of the tow point&apos;s force about the ship&apos;s centre of gravity, bow to starboard positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="lbf.ft"/>
+    </ScalarVariable>
+    <ScalarVariable name="towpoint.position.x" valueReference="217" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: forward (negative: aft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <ScalarVariable name="towpoint.position.y" valueReference="218" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: to starboard (0, on the centreline)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <ScalarVariable name="towpoint.position.z" valueReference="219" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: down (0: the model has no heights)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
@@ -140,21 +169,37 @@
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="17" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="18" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="20" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="21" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="22" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="23" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="24" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="25" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="26" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="27" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="28" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
-      <Unknown index="29" dependencies="1 2 3 4 8 9 10 11 12 13 14"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="20" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="22" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="23" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="24" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="25" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="26" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="27" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="28" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="29" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="30" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="31" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="32" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="33" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="34" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="35" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="36" dependencies="3 8"/>
+      <Unknown index="37" dependencies="3 8"/>
+      <Unknown index="38" dependencies="3 8"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -41,12 +41,20 @@ pub fn drift_angle(ship: &Ship, speed: f64, yaw_rate: f64) -> f64 {
     magnitude.copysign(yaw_rate)
 }
 
-/// The tow point's geometry in a steady turn at `speed` [m/s] and `yaw_rate` [rad/s] (non-zero).
+/// The tow point's geometry in a steady turn at `speed` [m/s] and `yaw_rate` [rad/s] (non-zero),
+/// the drift angle from the ship's formula ([`drift_angle`]).
 pub fn turn_geometry(ship: &Ship, speed: f64, yaw_rate: f64) -> TurnGeometry {
+    turn_geometry_with_drift(ship, speed, yaw_rate, drift_angle(ship, speed, yaw_rate))
+}
+
+/// The tow point's geometry in a steady turn at `speed` [m/s] and `yaw_rate` [rad/s] (non-zero)
+/// with the drift angle `beta` [rad] (bow to starboard of the track positive; a ship model's own,
+/// which may be of either sign in a turn).
+pub fn turn_geometry_with_drift(ship: &Ship, speed: f64, yaw_rate: f64, beta: f64) -> TurnGeometry {
     let ship_radius = speed / yaw_rate.abs();
-    let beta = drift_angle(ship, speed, yaw_rate);
     let x = ship.towpoint_offset();
-    let (sin_b, cos_b) = beta.abs().sin_cos();
+    // The drift angle's component toward the turn centre: positive with the bow inside.
+    let (sin_b, cos_b) = (beta * yaw_rate.signum()).sin_cos();
     let radial = ship_radius + x * sin_b;
     let along = x * cos_b;
     TurnGeometry {
@@ -55,6 +63,12 @@ pub fn turn_geometry(ship: &Ship, speed: f64, yaw_rate: f64) -> TurnGeometry {
         towpoint_radius: radial.hypot(along),
         towpoint_lag: along.atan2(radial).copysign(yaw_rate),
     }
+}
+
+/// Drift angle [rad] of a ship moving at `surge` [m/s] along its centreline and `sway` [m/s] to
+/// starboard: the angle of its bow to starboard of its track, `-atan2(sway, surge)`.
+pub fn drift_angle_of_sway(surge: f64, sway: f64) -> f64 {
+    -sway.atan2(surge)
 }
 
 #[cfg(test)]

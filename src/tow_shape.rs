@@ -297,6 +297,7 @@ mod tests {
             ship_speed: 15.0 * KNOT,
             steering: Steering::YawRate(1.0_f64.to_radians()),
             cable_payed_out: 520.0 * FOOT,
+            drift_angle: None,
         };
         model.advance(&inputs, 10.0).expect("ten seconds of a turn");
         let tow = TowShape::from_dynamic(&model, 11, 6);

@@ -154,6 +154,7 @@ pub fn reference_run(
             ship_speed: maneuver.speed,
             steering: Steering::YawRate(maneuver.yaw_rate(t)),
             cable_payed_out: maneuver.cable_payed_out,
+            drift_angle: None,
         };
         model.advance(&inputs, SAMPLE_INTERVAL)?;
         record(&model, (k + 1) as f64 * SAMPLE_INTERVAL);

@@ -473,3 +473,102 @@ fn default_system_reproduces_paper_table_8_within_1_deg() {
         );
     }
 }
+
+/// Unit vector from the ship's tow point to the body's in ship axes (x forward, y starboard,
+/// z down).
+fn toward_body(s: &SteadySolution) -> nalgebra::Vector3<f64> {
+    nalgebra::Vector3::new(-s.body_trail, s.body_cross_trail, s.body_depth).normalize()
+}
+
+#[test]
+fn towpoint_force_is_the_tension_along_a_straight_link_toward_the_body() {
+    // Oracle: a weightless, dragless link carries no distributed load, so it is straight and
+    // its tension pulls the tow point toward the body along it (docs/interface.md Sec. 2.6),
+    // in straight tow, in both turns, and with a drifting ship whose tow point is 30 m aft.
+    let mut system = tractrix_system(100.0);
+    system.ship.towpoint_aft_of_cg = Some(30.0);
+    let mut solver = SteadySolver::new(system);
+    for (rate, drift) in [
+        (0.0, None),
+        (0.0125, None),
+        (-0.0125, None),
+        (0.0125, Some(0.1)),
+        (-0.0125, Some(-0.05)),
+        (0.0, Some(0.2)),
+    ] {
+        let c = Condition {
+            ship_speed: 5.0,
+            turn_rate: rate,
+            cable_payed_out: 100.0,
+        };
+        let s = solver.solve_with_drift(&c, drift).unwrap();
+        let f = s.towpoint_force;
+        assert!(
+            (f.norm() - s.towpoint_tension).abs() <= 1e-12 * s.towpoint_tension,
+            "|F| = {} N, tension {} N at {rate} rad/s, drift {drift:?}",
+            f.norm(),
+            s.towpoint_tension
+        );
+        let along = (f / f.norm() - toward_body(&s)).norm();
+        assert!(
+            along < 1e-9,
+            "{along} off the link at {rate} rad/s, drift {drift:?}"
+        );
+    }
+}
+
+#[test]
+fn towpoint_force_holds_the_ship_back_pulls_its_stern_down_and_into_the_turn() {
+    // The default system at 15 kn, 520 ft: straight tow has no side force; in a turn the body
+    // runs inside it, so the cable pulls the stern inward (to starboard in a starboard turn),
+    // odd in the turn rate like the cross-trail; surge and heave are even.
+    let straight = solve(&trial(0.0));
+    let f = straight.towpoint_force;
+    assert!(
+        f.x < -1e4 && f.z > 1e3 && f.y == 0.0,
+        "straight tow {f:?} N"
+    );
+    assert!((f.norm() - straight.towpoint_tension).abs() <= 1e-12 * f.norm());
+    for rate in [0.25, 1.0] {
+        let (stbd, port) = (solve(&trial(rate)), solve(&trial(-rate)));
+        let (a, b) = (stbd.towpoint_force, port.towpoint_force);
+        assert!(
+            a.y > 0.0 && stbd.body_cross_trail > 0.0,
+            "{a:?} N at {rate} deg/s"
+        );
+        assert!(
+            (a.y + b.y).abs() <= 1e-9 * a.norm(),
+            "sway odd at {rate} deg/s"
+        );
+        assert!((a.x - b.x).abs() + (a.z - b.z).abs() <= 1e-9 * a.norm());
+        assert!((a.norm() - stbd.towpoint_tension).abs() <= 1e-12 * a.norm());
+    }
+}
+
+#[test]
+fn a_given_drift_angle_equal_to_the_formulas_solves_alike_and_straight_tow_turns_with_it() {
+    let mut solver = default_solver();
+    let ship = solver.system().ship.clone();
+    let c = trial(0.75);
+    let beta = towsim::ship::drift_angle(&ship, c.ship_speed, c.turn_rate);
+    let formula = solver.solve_cold(&c).unwrap();
+    let given = solver.solve_with_drift(&c, Some(beta)).unwrap();
+    for (a, b) in [
+        (formula.heading_difference, given.heading_difference),
+        (formula.body_cross_trail, given.body_cross_trail),
+        (formula.body_trail, given.body_trail),
+        (formula.towpoint_force.y, given.towpoint_force.y),
+    ] {
+        assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} vs {b}");
+    }
+    // A ship crabbing at beta in straight tow: the lines stream along the track, so in ship
+    // axes the body and the force turn by -beta and DH grows by beta.
+    let (straight, beta) = (solve(&trial(0.0)), 0.05);
+    let crabbing = solver.solve_with_drift(&trial(0.0), Some(beta)).unwrap();
+    assert!((crabbing.heading_difference - (straight.heading_difference + beta)).abs() < 1e-12);
+    assert!((crabbing.body_trail - straight.body_trail * beta.cos()).abs() < 1e-9);
+    assert!((crabbing.body_cross_trail - straight.body_trail * beta.sin()).abs() < 1e-9);
+    let (f, g) = (straight.towpoint_force, crabbing.towpoint_force);
+    assert!((g.y - -f.x * beta.sin()).abs() < 1e-9 * f.norm() && g.y > 0.0);
+    assert!(solver.solve_with_drift(&trial(0.0), Some(2.0)).is_err());
+}

@@ -140,6 +140,7 @@ fn run_dynamic(system: &TowedSystem, run: &Run) -> Result<(Vec<f64>, Vec<f64>), 
             ship_speed: run.speed[k],
             steering: Steering::Heading(run.heading[k + 1]),
             cable_payed_out: run.cable_payed_out[k + 1],
+            drift_angle: None,
         };
         model
             .advance(&inputs, run.times[k + 1] - run.times[k])

@@ -171,6 +171,7 @@ pub fn trial_log(
                 ship_speed,
                 steering: Steering::YawRate(rate),
                 cable_payed_out,
+                drift_angle: None,
             },
             STEP,
         )?;

@@ -22,6 +22,9 @@ pub struct DynamicInputs {
     pub steering: Steering,
     /// Cable payed out from the drum [m]; the winch follows it at most at its speed.
     pub cable_payed_out: f64,
+    /// The ship's drift angle, bow to starboard of its track, held over the step [rad];
+    /// `None`: the system's formula of the speed and yaw rate.
+    pub drift_angle: Option<f64>,
 }
 
 impl DynamicModel {
@@ -71,6 +74,15 @@ impl DynamicModel {
                 name: "cable payed out [m]",
                 value: p,
                 allowed: format!("[{lo}, {hi}]"),
+            });
+        }
+        if let Some(beta) = inputs.drift_angle
+            && !(beta.is_finite() && beta.abs() <= std::f64::consts::FRAC_PI_2)
+        {
+            return Err(DynamicError::InvalidInput {
+                name: "drift angle [rad]",
+                value: beta,
+                allowed: "[-pi/2, pi/2]".into(),
             });
         }
         Ok((speed, rate, p.min(hi)))

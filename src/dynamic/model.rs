@@ -76,7 +76,8 @@ impl DynamicModel {
         }
         let (speed, rate, payed_out) = self.check_inputs(inputs, dt)?;
         let d = &mut self.dynamics;
-        d.ship.restart(&d.system.ship, self.time, speed, rate);
+        d.ship
+            .restart(&d.system.ship, self.time, speed, rate, inputs.drift_angle);
         let steps = (dt / self.max_step).ceil().max(1.0) as usize;
         let h = dt / steps as f64;
         let start = self.time;

@@ -38,6 +38,9 @@ pub struct DynamicOutputs {
     pub body_turn_radius: Option<f64>,
     /// Tension in the faired cable's top segment [N].
     pub towpoint_tension: f64,
+    /// Force of the top segment on the ship's tow point, ship axes (x forward, y starboard,
+    /// z down) [N]: `towpoint_tension` along the segment from the tow point to the node below.
+    pub towpoint_force: Vector3<f64>,
     /// Tension in the faired cable's bottom segment [N].
     pub body_tension: f64,
     /// Cable payed out [m].
@@ -89,6 +92,7 @@ impl DynamicModel {
         }
         let towpoint_tension = tensions[n - 1];
         let body_tension = tensions[0];
+        let down_the_cable = (p[n - 1] - p[n]).normalize() * towpoint_tension;
         d.trailing_nodes(&self.q, &self.v, &rotation, &mut nodes);
         let (p, v) = (&nodes.positions, &nodes.velocities);
         for (j, seg) in d.trailing.iter().enumerate() {
@@ -96,6 +100,12 @@ impl DynamicModel {
             max_strain = max_strain.max(e);
         }
         let (sh, ch) = pose.heading.sin_cos();
+        // Earth axes (x north, y east, z down) to ship axes.
+        let towpoint_force = Vector3::new(
+            down_the_cable.x * ch + down_the_cable.y * sh,
+            -down_the_cable.x * sh + down_the_cable.y * ch,
+            down_the_cable.z,
+        );
         let to_body = origin - pose.towpoint;
         DynamicOutputs {
             time: self.time,
@@ -114,6 +124,7 @@ impl DynamicModel {
                 .turn_centre(self.time)
                 .map(|c| (origin.x - c.x).hypot(origin.y - c.y)),
             towpoint_tension,
+            towpoint_force,
             body_tension,
             cable_payed_out: self.cable_payed_out(),
             max_strain,

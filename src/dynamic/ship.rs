@@ -54,13 +54,15 @@ pub struct ShipState {
     pub speed: f64,
     /// Yaw rate, positive = starboard [rad/s].
     pub yaw_rate: f64,
+    /// Drift angle, bow to starboard of the track [rad] (the formula's or a ship model's).
+    pub drift_angle: f64,
 }
 
 impl ShipState {
     /// Number of reals in [`ShipState::to_reals`].
-    pub const LEN: usize = 6;
+    pub const LEN: usize = 7;
 
-    /// The state as reals: start time, north, east, heading, speed, yaw rate.
+    /// The state as reals: start time, north, east, heading, speed, yaw rate, drift angle.
     pub fn to_reals(self) -> [f64; Self::LEN] {
         [
             self.start_time,
@@ -69,6 +71,7 @@ impl ShipState {
             self.start_heading,
             self.speed,
             self.yaw_rate,
+            self.drift_angle,
         ]
     }
 
@@ -80,6 +83,7 @@ impl ShipState {
             start_heading: r[3],
             speed: r[4],
             yaw_rate: r[5],
+            drift_angle: r[6],
         }
     }
 }
@@ -110,11 +114,27 @@ impl ShipMotion {
         }
     }
 
+    /// This motion with the drift angle `drift` [rad] instead of the formula's, if given.
+    pub fn drifting(self, drift: Option<f64>) -> ShipMotion {
+        ShipMotion {
+            drift_angle: drift.unwrap_or(self.drift_angle),
+            ..self
+        }
+    }
+
     /// Starts a new interval at `time` [s] from where the ship is then, with new speed and yaw
-    /// rate (the drift angle follows them at once).
-    pub fn restart(&mut self, ship: &Ship, time: f64, speed: f64, yaw_rate: f64) {
+    /// rate (the drift angle follows them at once), drifting at `drift` [rad] if given.
+    pub fn restart(
+        &mut self,
+        ship: &Ship,
+        time: f64,
+        speed: f64,
+        yaw_rate: f64,
+        drift: Option<f64>,
+    ) {
         let pose = self.pose(time);
-        *self = ShipMotion::new(ship, time, pose.position, pose.heading, speed, yaw_rate);
+        *self = ShipMotion::new(ship, time, pose.position, pose.heading, speed, yaw_rate)
+            .drifting(drift);
     }
 
     /// What a serialized state keeps of this motion.
@@ -125,6 +145,7 @@ impl ShipMotion {
             start_heading: self.start_heading,
             speed: self.speed,
             yaw_rate: self.yaw_rate,
+            drift_angle: self.drift_angle,
         }
     }
 
@@ -139,6 +160,7 @@ impl ShipMotion {
             state.speed,
             state.yaw_rate,
         )
+        .drifting(Some(state.drift_angle))
     }
 
     /// The pose at `time` [s] within the interval, integrated exactly.

@@ -27,6 +27,18 @@ impl DynamicModel {
         condition: &Condition,
         heading: f64,
     ) -> Result<DynamicModel, DynamicError> {
+        Self::start_drifting(system, options, condition, None, heading)
+    }
+
+    /// [`DynamicModel::start`] with the ship drifting at `drift` [rad] (bow to starboard of
+    /// its track; `None`: the system's formula).
+    pub fn start_drifting(
+        system: &TowedSystem,
+        options: DynamicOptions,
+        condition: &Condition,
+        drift: Option<f64>,
+        heading: f64,
+    ) -> Result<DynamicModel, DynamicError> {
         if !heading.is_finite() {
             return Err(DynamicError::InvalidInput {
                 name: "ship heading [rad]",
@@ -36,7 +48,7 @@ impl DynamicModel {
         }
         let mut dynamics = Dynamics::prepare(system, options)?;
         let solver = SteadySolver::new(dynamics.system.clone());
-        let (_, shape) = solver.solve_cold_with_shape(condition)?;
+        let (_, shape) = solver.solve_cold_with_shape_and_drift(condition, drift)?;
         dynamics.ship = ShipMotion::new(
             &dynamics.system.ship,
             0.0,
@@ -44,7 +56,8 @@ impl DynamicModel {
             heading,
             condition.ship_speed,
             condition.turn_rate,
-        );
+        )
+        .drifting(drift);
         let scope = condition.cable_payed_out - dynamics.system.ship.drum_to_water;
         let min_scope = 2.0 * options.cable_segment_length;
         if scope < min_scope {
@@ -69,12 +82,12 @@ impl DynamicModel {
         };
         model.max_step = model.dynamics.stable_step();
         check_internal_step(model.max_step)?;
-        model.relax(condition)?;
+        model.relax(condition, drift)?;
         Ok(model)
     }
 
     /// Runs the start's inputs for the relaxation time and moves the result back rigidly.
-    fn relax(&mut self, condition: &Condition) -> Result<(), DynamicError> {
+    fn relax(&mut self, condition: &Condition, drift: Option<f64>) -> Result<(), DynamicError> {
         let o = self.dynamics.options;
         let trailing: f64 = self.dynamics.trailing.iter().map(|s| s.length).sum();
         let scope: f64 = self.dynamics.cable.iter().map(|s| s.length).sum();
@@ -90,6 +103,7 @@ impl DynamicModel {
             ship_speed: condition.ship_speed,
             steering: Steering::YawRate(condition.turn_rate),
             cable_payed_out: condition.cable_payed_out,
+            drift_angle: drift,
         };
         let chunk = self.max_advance().min(1.0);
         let mut left = duration;
@@ -124,7 +138,8 @@ impl DynamicModel {
             start.heading,
             condition.ship_speed,
             condition.turn_rate,
-        );
+        )
+        .drifting(drift);
         Ok(())
     }
 
@@ -172,7 +187,13 @@ fn initial_state(d: &Dynamics, shape: &SteadyShape) -> (Vec<f64>, Vec<f64>) {
     // Local steady frame -> earth: a rotation about z by `angle` and a translation, and the
     // velocity field of the steady motion.
     let (angle, centre_local, centre_earth, rate) = match shape.frame {
-        Frame::Straight { .. } => (pose.heading, cable_top, pose.towpoint, 0.0),
+        // Along the track, `drift_angle` to port of the heading.
+        Frame::Straight { .. } => (
+            pose.heading - d.ship.drift_angle,
+            cable_top,
+            pose.towpoint,
+            0.0,
+        ),
         Frame::Turn { yaw_rate, origin } => {
             let centre_earth = d.ship.turn_centre(0.0).unwrap_or(pose.towpoint);
             let local = cable_top + origin;

@@ -108,7 +108,7 @@ impl StateHeader {
 
     /// The header as reals, in serialized order.
     pub fn to_reals(self) -> [f64; Self::LEN] {
-        let [s0, s1, s2, s3, s4, s5] = self.ship.to_reals();
+        let [s0, s1, s2, s3, s4, s5, s6] = self.ship.to_reals();
         [
             self.time,
             s0,
@@ -117,6 +117,7 @@ impl StateHeader {
             s3,
             s4,
             s5,
+            s6,
             self.payout_rate,
             self.cable_segments,
             self.top_segment_length,
@@ -130,12 +131,12 @@ impl StateHeader {
         let r: &[f64; Self::LEN] = reals.get(..Self::LEN)?.try_into().ok()?;
         Some(StateHeader {
             time: r[0],
-            ship: ShipState::from_reals(&[r[1], r[2], r[3], r[4], r[5], r[6]]),
-            payout_rate: r[7],
-            cable_segments: r[8],
-            top_segment_length: r[9],
-            q_len: r[10],
-            v_len: r[11],
+            ship: ShipState::from_reals(&[r[1], r[2], r[3], r[4], r[5], r[6], r[7]]),
+            payout_rate: r[8],
+            cable_segments: r[9],
+            top_segment_length: r[10],
+            q_len: r[11],
+            v_len: r[12],
         })
     }
 }
@@ -256,6 +257,11 @@ impl DynamicModel {
                 (-max_rate, max_rate),
             ),
             ("winch speed [m/s]", header.payout_rate, (-winch, winch)),
+            (
+                "ship drift angle [rad]",
+                header.ship.drift_angle,
+                (-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2),
+            ),
         ] {
             if !(range.0..=range.1).contains(&value) {
                 return bad(format!(

@@ -30,6 +30,7 @@ fn inputs(c: &Condition) -> DynamicInputs {
         ship_speed: c.ship_speed,
         steering: Steering::YawRate(c.turn_rate),
         cable_payed_out: c.cable_payed_out,
+        drift_angle: None,
     }
 }
 

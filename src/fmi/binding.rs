@@ -5,7 +5,7 @@
 
 use super::variables::{VarId, Variable};
 use crate::simulation::parameters::HeadingDifferenceModel;
-use crate::simulation::{Mode, OutputStatus, RangeError, Variables};
+use crate::simulation::{DriftAngleSource, Mode, OutputStatus, RangeError, Variables};
 use crate::turn_rate::TurnRateSource;
 
 /// One variable's value, as FMI types it.
@@ -51,6 +51,15 @@ pub fn get(v: &Variables, id: VarId) -> Value {
         VarId::BodySpeed => Value::Real(o.body_speed),
         VarId::CableTowpointTension => Value::Real(o.towpoint_tension),
         VarId::Status => Value::Integer(o.status.code()),
+        VarId::DriftAngleSource => Value::Integer(p.drift_angle_source.code()),
+        VarId::ShipSwayVelocity => Value::Real(i.ship_sway_velocity),
+        VarId::TowpointForceSurge => Value::Real(o.towpoint_force[0]),
+        VarId::TowpointForceSway => Value::Real(o.towpoint_force[1]),
+        VarId::TowpointForceHeave => Value::Real(o.towpoint_force[2]),
+        VarId::TowpointYawMoment => Value::Real(o.towpoint_yaw_moment),
+        VarId::TowpointPositionX => Value::Real(o.towpoint_position[0]),
+        VarId::TowpointPositionY => Value::Real(o.towpoint_position[1]),
+        VarId::TowpointPositionZ => Value::Real(o.towpoint_position[2]),
     }
 }
 
@@ -112,6 +121,10 @@ pub fn set(v: &mut Variables, id: VarId, value: Value) -> Result<(), String> {
             let c = code(&value)?;
             o.status = coded(variable, c, OutputStatus::from_code(c))?;
         }
+        VarId::DriftAngleSource => {
+            let c = code(&value)?;
+            p.drift_angle_source = coded(variable, c, DriftAngleSource::from_code(c))?;
+        }
         VarId::SystemFile => p.system_file = string(value)?,
         VarId::MetamodelFile => p.metamodel_file = string(value)?,
         VarId::CurrentCorrection => p.current_correction = boolean(&value)?,
@@ -137,6 +150,14 @@ pub fn set(v: &mut Variables, id: VarId, value: Value) -> Result<(), String> {
         VarId::BodyYaw => o.body_yaw = real(&value)?,
         VarId::BodySpeed => o.body_speed = real(&value)?,
         VarId::CableTowpointTension => o.towpoint_tension = real(&value)?,
+        VarId::ShipSwayVelocity => i.ship_sway_velocity = real(&value)?,
+        VarId::TowpointForceSurge => o.towpoint_force[0] = real(&value)?,
+        VarId::TowpointForceSway => o.towpoint_force[1] = real(&value)?,
+        VarId::TowpointForceHeave => o.towpoint_force[2] = real(&value)?,
+        VarId::TowpointYawMoment => o.towpoint_yaw_moment = real(&value)?,
+        VarId::TowpointPositionX => o.towpoint_position[0] = real(&value)?,
+        VarId::TowpointPositionY => o.towpoint_position[1] = real(&value)?,
+        VarId::TowpointPositionZ => o.towpoint_position[2] = real(&value)?,
     }
     Ok(())
 }

@@ -32,8 +32,10 @@ use crate::snapshot::{Reader, SnapshotError, Writer};
 /// First bytes of every serialized state.
 pub const MAGIC: &[u8; 8] = b"TOWSIMFS";
 /// The format version written (4: the checksum was added; 5: the simulation's state written
-/// by its parts, without the unused stop time and has-solution flag).
-pub const FORMAT_VERSION: u32 = 5;
+/// by its parts, without the unused stop time and has-solution flag; 6: the ship's drift
+/// angle in the dynamic model's state, and the tow point's load and the drift-angle source
+/// among the variables).
+pub const FORMAT_VERSION: u32 = 6;
 const HEADER_LEN: usize = 8 + 4 + 8;
 const CHECKSUM_LEN: usize = 8;
 
@@ -416,7 +418,7 @@ mod tests {
         let mut bad = bytes.clone();
         bad[8] = 99;
         assert!(deserialize(&bad).unwrap_err().contains("version 99"));
-        for old_version in [2, 4] {
+        for old_version in [2, 5] {
             let mut old = bytes.clone();
             old[8] = old_version;
             let message = deserialize(&old).unwrap_err();

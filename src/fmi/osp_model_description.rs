@@ -41,9 +41,10 @@ const fn group(kind: &'static str, name: &'static str, variables: &'static [VarI
 }
 
 /// The quantities in the order the OSP-IS schema's sequences take them (the ones used here).
-pub const KIND_ORDER: [&str; 6] = [
+pub const KIND_ORDER: [&str; 7] = [
     "Generic",
     "Force",
+    "Torque",
     "LinearVelocity",
     "AngularVelocity",
     "LinearDisplacement",
@@ -90,18 +91,44 @@ pub const GROUPS: &[Group] = &[
             ),
         ],
     },
+    // The tow's load on the ship, in ship axes: x (surge), y (sway), z (heave), the order of
+    // an OSP ship model's body-frame force; its point of attack below.
+    group(
+        "Force",
+        "towpoint.force",
+        &[
+            VarId::TowpointForceSurge,
+            VarId::TowpointForceSway,
+            VarId::TowpointForceHeave,
+        ],
+    ),
     group(
         "Force",
         "cable.towpointTension",
         &[VarId::CableTowpointTension],
     ),
+    group("Torque", "towpoint.moment", &[VarId::TowpointYawMoment]),
     group("LinearVelocity", "ship.speed", &[VarId::ShipSpeed]),
+    group(
+        "LinearVelocity",
+        "ship.swayVelocity",
+        &[VarId::ShipSwayVelocity],
+    ),
     group("AngularVelocity", "ship.yawRate", &[VarId::ShipYawRate]),
     group("AngularVelocity", "turnRate", &[VarId::TurnRate]),
     group(
         "LinearDisplacement",
         "cablePayedOut",
         &[VarId::CablePayedOut],
+    ),
+    group(
+        "LinearDisplacement",
+        "towpoint.position",
+        &[
+            VarId::TowpointPositionX,
+            VarId::TowpointPositionY,
+            VarId::TowpointPositionZ,
+        ],
     ),
     group("AngularDisplacement", "ship.heading", &[VarId::ShipHeading]),
     group(

@@ -8,7 +8,7 @@
 use crate::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE};
 use crate::simulation::parameters::HeadingDifferenceModel;
 use crate::simulation::parameters::defaults;
-use crate::simulation::{Mode, OutputStatus, inputs};
+use crate::simulation::{DriftAngleSource, Mode, OutputStatus, inputs};
 use crate::turn_rate::TurnRateSource;
 use crate::units::{FOOT, KNOT};
 
@@ -25,12 +25,14 @@ pub enum VarId {
     ShipLength,
     WaterTemperature,
     FastHeadingDifference,
+    DriftAngleSource,
     ShipSpeed,
     ShipHeading,
     ShipYawRate,
     CablePayedOut,
     CurrentDirection,
     CurrentSpeedDifference,
+    ShipSwayVelocity,
     HeadingDifference,
     HeadingDifferenceSymmetric,
     BodyHeading,
@@ -44,6 +46,13 @@ pub enum VarId {
     BodySpeed,
     CableTowpointTension,
     Status,
+    TowpointForceSurge,
+    TowpointForceSway,
+    TowpointForceHeave,
+    TowpointYawMoment,
+    TowpointPositionX,
+    TowpointPositionY,
+    TowpointPositionZ,
 }
 
 impl VarId {
@@ -223,6 +232,19 @@ pub const UNITS: &[Unit] = &[
         }],
     },
     Unit {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        kelvin: 0,
+        rad: 0,
+        display: &[DisplayUnit {
+            name: "lbf.ft",
+            factor: 1.0 / (crate::units::POUND_FORCE * FOOT),
+            offset: 0.0,
+        }],
+    },
+    Unit {
         name: "K",
         kg: 0,
         m: 0,
@@ -349,6 +371,26 @@ pub const FAST_HEADING_DIFFERENCE: Choice = Choice {
     ],
 };
 
+/// `driftAngleSource`.
+pub const DRIFT_ANGLE_SOURCE: Choice = Choice {
+    summary: "where the ship's drift angle (its bow's angle to starboard of its track) comes \
+              from",
+    items: &[
+        (
+            DRIFT_FORMULA,
+            "formula",
+            "the paper's empirical formula of the turn rate, ship.speed the speed through the \
+             water",
+        ),
+        (
+            DRIFT_SWAY_VELOCITY,
+            "swayVelocity",
+            "the ship's own: -atan2(ship.swayVelocity, ship.speed), ship.speed then the surge \
+             velocity and the speed through the water their hypotenuse",
+        ),
+    ],
+};
+
 // The codes are the enumerations' (crate::simulation::codes), named here for the table and
 // the tests.
 /// `mode` values.
@@ -362,6 +404,9 @@ pub const SOURCE_YAW_RATE: i32 = TurnRateSource::YawRate.code();
 pub const FAST_DH_PAPER_DEGREE2: i32 = HeadingDifferenceModel::PaperDegree2.code();
 pub const FAST_DH_PAPER_DEGREE4: i32 = HeadingDifferenceModel::PaperDegree4.code();
 pub const FAST_DH_TABLE: i32 = HeadingDifferenceModel::Table.code();
+/// `driftAngleSource` values.
+pub const DRIFT_FORMULA: i32 = DriftAngleSource::Formula.code();
+pub const DRIFT_SWAY_VELOCITY: i32 = DriftAngleSource::SwayVelocity.code();
 
 /// The log categories, with descriptions.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -388,11 +433,16 @@ const SOLVE_KNOWNS: &[VarId] = &[
     VarId::ShipLength,
     VarId::WaterTemperature,
     VarId::FastHeadingDifference,
+    VarId::DriftAngleSource,
     VarId::ShipSpeed,
     VarId::ShipHeading,
     VarId::ShipYawRate,
     VarId::CablePayedOut,
+    VarId::ShipSwayVelocity,
 ];
+
+/// Knowns of the tow point's position in initialization mode: the system's geometry.
+const GEOMETRY_KNOWNS: &[VarId] = &[VarId::SystemFile, VarId::ShipLength];
 
 /// Knowns of the corrected heading difference in initialization mode.
 const CORRECTED_KNOWNS: &[VarId] = &[
@@ -405,12 +455,14 @@ const CORRECTED_KNOWNS: &[VarId] = &[
     VarId::ShipLength,
     VarId::WaterTemperature,
     VarId::FastHeadingDifference,
+    VarId::DriftAngleSource,
     VarId::ShipSpeed,
     VarId::ShipHeading,
     VarId::ShipYawRate,
     VarId::CablePayedOut,
     VarId::CurrentDirection,
     VarId::CurrentSpeedDifference,
+    VarId::ShipSwayVelocity,
 ];
 
 const fn parameter(
@@ -642,6 +694,18 @@ pub const VARIABLES: &[Variable] = &[
         ),
         &FAST_HEADING_DIFFERENCE,
     ),
+    coded(
+        parameter(
+            VarId::DriftAngleSource,
+            "driftAngleSource",
+            11,
+            ValueType::Integer,
+            Variability::Fixed,
+            Start::Integer(defaults::DRIFT_ANGLE_SOURCE.code()),
+            DRIFT_ANGLE_SOURCE.summary,
+        ),
+        &DRIFT_ANGLE_SOURCE,
+    ),
     bounded(
         input(
             VarId::ShipSpeed,
@@ -708,6 +772,16 @@ pub const VARIABLES: &[Variable] = &[
         "kn",
         0.0,
         "current speed at the surface minus at the body's depth",
+    ),
+    input(
+        VarId::ShipSwayVelocity,
+        "ship.swayVelocity",
+        106,
+        "m/s",
+        "kn",
+        0.0,
+        "the centre of gravity's velocity to starboard (a coupled ship model's); used when \
+         driftAngleSource = swayVelocity",
     ),
     output(
         VarId::HeadingDifference,
@@ -836,6 +910,74 @@ pub const VARIABLES: &[Variable] = &[
                       2 the steady solve did not converge and the last good values are held",
         initial_depends_on: SOLVE_KNOWNS,
     },
+    output(
+        VarId::TowpointForceSurge,
+        "towpoint.force.surge",
+        213,
+        "N",
+        "lbf",
+        SOLVE_KNOWNS,
+        "force of the cable on the ship at the tow point, ship axes: forward (surge) component; \
+         negative: the tow holds the ship back",
+    ),
+    output(
+        VarId::TowpointForceSway,
+        "towpoint.force.sway",
+        214,
+        "N",
+        "lbf",
+        SOLVE_KNOWNS,
+        "force of the cable on the ship at the tow point, ship axes: starboard (sway) component",
+    ),
+    output(
+        VarId::TowpointForceHeave,
+        "towpoint.force.heave",
+        215,
+        "N",
+        "lbf",
+        SOLVE_KNOWNS,
+        "force of the cable on the ship at the tow point, ship axes: downward (heave) component",
+    ),
+    output(
+        VarId::TowpointYawMoment,
+        "towpoint.moment.yaw",
+        216,
+        "N.m",
+        "lbf.ft",
+        SOLVE_KNOWNS,
+        "yaw moment of the tow point's force about the ship's centre of gravity, bow to \
+         starboard positive",
+    ),
+    output(
+        VarId::TowpointPositionX,
+        "towpoint.position.x",
+        217,
+        "m",
+        "ft",
+        GEOMETRY_KNOWNS,
+        "the tow point relative to the ship's centre of gravity, ship axes: forward (negative: \
+         aft)",
+    ),
+    output(
+        VarId::TowpointPositionY,
+        "towpoint.position.y",
+        218,
+        "m",
+        "ft",
+        GEOMETRY_KNOWNS,
+        "the tow point relative to the ship's centre of gravity, ship axes: to starboard (0, \
+         on the centreline)",
+    ),
+    output(
+        VarId::TowpointPositionZ,
+        "towpoint.position.z",
+        219,
+        "m",
+        "ft",
+        GEOMETRY_KNOWNS,
+        "the tow point relative to the ship's centre of gravity, ship axes: down (0: the model \
+         has no heights)",
+    ),
 ];
 
 /// The lines whose shape the FMI 3.0 FMU gives as array outputs.
@@ -980,6 +1122,15 @@ mod tests {
             ("body.speed", 210),
             ("cable.towpointTension", 211),
             ("status", 212),
+            ("driftAngleSource", 11),
+            ("ship.swayVelocity", 106),
+            ("towpoint.force.surge", 213),
+            ("towpoint.force.sway", 214),
+            ("towpoint.force.heave", 215),
+            ("towpoint.moment.yaw", 216),
+            ("towpoint.position.x", 217),
+            ("towpoint.position.y", 218),
+            ("towpoint.position.z", 219),
         ];
         for (name, vr) in expected {
             assert_eq!(by_name(name).map(|v| v.value_reference), Some(vr), "{name}");

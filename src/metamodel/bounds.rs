@@ -28,7 +28,7 @@ pub const FILTER_CONSTANT: (f64, f64) = (0.0, 100.0);
 /// Largest recorded error, in any output's unit.
 pub const MAX_ERROR: f64 = 1e9;
 /// The tables' value ranges and units, in [`super::OUTPUTS`] order.
-pub const OUTPUT_RANGES: [((f64, f64), &str); 9] = [
+pub const OUTPUT_RANGES: [((f64, f64), &str); super::OUTPUT_COUNT] = [
     ((-180.0, 180.0), "deg"),
     ((-2e4, 2e4), "m"),
     ((-2e4, 2e4), "m"),
@@ -38,4 +38,6 @@ pub const OUTPUT_RANGES: [((f64, f64), &str); 9] = [
     ((-180.0, 180.0), "deg"),
     ((0.0, 100.0), "m/s"),
     ((0.0, 1e9), "N"),
+    ((-90.0, 90.0), "deg"),
+    ((-180.0, 180.0), "deg"),
 ];

@@ -1,6 +1,6 @@
 //! Evaluating a metamodel: its envelope and the outputs at one condition.
 
-use super::{Envelope, HeadingDifferenceModel, Metamodel};
+use super::{Envelope, HeadingDifferenceModel, Metamodel, OUTPUT_COUNT};
 
 impl Metamodel {
     /// The region the metamodel was fitted over.
@@ -23,7 +23,7 @@ impl Metamodel {
         speed_kn: f64,
         turn_rate_deg_per_s: f64,
         cable_payed_out_ft: f64,
-    ) -> [f64; 9] {
+    ) -> [f64; OUTPUT_COUNT] {
         let mut out = self
             .tables
             .values_at(speed_kn, turn_rate_deg_per_s, cable_payed_out_ft);

@@ -1,9 +1,10 @@
 //! Fitting a metamodel: the solver over the matrix and the validation grid, the paper form and
 //! the tables fitted, and the accuracy of each against the solver.
 
+use super::sampling::{AZIMUTH, DEPRESSION, TENSION};
 use super::{
     FORMAT_NAME, FORMAT_VERSION, Matrix, Metamodel, OUTPUTS, PaperFit, Provenance, Sample, Tables,
-    system_hash,
+    system_hash, towpoint_force,
 };
 use crate::error::SolveError;
 use crate::system::TowedSystem;
@@ -163,6 +164,22 @@ impl Metamodel {
                 model: format!("{name} (cubic table)"),
                 fit_grid: summary(fit_samples.iter().map(|s| model(s) - s.values[k])),
                 validation: summary(validation_samples.iter().map(|s| model(s) - s.values[k])),
+            });
+        }
+        // The tow point's force as fast mode composes it: the tension along the two angles.
+        let force = |v: &[f64]| {
+            let [t, depression, azimuth] = [v[TENSION], v[DEPRESSION], v[AZIMUTH]];
+            towpoint_force(t, depression.to_radians(), azimuth.to_radians())
+        };
+        let modelled = |s: &Sample| {
+            force(&tables.values_at(s.speed_kn, s.turn_rate_deg_per_s, s.cable_payed_out_ft))
+        };
+        for (axis, name) in ["surge", "sway", "heave"].into_iter().enumerate() {
+            let error = |s: &Sample| modelled(s)[axis] - force(&s.values)[axis];
+            accuracy.push(Accuracy {
+                model: format!("towpoint_force_{name}_n (tension and angle tables)"),
+                fit_grid: summary(fit_samples.iter().map(error)),
+                validation: summary(validation_samples.iter().map(error)),
             });
         }
         Ok(Metamodel {

@@ -34,7 +34,10 @@ pub mod bounds;
 pub use file::MetamodelError;
 pub use fit::{Accuracy, ErrorSummary, FitError};
 pub use paper::PaperFit;
-pub use sampling::{Matrix, ODD_OUTPUTS, OUTPUTS, Sample, sample_one, solve_sequentially};
+pub use sampling::{
+    AZIMUTH, DEPRESSION, Matrix, ODD_OUTPUTS, OUTPUT_COUNT, OUTPUTS, Sample, TENSION, sample_one,
+    solve_sequentially, towpoint_cable_angles, towpoint_force,
+};
 pub use tables::Tables;
 
 use crate::digest::fnv1a;
@@ -42,8 +45,9 @@ use crate::system::TowedSystem;
 use crate::turn_rate::TurnFilterConstants;
 use serde::{Deserialize, Serialize};
 
-/// Version of the metamodel file format (2: the turn-filter constants were added).
-pub const FORMAT_VERSION: u32 = 2;
+/// Version of the metamodel file format (2: the turn-filter constants were added; 3: the
+/// tables of the cable's angles at the tow point were added).
+pub const FORMAT_VERSION: u32 = 3;
 
 /// The `format` name every metamodel file carries.
 pub const FORMAT_NAME: &str = "towsim-metamodel";

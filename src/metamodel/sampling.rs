@@ -4,6 +4,7 @@ use crate::error::SolveError;
 use crate::steady::{Condition, SteadySolution, SteadySolver};
 use crate::system::TowedSystem;
 use crate::units::{FOOT, KNOT};
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 /// The conditions the solver is run at: ship speed [kn], turn rate [deg/s] and cable payed out
@@ -66,8 +67,12 @@ impl Matrix {
     }
 }
 
-/// The outputs the metamodel predicts, in the order of [`Sample::values`].
-pub const OUTPUTS: [&str; 9] = [
+/// How many outputs the metamodel predicts.
+pub const OUTPUT_COUNT: usize = 11;
+
+/// The outputs the metamodel predicts, in the order of [`Sample::values`]. The cable's angles
+/// at the tow point give the direction of its force on the ship ([`towpoint_force`]).
+pub const OUTPUTS: [&str; OUTPUT_COUNT] = [
     "heading_difference_deg",
     "body_depth_m",
     "body_trail_m",
@@ -77,10 +82,36 @@ pub const OUTPUTS: [&str; 9] = [
     "body_yaw_deg",
     "body_speed_m_per_s",
     "towpoint_tension_n",
+    "towpoint_cable_depression_deg",
+    "towpoint_cable_azimuth_deg",
 ];
 
+/// Where the tow point's tension and the cable's angles there are in [`OUTPUTS`].
+pub const TENSION: usize = 8;
+pub const DEPRESSION: usize = 9;
+pub const AZIMUTH: usize = 10;
+
 /// Which outputs are odd in the turn rate (the rest are even).
-pub const ODD_OUTPUTS: [bool; 9] = [true, false, false, true, true, false, true, false, false];
+pub const ODD_OUTPUTS: [bool; OUTPUT_COUNT] = [
+    true, false, false, true, true, false, true, false, false, false, true,
+];
+
+/// The cable's angles where it leaves the ship's tow point [rad] from its force on the ship
+/// `force` (ship axes: x forward, y starboard, z down) [N]: the depression below the horizontal
+/// (positive down) and the azimuth of its horizontal part from astern (positive to
+/// starboard).
+pub fn towpoint_cable_angles(force: &Vector3<f64>) -> (f64, f64) {
+    let horizontal = force.x.hypot(force.y);
+    (force.z.atan2(horizontal), force.y.atan2(-force.x))
+}
+
+/// The force of the cable on the ship (ship axes) [N] of `tension` [N] along the cable's
+/// angles at the tow point ([`towpoint_cable_angles`]) [rad]: its magnitude is `tension`.
+pub fn towpoint_force(tension: f64, depression: f64, azimuth: f64) -> Vector3<f64> {
+    let (sin_d, cos_d) = depression.sin_cos();
+    let (sin_a, cos_a) = azimuth.sin_cos();
+    Vector3::new(-cos_d * cos_a, cos_d * sin_a, sin_d) * tension
+}
 
 /// The solver's outputs at one condition, in the units of [`OUTPUTS`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -92,10 +123,11 @@ pub struct Sample {
     /// Cable payed out [ft].
     pub cable_payed_out_ft: f64,
     /// Outputs in the order of [`OUTPUTS`].
-    pub values: [f64; 9],
+    pub values: [f64; OUTPUT_COUNT],
 }
 
-fn sample_values(s: &SteadySolution) -> [f64; 9] {
+fn sample_values(s: &SteadySolution) -> [f64; OUTPUT_COUNT] {
+    let (depression, azimuth) = towpoint_cable_angles(&s.towpoint_force);
     [
         s.heading_difference.to_degrees(),
         s.body_depth,
@@ -106,6 +138,8 @@ fn sample_values(s: &SteadySolution) -> [f64; 9] {
         s.body_yaw.to_degrees(),
         s.body_speed,
         s.towpoint_tension,
+        depression.to_degrees(),
+        azimuth.to_degrees(),
     ]
 }
 

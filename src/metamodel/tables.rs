@@ -1,6 +1,6 @@
 //! Every output tabulated on a grid, interpolated by tensor-product cubic Lagrange weights.
 
-use super::{Matrix, ODD_OUTPUTS};
+use super::{Matrix, ODD_OUTPUTS, OUTPUT_COUNT};
 use crate::numerics::interpolation::cubic_weights;
 use serde::{Deserialize, Serialize};
 
@@ -23,13 +23,13 @@ impl Tables {
         speed_kn: f64,
         turn_rate_deg_per_s: f64,
         cable_payed_out_ft: f64,
-    ) -> [f64; 9] {
+    ) -> [f64; OUTPUT_COUNT] {
         let g = &self.grid;
         let (iu, wu, nu) = cubic_weights(&g.speeds_kn, speed_kn);
         let (ir, wr, nr) = cubic_weights(&g.turn_rates_deg_per_s, turn_rate_deg_per_s.abs());
         let (il, wl, nl) = cubic_weights(&g.cable_payed_out_ft, cable_payed_out_ft);
         let (su, sr) = (g.speeds_kn.len(), g.turn_rates_deg_per_s.len());
-        let mut out = [0.0; 9];
+        let mut out = [0.0; OUTPUT_COUNT];
         for (a, wa) in wl.iter().enumerate().take(nl) {
             for (b, wb) in wr.iter().enumerate().take(nr) {
                 let row = ((il + a) * sr + ir + b) * su + iu;

@@ -162,6 +162,17 @@ fn syntax_and_content_errors_name_file_line_and_key() {
         message.contains("turn_filter.release") && message.contains("m.json:"),
         "{message}"
     );
+    // A file of the format before the tow point's angle tables: refused, saying to refit.
+    let current = format!("\"version\": {FORMAT_VERSION},");
+    assert!(text.contains(&current), "{current}");
+    let old = text.replacen(&current, "\"version\": 2,", 1);
+    let message = Metamodel::from_json(&old, "m.json")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.contains("format version 2 is not supported") && message.contains("towsim fit"),
+        "{message}"
+    );
     // A missing key.
     let bad = text.replacen("\"tool_version\"", "\"tool_versio\"", 1);
     let message = Metamodel::from_json(&bad, "m.json")

@@ -21,9 +21,17 @@ pub struct AccurateEngine {
     /// may have moved since, and the solve took the front end's speed, not the input's.
     /// Derived, not state: not saved, not compared (after a restore the shape falls back to
     /// the inputs as they stand).
-    solved: Option<Condition>,
+    solved: Option<Solved>,
     /// The condition of the last solve, until the epilogue takes its outputs.
-    pending: Option<Condition>,
+    pending: Option<Solved>,
+}
+
+/// What a solve was for: its condition and the drift angle it was given [rad] (`None`: the
+/// system's formula).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solved {
+    pub condition: Condition,
+    pub drift: Option<f64>,
 }
 
 impl PartialEq for AccurateEngine {
@@ -44,6 +52,7 @@ impl From<&SteadySolution> for ModelOutputs {
             body_yaw: s.body_yaw,
             body_speed: s.body_speed,
             towpoint_tension: s.towpoint_tension,
+            towpoint_force: s.towpoint_force,
         }
     }
 }
@@ -68,13 +77,14 @@ impl AccurateEngine {
             turn_rate: estimate.rate,
             cable_payed_out: context.inputs.cable_payed_out,
         };
+        let drift = context.through_water().drift_angle;
         let solver = context.models.solver_mut()?;
         solver.set_warm_start(self.warm);
-        let result = solver.solve(&condition);
+        let result = solver.solve_with_drift(&condition, drift);
         self.warm = solver.warm_start();
         match result {
             Ok(solution) => {
-                self.pending = Some(condition);
+                self.pending = Some(Solved { condition, drift });
                 context.events.push(Event::Solved {
                     time: context.time,
                     ship_speed: condition.ship_speed,
@@ -182,16 +192,27 @@ impl Engine for AccurateEngine {
 pub fn steady_shape(
     models: &Models,
     variables: &Variables,
-    solved: Option<Condition>,
+    solved: Option<Solved>,
     cable_points: usize,
     trailing_points: usize,
 ) -> Result<TowShape, SimulationError> {
-    let condition = solved.unwrap_or(Condition {
-        ship_speed: variables.inputs.ship_speed,
-        turn_rate: variables.outputs.turn_rate,
-        cable_payed_out: variables.inputs.cable_payed_out,
+    let Solved { condition, drift } = solved.unwrap_or_else(|| {
+        let ship = variables
+            .inputs
+            .through_water(variables.parameters.drift_angle_source);
+        Solved {
+            condition: Condition {
+                ship_speed: ship.speed,
+                turn_rate: variables.outputs.turn_rate,
+                cable_payed_out: variables.inputs.cable_payed_out,
+            },
+            drift: ship.drift_angle,
+        }
     });
-    match models.solver()?.solve_cold_with_shape(&condition) {
+    match models
+        .solver()?
+        .solve_cold_with_shape_and_drift(&condition, drift)
+    {
         Ok((solution, shape)) => Ok(TowShape::from_steady(
             &solution,
             &shape,

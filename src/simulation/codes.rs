@@ -4,7 +4,7 @@
 //! one.
 
 use super::outputs::OutputStatus;
-use super::parameters::Mode;
+use super::parameters::{DriftAngleSource, Mode};
 use crate::metamodel::HeadingDifferenceModel;
 use crate::turn_rate::TurnRateSource;
 
@@ -70,6 +70,25 @@ impl HeadingDifferenceModel {
     }
 }
 
+impl DriftAngleSource {
+    /// Every source, in code order.
+    pub const ALL: [DriftAngleSource; 2] =
+        [DriftAngleSource::Formula, DriftAngleSource::SwayVelocity];
+
+    /// The `driftAngleSource` code.
+    pub const fn code(self) -> i32 {
+        match self {
+            DriftAngleSource::Formula => 1,
+            DriftAngleSource::SwayVelocity => 2,
+        }
+    }
+
+    /// The source with `code`, if any.
+    pub fn from_code(code: i32) -> Option<DriftAngleSource> {
+        DriftAngleSource::ALL.into_iter().find(|s| s.code() == code)
+    }
+}
+
 impl OutputStatus {
     /// Every status, in code order.
     pub const ALL: [OutputStatus; 3] = [
@@ -108,6 +127,9 @@ mod tests {
         for model in HeadingDifferenceModel::ALL {
             assert_eq!(HeadingDifferenceModel::from_code(model.code()), Some(model));
         }
+        for source in DriftAngleSource::ALL {
+            assert_eq!(DriftAngleSource::from_code(source.code()), Some(source));
+        }
         for status in OutputStatus::ALL {
             assert_eq!(OutputStatus::from_code(status.code()), Some(status));
         }
@@ -115,6 +137,7 @@ mod tests {
         assert_eq!(Mode::from_code(4), None);
         assert_eq!(TurnRateSource::from_code(0), None);
         assert_eq!(HeadingDifferenceModel::from_code(4), None);
+        assert_eq!(DriftAngleSource::from_code(3), None);
         assert_eq!(OutputStatus::from_code(3), None);
     }
 }

@@ -57,6 +57,7 @@ impl From<&DynamicOutputs> for ModelOutputs {
             body_yaw: o.body_yaw,
             body_speed: o.body_speed,
             towpoint_tension: o.towpoint_tension,
+            towpoint_force: o.towpoint_force,
         }
     }
 }
@@ -88,8 +89,9 @@ impl DynamicEngine {
         rate: f64,
     ) -> Result<Evaluation, SimulationError> {
         let i = context.inputs;
+        let ship = context.through_water();
         let condition = Condition {
-            ship_speed: i.ship_speed,
+            ship_speed: ship.speed,
             turn_rate: rate,
             cable_payed_out: i.cable_payed_out,
         };
@@ -102,10 +104,11 @@ impl DynamicEngine {
             });
         }
         let system = context.models.solver()?.system();
-        match DynamicModel::start(
+        match DynamicModel::start_drifting(
             system,
             DynamicOptions::default(),
             &condition,
+            ship.drift_angle,
             i.ship_heading,
         ) {
             Ok(model) => {
@@ -151,7 +154,7 @@ impl DynamicEngine {
         Ok(Evaluation::Outputs {
             model: ModelOutputs::from(&model.outputs()),
             turn_rate: model.ship_yaw_rate(),
-            speed: context.inputs.ship_speed,
+            speed: context.through_water().speed,
             clamped: false,
         })
     }
@@ -212,10 +215,12 @@ impl Engine for DynamicEngine {
                 .map_err(|e| failure(context, e, None))?;
             self.running = Some(Box::new(model));
         }
+        let ship = context.through_water();
         let inputs = DynamicInputs {
-            ship_speed: i.ship_speed,
+            ship_speed: ship.speed,
             steering,
             cable_payed_out: i.cable_payed_out,
+            drift_angle: ship.drift_angle,
         };
         let Some(model) = self.running.as_mut() else {
             return Err(SimulationError::Internal("the dynamic model is not built"));

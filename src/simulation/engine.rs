@@ -4,7 +4,7 @@
 
 use super::Variables;
 use super::events::{Event, SimulationError};
-use super::inputs::Inputs;
+use super::inputs::{Inputs, ShipThroughWater};
 use super::models::Models;
 use super::outputs::ModelOutputs;
 use super::parameters::{Mode, Parameters};
@@ -42,9 +42,16 @@ impl Context<'_> {
             h,
             i.ship_heading,
             i.ship_yaw_rate,
-            i.ship_speed,
+            self.through_water().speed,
             i.cable_payed_out - drum_to_water,
         ))
+    }
+
+    /// The ship's speed through the water and drift angle as the inputs and
+    /// `driftAngleSource` give them.
+    pub fn through_water(&self) -> ShipThroughWater {
+        self.inputs
+            .through_water(self.parameters.drift_angle_source)
     }
 
     /// The steady solver's minimum ship speed [m/s].

@@ -5,9 +5,10 @@
 use super::engine::Evaluation;
 use super::events::{Event, SimulationError};
 use super::inputs::Inputs;
-use super::outputs::{OutputStatus, Outputs};
+use super::outputs::{OutputStatus, Outputs, yaw_moment};
 use super::parameters::Parameters;
 use crate::corrections::{OceanCurrent, SeaTrialCorrections};
+use nalgebra::Vector3;
 
 /// What the epilogue reads and writes.
 pub struct Epilogue<'a> {
@@ -20,6 +21,8 @@ pub struct Epilogue<'a> {
     pub time: f64,
     /// In dynamic mode (for messages).
     pub dynamic: bool,
+    /// The tow point relative to the ship's centre of gravity, ship axes [m] (the system's).
+    pub towpoint_position: Vector3<f64>,
     pub events: &'a mut Vec<Event>,
 }
 
@@ -64,6 +67,9 @@ impl Epilogue<'_> {
                     o.body_yaw = model.body_yaw;
                     o.body_speed = model.body_speed;
                     o.towpoint_tension = model.towpoint_tension;
+                    o.towpoint_force = model.towpoint_force.into();
+                    o.towpoint_yaw_moment =
+                        yaw_moment(&self.towpoint_position, &model.towpoint_force);
                     o.status = if clamped {
                         OutputStatus::InputOutOfRange
                     } else {
@@ -99,6 +105,8 @@ impl Epilogue<'_> {
                 Ok(())
             }
         };
+        // The system's, whatever the model gave.
+        self.outputs.towpoint_position = self.towpoint_position.into();
         // Not wrapped: wrapping into [0, 2 pi) would jump by 2 pi wherever the body's heading
         // crosses north, a jump the ship's heading does not have; this way body.heading jumps
         // only where a wrapped ship.heading does.

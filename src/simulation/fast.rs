@@ -9,8 +9,12 @@ use super::events::{EnvelopeInput, Event, SimulationError};
 use super::models::Models;
 use super::outputs::ModelOutputs;
 use super::parameters::Mode;
-use crate::metamodel::{HeadingDifferenceModel, Metamodel};
+use crate::metamodel::{
+    AZIMUTH, DEPRESSION, HeadingDifferenceModel, Metamodel, TENSION, towpoint_force,
+};
+use crate::ship;
 use crate::snapshot::{Reader, SnapshotError, Writer};
+use crate::system::Ship;
 use crate::tow_shape::TowShape;
 use crate::turn_rate::{TurnFilterConstants, TurnRateEstimate, TurnRateFrontEnd, TurnRateSource};
 use crate::units::{FOOT, KNOT};
@@ -114,7 +118,14 @@ impl<'a> FastModel<'a> {
             body_pitch: v[5].to_radians(),
             body_yaw: v[6].to_radians(),
             body_speed: v[7],
-            towpoint_tension: v[8],
+            towpoint_tension: v[TENSION],
+            // The tension along the cable's angles: its magnitude is the tension's by
+            // construction.
+            towpoint_force: towpoint_force(
+                v[TENSION],
+                v[DEPRESSION].to_radians(),
+                v[AZIMUTH].to_radians(),
+            ),
         }
     }
 
@@ -143,6 +154,20 @@ impl<'a> FastModel<'a> {
         };
         deg.to_radians()
     }
+}
+
+/// How much further to starboard of the lines a ship drifting at `beta` [rad] heads than the
+/// metamodel's ship, whose drift angle is the system's formula, at the clamped inputs `c`
+/// [rad]: the difference of the drift angles and of the tow point's lags (paper Eq. 30). The
+/// lines are taken to follow the tow point's track as they do the formula's (the change of the
+/// tow point's turn radius with the drift angle, a fraction of a per cent, is left out).
+pub fn drift_correction(ship: &Ship, c: &Clamped, beta: f64) -> f64 {
+    if c.turn_rate == 0.0 {
+        return beta;
+    }
+    let own = ship::turn_geometry_with_drift(ship, c.speed, c.turn_rate, beta);
+    let formula = ship::turn_geometry(ship, c.speed, c.turn_rate);
+    (own.drift_angle + own.towpoint_lag) - (formula.drift_angle + formula.towpoint_lag)
 }
 
 /// Fast mode behind the front end: the state it keeps is which envelope excursions were
@@ -227,8 +252,13 @@ impl FastEngine {
                 });
             }
         }
+        let mut outputs = model.evaluate(&clamped);
+        if let Some(beta) = context.through_water().drift_angle {
+            let ship = &context.models.solver()?.system().ship;
+            outputs = outputs.turned(drift_correction(ship, &clamped, beta));
+        }
         Ok(Evaluation::Outputs {
-            model: model.evaluate(&clamped),
+            model: outputs,
             turn_rate: clamped.turn_rate,
             // Version C uses the ship's own speed: it is geometry, not the metamodel.
             speed: estimate.speed,

@@ -1,6 +1,7 @@
 //! The simulation's inputs, held over each step. SI: speeds [m/s], angles [rad], rates
 //! [rad/s], lengths [m].
 
+use super::parameters::DriftAngleSource;
 use crate::units::{FOOT, KNOT};
 
 /// The inputs' start values.
@@ -29,6 +30,41 @@ pub struct Inputs {
     /// `current.speedDifference`: current speed at the surface minus at the body's depth
     /// [m/s].
     pub current_speed_difference: f64,
+    /// `ship.swayVelocity`: the centre of gravity's velocity to starboard, used with
+    /// [`DriftAngleSource::SwayVelocity`] [m/s].
+    pub ship_sway_velocity: f64,
+}
+
+/// How the ship moves through the water, as the model takes it from the inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShipThroughWater {
+    /// Speed of the centre of gravity through the water [m/s].
+    pub speed: f64,
+    /// Drift angle, bow to starboard of the track [rad]; `None`: the system's formula of the
+    /// turn rate.
+    pub drift_angle: Option<f64>,
+}
+
+impl Inputs {
+    /// The ship's motion through the water as `source` takes it: with the formula `ship.speed`
+    /// is the speed through the water; with the sway velocity `ship.speed` is the surge (along
+    /// the centreline) and `ship.swayVelocity` the sway, so the speed through the water is
+    /// their hypotenuse and the drift angle `-atan2(sway, surge)`.
+    pub fn through_water(&self, source: DriftAngleSource) -> ShipThroughWater {
+        match source {
+            DriftAngleSource::Formula => ShipThroughWater {
+                speed: self.ship_speed,
+                drift_angle: None,
+            },
+            DriftAngleSource::SwayVelocity => ShipThroughWater {
+                speed: self.ship_speed.hypot(self.ship_sway_velocity),
+                drift_angle: Some(crate::ship::drift_angle_of_sway(
+                    self.ship_speed,
+                    self.ship_sway_velocity,
+                )),
+            },
+        }
+    }
 }
 
 impl Default for Inputs {
@@ -40,6 +76,7 @@ impl Default for Inputs {
             cable_payed_out: defaults::CABLE_PAYED_OUT,
             current_direction: 0.0,
             current_speed_difference: 0.0,
+            ship_sway_velocity: 0.0,
         }
     }
 }

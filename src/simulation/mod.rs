@@ -32,7 +32,7 @@ pub use events::{Event, EventKind, RangeError, SimulationError};
 pub use inputs::Inputs;
 pub use models::{SHIPPED_METAMODEL, system_with_parameters};
 pub use outputs::{OutputStatus, Outputs};
-pub use parameters::{Mode, Parameters};
+pub use parameters::{DriftAngleSource, Mode, Parameters};
 
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::system::TowedSystem;
@@ -370,8 +370,11 @@ impl Simulation {
         s.speed_excursion = false;
         s.variables.outputs = Outputs::default();
         let i = &s.variables.inputs;
+        let speed = i
+            .through_water(s.variables.parameters.drift_angle_source)
+            .speed;
         s.front_end
-            .initialize(time, i.ship_heading, i.ship_yaw_rate, i.ship_speed)
+            .initialize(time, i.ship_heading, i.ship_yaw_rate, speed)
     }
 
     /// The engine's evaluation at `time` for `phase`, then the one epilogue.
@@ -409,7 +412,17 @@ impl Simulation {
             }
             Phase::Step(h) => engine.step(&mut context, front_end, h)?,
         };
-        Self::conclude(engine, variables, speed_excursion, time, evaluation, events)
+        // On the centreline, aft of the centre of gravity; the model has no heights (z = 0).
+        let aft = self.models.solver()?.system().ship.towpoint_offset();
+        let towpoint_position = nalgebra::Vector3::new(-aft, 0.0, 0.0);
+        Self::conclude(
+            engine,
+            variables,
+            speed_excursion,
+            (time, towpoint_position),
+            evaluation,
+            events,
+        )
     }
 
     /// The one epilogue of every mode; tells the engine whether its outputs were taken.
@@ -417,7 +430,7 @@ impl Simulation {
         engine: &mut dyn Engine,
         variables: &mut Variables,
         speed_excursion: &mut bool,
-        time: f64,
+        (time, towpoint_position): (f64, nalgebra::Vector3<f64>),
         evaluation: Evaluation,
         events: &mut Vec<Event>,
     ) -> Result<(), SimulationError> {
@@ -428,6 +441,7 @@ impl Simulation {
             speed_excursion,
             time,
             dynamic: engine.mode() == Mode::Dynamic,
+            towpoint_position,
             events,
         }
         .conclude(evaluation);

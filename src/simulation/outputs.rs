@@ -1,5 +1,10 @@
 //! The simulation's outputs and what an engine gives for them. SI: angles [rad], lengths [m],
-//! speeds [m/s], forces [N].
+//! speeds [m/s], forces [N], moments [N m].
+//!
+//! Ship axes: x forward (surge), y to starboard (sway), z down (heave); a yaw moment is
+//! positive bow to starboard.
+
+use nalgebra::Vector3;
 
 /// How good the outputs are.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -42,6 +47,15 @@ pub struct Outputs {
     pub body_speed: f64,
     /// `cable.towpointTension`: tension at the ship's tow point [N].
     pub towpoint_tension: f64,
+    /// `towpoint.force.surge`, `.sway`, `.heave`: force of the cable on the ship at the tow
+    /// point, ship axes [N].
+    pub towpoint_force: [f64; 3],
+    /// `towpoint.moment.yaw`: yaw moment of that force about the ship's centre of gravity,
+    /// bow to starboard positive [N m].
+    pub towpoint_yaw_moment: f64,
+    /// `towpoint.position.x`, `.y`, `.z`: the tow point relative to the ship's centre of
+    /// gravity, ship axes [m].
+    pub towpoint_position: [f64; 3],
     /// `status`.
     pub status: OutputStatus,
 }
@@ -67,11 +81,38 @@ pub struct ModelOutputs {
     pub body_speed: f64,
     /// [N].
     pub towpoint_tension: f64,
+    /// Force of the cable on the ship at the tow point, ship axes [N].
+    pub towpoint_force: Vector3<f64>,
+}
+
+/// Yaw moment about the ship's centre of gravity of `force` [N] acting at `position` [m]
+/// (both ship axes), bow to starboard positive (about z, down) [N m].
+pub fn yaw_moment(position: &Vector3<f64>, force: &Vector3<f64>) -> f64 {
+    position.cross(force).z
 }
 
 impl ModelOutputs {
+    /// The outputs of a ship whose centreline is turned `delta` [rad] further to starboard of
+    /// the lines than the model's: the heading difference grows by `delta`, and what is in ship
+    /// axes (the body's trail and cross-trail, the tow point's force) turns by `-delta`.
+    pub fn turned(&self, delta: f64) -> ModelOutputs {
+        let (sin_d, cos_d) = delta.sin_cos();
+        let f = self.towpoint_force;
+        ModelOutputs {
+            heading_difference: self.heading_difference + delta,
+            body_trail: self.body_trail * cos_d - self.body_cross_trail * sin_d,
+            body_cross_trail: self.body_trail * sin_d + self.body_cross_trail * cos_d,
+            towpoint_force: Vector3::new(
+                f.x * cos_d + f.y * sin_d,
+                -f.x * sin_d + f.y * cos_d,
+                f.z,
+            ),
+            ..*self
+        }
+    }
+
     /// Each value with its output's interface name, for messages.
-    pub fn named(&self) -> [(&'static str, f64); 9] {
+    pub fn named(&self) -> [(&'static str, f64); 12] {
         [
             ("headingDifferenceSymmetric", self.heading_difference),
             ("body.depth", self.body_depth),
@@ -82,6 +123,9 @@ impl ModelOutputs {
             ("body.yaw", self.body_yaw),
             ("body.speed", self.body_speed),
             ("cable.towpointTension", self.towpoint_tension),
+            ("towpoint.force.surge", self.towpoint_force.x),
+            ("towpoint.force.sway", self.towpoint_force.y),
+            ("towpoint.force.heave", self.towpoint_force.z),
         ]
     }
 }

@@ -17,6 +17,15 @@ pub enum Mode {
     Dynamic,
 }
 
+/// Where the ship's drift angle (its bow's angle to starboard of its track) comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DriftAngleSource {
+    /// The system's empirical formula of the turn rate (docs/physics.md Sec. 5).
+    Formula,
+    /// The ship's own sway velocity, `ship.swayVelocity` (a coupled ship model's).
+    SwayVelocity,
+}
+
 /// The start values of the parameters (the FMU's start values are these).
 pub mod defaults {
     use super::*;
@@ -33,6 +42,7 @@ pub mod defaults {
     pub const WATER_TEMPERATURE: f64 = crate::seawater::REFERENCE_TEMPERATURE;
     pub const FAST_HEADING_DIFFERENCE: HeadingDifferenceModel =
         HeadingDifferenceModel::PaperDegree4;
+    pub const DRIFT_ANGLE_SOURCE: DriftAngleSource = DriftAngleSource::Formula;
 }
 
 /// The parameters (their interface names in backquotes).
@@ -59,6 +69,8 @@ pub struct Parameters {
     pub water_temperature: f64,
     /// `fastHeadingDifference`: which metamodel gives fast mode's heading difference.
     pub fast_heading_difference: HeadingDifferenceModel,
+    /// `driftAngleSource`: where the ship's drift angle comes from.
+    pub drift_angle_source: DriftAngleSource,
 }
 
 impl Default for Parameters {
@@ -74,6 +86,7 @@ impl Default for Parameters {
             ship_length: defaults::SHIP_LENGTH,
             water_temperature: defaults::WATER_TEMPERATURE,
             fast_heading_difference: defaults::FAST_HEADING_DIFFERENCE,
+            drift_angle_source: defaults::DRIFT_ANGLE_SOURCE,
         }
     }
 }

@@ -297,6 +297,7 @@ fn non_finite_outputs_are_refused_and_the_last_good_ones_held() {
         body_yaw: f64::INFINITY,
         body_speed: 7.0,
         towpoint_tension: 1e4,
+        towpoint_force: nalgebra::Vector3::new(-1e4, 0.0, 0.0),
     };
     let result = Epilogue {
         parameters: &parameters,
@@ -305,6 +306,7 @@ fn non_finite_outputs_are_refused_and_the_last_good_ones_held() {
         speed_excursion: &mut excursion,
         time: 3.0,
         dynamic: false,
+        towpoint_position: nalgebra::Vector3::new(-63.0, 0.0, 0.0),
         events: &mut events,
     }
     .conclude(engine::Evaluation::Outputs {
@@ -374,4 +376,150 @@ fn accurate_shape_ends_at_the_body_after_input_jumps_and_while_new_inputs_wait()
         let gap = body_gap(&mut sim, &report.outputs);
         assert!(gap < 1e-4, "with the next step's speed set: {gap} m");
     }
+}
+
+/// The outputs of `mode` after initialization and 2 s of a steady `rate` [rad/s] turn from
+/// the yaw rate, with the ship's own drift angle `sway` (surge, sway [m/s]) where given.
+fn steady_turn_outputs(mode: Mode, rate: f64, sway: Option<(f64, f64)>) -> Outputs {
+    let mut sim = Simulation::new(Some(resources()));
+    let v = sim.variables_mut();
+    v.parameters.mode = mode;
+    v.parameters.turn_rate_source = TurnRateSource::YawRate;
+    v.parameters.turn_filter = false;
+    v.inputs.ship_yaw_rate = rate;
+    if let Some((surge, sway)) = sway {
+        v.parameters.drift_angle_source = DriftAngleSource::SwayVelocity;
+        v.inputs.ship_speed = surge;
+        v.inputs.ship_sway_velocity = sway;
+    }
+    sim.initialize().unwrap_or_else(|f| panic!("{}", f.error));
+    for _ in 0..10 {
+        sim.step(sim.time(), 0.2)
+            .unwrap_or_else(|f| panic!("{}", f.error));
+    }
+    *sim.outputs()
+}
+
+fn force(o: &Outputs) -> nalgebra::Vector3<f64> {
+    nalgebra::Vector3::from(o.towpoint_force)
+}
+
+#[test]
+fn towpoint_load_is_the_tension_in_every_mode_and_its_moment_about_the_centre_of_gravity() {
+    // docs/interface.md Sec. 2.6: |force| = cable.towpointTension (fast mode composes it from
+    // its tension and angle tables), the moment is position x force about z, the position the
+    // system's tow point (half the ship's length aft, the default system's).
+    let rate = 0.6f64.to_radians();
+    let accurate = steady_turn_outputs(Mode::Accurate, rate, None);
+    for mode in Mode::ALL {
+        let o = steady_turn_outputs(mode, rate, None);
+        let f = force(&o);
+        assert!(
+            (f.norm() - o.towpoint_tension).abs() <= 1e-9 * o.towpoint_tension,
+            "{mode:?}: |F| {} N, tension {} N",
+            f.norm(),
+            o.towpoint_tension
+        );
+        assert_eq!(o.towpoint_position, [-0.5 * 414.5 * FOOT, 0.0, 0.0]);
+        assert!((o.towpoint_yaw_moment - o.towpoint_position[0] * f.y).abs() <= 1e-9 * f.norm());
+        // A starboard turn: the cable pulls the stern to starboard, a moment to port.
+        assert!(f.x < 0.0 && f.y > 0.0 && f.z > 0.0, "{mode:?}: {f:?} N");
+        assert!(o.towpoint_yaw_moment < 0.0);
+        // The same load as accurate mode's: the metamodel within its fit's error, the lumped
+        // model settled within a few per cent of the steady solution.
+        let off = (f - force(&accurate)).norm() / accurate.towpoint_tension;
+        assert!(
+            off < 0.03,
+            "{mode:?} is {off} of the tension off accurate mode's"
+        );
+    }
+}
+
+#[test]
+fn the_ships_own_sway_gives_the_formulas_outputs_where_it_matches_and_is_ignored_otherwise() {
+    // driftAngleSource = swayVelocity with the sway the formula's drift angle gives: every
+    // mode's outputs are the formula's. With the formula (the default) the input is ignored.
+    let rate = 0.6f64.to_radians();
+    let system = crate::system::TowedSystem::default_system();
+    let speed = inputs::defaults::SHIP_SPEED;
+    let beta = crate::ship::drift_angle(&system.ship, speed, rate);
+    let sway = Some((speed * beta.cos(), -speed * beta.sin()));
+    for (mode, tolerance) in [
+        (Mode::Fast, 1e-9),
+        (Mode::Accurate, 1e-7),
+        (Mode::Dynamic, 1e-6),
+    ] {
+        let formula = steady_turn_outputs(mode, rate, None);
+        let own = steady_turn_outputs(mode, rate, sway);
+        for (name, a, b) in [
+            (
+                "DH",
+                formula.heading_difference_symmetric,
+                own.heading_difference_symmetric,
+            ),
+            (
+                "cross-trail",
+                formula.body_cross_trail,
+                own.body_cross_trail,
+            ),
+            ("depth", formula.body_depth, own.body_depth),
+            (
+                "sway force",
+                formula.towpoint_force[1],
+                own.towpoint_force[1],
+            ),
+        ] {
+            assert!(
+                (a - b).abs() <= tolerance * a.abs().max(1.0),
+                "{mode:?} {name}: {a} vs {b}"
+            );
+        }
+    }
+    let mut ignored = Simulation::new(Some(resources()));
+    ignored.inputs_mut().ship_sway_velocity = 3.0;
+    ignored.initialize().unwrap();
+    let mut plain = Simulation::new(Some(resources()));
+    plain.initialize().unwrap();
+    assert_eq!(ignored.outputs(), plain.outputs());
+}
+
+#[test]
+fn fast_mode_with_the_ships_own_drift_follows_accurate_mode() {
+    // Two degrees more drift than the formula's at 0.6 deg/s: fast mode's geometric
+    // correction of DH and of what is in ship axes against accurate mode's solve.
+    let rate = 0.6f64.to_radians();
+    let system = crate::system::TowedSystem::default_system();
+    let speed = inputs::defaults::SHIP_SPEED;
+    let beta = crate::ship::drift_angle(&system.ship, speed, rate) + 2f64.to_radians();
+    let sway = Some((speed * beta.cos(), -speed * beta.sin()));
+    let (fast, accurate) = (
+        steady_turn_outputs(Mode::Fast, rate, sway),
+        steady_turn_outputs(Mode::Accurate, rate, sway),
+    );
+    let (formula_fast, formula_accurate) = (
+        steady_turn_outputs(Mode::Fast, rate, None),
+        steady_turn_outputs(Mode::Accurate, rate, None),
+    );
+    // The drift changes DH by about 2 deg; fast mode follows the change within 0.1 deg.
+    let change = |a: &Outputs, b: &Outputs| {
+        (a.heading_difference_symmetric - b.heading_difference_symmetric).to_degrees()
+    };
+    let (fast_change, accurate_change) = (
+        change(&fast, &formula_fast),
+        change(&accurate, &formula_accurate),
+    );
+    assert!(accurate_change > 1.5, "{accurate_change} deg");
+    assert!(
+        (fast_change - accurate_change).abs() < 0.1,
+        "fast {fast_change} deg, accurate {accurate_change} deg"
+    );
+    let sway_change = |a: &Outputs, b: &Outputs| a.towpoint_force[1] - b.towpoint_force[1];
+    let (fs, as_) = (
+        sway_change(&fast, &formula_fast),
+        sway_change(&accurate, &formula_accurate),
+    );
+    assert!(
+        (fs - as_).abs() < 0.1 * as_.abs(),
+        "sway force change fast {fs} N, accurate {as_} N"
+    );
 }

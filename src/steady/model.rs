@@ -17,6 +17,9 @@ pub(super) struct Model<'a> {
     pub cable_steps: usize,
     /// Trailing lines from the tail forward (drogue, array, tether) with their step counts.
     pub aft: Vec<(LineProperties, usize)>,
+    /// The ship's drift angle, bow to starboard of its track [rad]; `None`: the system's
+    /// formula of the turn rate ([`crate::ship::drift_angle`]).
+    pub drift: Option<f64>,
 }
 
 fn line_error(name: &str, failure: LineFailure) -> SolveError {
@@ -34,11 +37,38 @@ fn line_error(name: &str, failure: LineFailure) -> SolveError {
     }
 }
 
+/// The body's place and the cable's load on the ship, in ship axes.
+pub(super) struct ShipAxes {
+    /// Body's tow point aft of the ship's tow point [m].
+    pub trail: f64,
+    /// Body's tow point to starboard of the ship's tow point [m].
+    pub cross_trail: f64,
+    /// Force of the cable on the ship at the tow point: x forward, y starboard, z down [N].
+    pub towpoint_force: Vector3<f64>,
+}
+
+/// [`ShipAxes`] of the cable's top `top` (its position relative to the body's tow point and
+/// its tangent toward the ship, in a steady frame: x along the frame's track, y starboard, z
+/// down) for a ship whose centreline is turned `heading` [rad] to starboard of the frame's x
+/// axis. The cable pulls the ship down its tangent: `-T t`.
+pub(super) fn in_ship_axes(top: &LinePoint, heading: f64) -> ShipAxes {
+    let (sin_h, cos_h) = heading.sin_cos();
+    let forward = |v: &Vector3<f64>| v.x * cos_h + v.y * sin_h;
+    let starboard = |v: &Vector3<f64>| -v.x * sin_h + v.y * cos_h;
+    let (p, pull) = (top.position, -top.tension_vector());
+    ShipAxes {
+        trail: forward(&p),
+        cross_trail: -starboard(&p),
+        towpoint_force: Vector3::new(forward(&pull), starboard(&pull), pull.z),
+    }
+}
+
 impl<'a> Model<'a> {
     pub(super) fn new(
         system: &'a TowedSystem,
         options: &'a SolverOptions,
         scope: f64,
+        drift: Option<f64>,
     ) -> Model<'a> {
         let mut cable = system.cable_properties();
         cable.length = scope;
@@ -58,6 +88,7 @@ impl<'a> Model<'a> {
             cable,
             cable_steps,
             aft,
+            drift,
         }
     }
 

@@ -96,6 +96,9 @@ pub struct SteadySolution {
     pub ship_turn_radius: Option<f64>,
     /// Tension at the ship's tow point [N].
     pub towpoint_tension: f64,
+    /// Force of the cable on the ship at the tow point, ship axes: x forward (surge), y to
+    /// starboard (sway), z down (heave) [N]; its magnitude is `towpoint_tension`.
+    pub towpoint_force: Vector3<f64>,
     /// Tension at the lower end of the faired cable (the body's tow point) [N].
     pub body_tension: f64,
     /// Tensions at the tail junctions, from the body aft [N].

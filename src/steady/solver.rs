@@ -58,14 +58,26 @@ impl SteadySolver {
 
     /// Solves from the warm start (if any) and keeps the result as the next warm start.
     pub fn solve(&mut self, condition: &Condition) -> Result<SteadySolution, SolveError> {
-        let (solution, warm) = self.solve_from(condition, self.warm)?;
+        self.solve_with_drift(condition, None)
+    }
+
+    /// [`SteadySolver::solve`] with the ship's drift angle `drift` (bow to starboard of its
+    /// track) [rad]: a ship model's own instead of the system's formula of the turn rate
+    /// (`None`). With a given drift angle a turn slower than [`SLOWEST_RESOLVED_TURN_RATE`] is
+    /// solved as straight tow.
+    pub fn solve_with_drift(
+        &mut self,
+        condition: &Condition,
+        drift: Option<f64>,
+    ) -> Result<SteadySolution, SolveError> {
+        let (solution, warm) = self.solve_from(condition, self.warm, drift)?;
         self.warm = Some(warm);
         Ok(solution)
     }
 
     /// Solves from cold, leaving the warm start alone.
     pub fn solve_cold(&self, condition: &Condition) -> Result<SteadySolution, SolveError> {
-        self.solve_from(condition, None).map(|(s, _)| s)
+        self.solve_from(condition, None, None).map(|(s, _)| s)
     }
 
     /// Solves from cold and also returns the converged configuration's shape (the lines'
@@ -76,15 +88,25 @@ impl SteadySolver {
         &self,
         condition: &Condition,
     ) -> Result<(SteadySolution, SteadyShape), SolveError> {
+        self.solve_cold_with_shape_and_drift(condition, None)
+    }
+
+    /// [`SteadySolver::solve_cold_with_shape`] with the ship's drift angle `drift` [rad] as
+    /// [`SteadySolver::solve_with_drift`] takes it.
+    pub fn solve_cold_with_shape_and_drift(
+        &self,
+        condition: &Condition,
+        drift: Option<f64>,
+    ) -> Result<(SteadySolution, SteadyShape), SolveError> {
         let scope = self.check(condition)?;
-        let model = Model::new(&self.system, &self.options, scope);
+        let model = Model::new(&self.system, &self.options, scope, drift);
         let straight = model.straight(condition, Attitude::default())?;
         if condition.turn_rate.abs() < SLOWEST_RESOLVED_TURN_RATE {
             let frame = Frame::Straight {
                 speed: condition.ship_speed,
             };
             let shape = model.shape(frame, straight.attitude, &straight.pull, Vector3::zeros())?;
-            let solution = if condition.turn_rate == 0.0 {
+            let solution = if condition.turn_rate == 0.0 || drift.is_some() {
                 straight.solution
             } else {
                 self.solve_cold(condition)?
@@ -111,10 +133,22 @@ impl SteadySolver {
         &self,
         condition: &Condition,
         warm: Option<WarmStart>,
+        drift: Option<f64>,
     ) -> Result<(SteadySolution, WarmStart), SolveError> {
         let scope = self.check(condition)?;
-        let model = Model::new(&self.system, &self.options, scope);
-        if condition.turn_rate == 0.0 {
+        if let Some(beta) = drift
+            && !(beta.is_finite() && beta.abs() <= std::f64::consts::FRAC_PI_2)
+        {
+            return Err(SolveError::InvalidCondition {
+                name: "drift angle [rad]",
+                value: beta,
+                allowed: "[-pi/2, pi/2]".into(),
+            });
+        }
+        let model = Model::new(&self.system, &self.options, scope, drift);
+        let straight_tow = condition.turn_rate == 0.0
+            || (drift.is_some() && condition.turn_rate.abs() < SLOWEST_RESOLVED_TURN_RATE);
+        if straight_tow {
             let guess = warm
                 .map(|w| Attitude {
                     roll: 0.0,
@@ -167,6 +201,7 @@ impl SteadySolver {
             &mut s.body_yaw,
             &mut s.body_roll,
             &mut s.body_cross_trail,
+            &mut s.towpoint_force.y,
         ] {
             *odd *= scale;
         }

@@ -1,7 +1,7 @@
 //! Straight tow: the body's equilibrium and the faired cable from it to the tow point, both in
 //! the ship's frame moving at its speed.
 
-use super::model::Model;
+use super::model::{Model, in_ship_axes};
 use super::{Condition, SteadySolution, WarmStart};
 use crate::body::{self, Attitude};
 use crate::error::SolveError;
@@ -51,22 +51,27 @@ impl Model<'_> {
         )?;
         let top = self.cable_top(frame, &eq.cable_pull)?;
         let a = eq.attitude;
+        // The frame runs along the track; a ship drifting at `beta` heads that far to starboard
+        // of it (the lines stream along the track whatever the heading).
+        let beta = self.drift.unwrap_or(0.0);
+        let at_ship = in_ship_axes(&top, beta);
         let solution = SteadySolution {
             condition: *c,
-            heading_difference: -a.yaw,
-            drift_angle: 0.0,
+            heading_difference: beta - a.yaw,
+            drift_angle: beta,
             towpoint_lag: 0.0,
             body_lag: 0.0,
             body_yaw: a.yaw,
             body_roll: a.roll,
             body_pitch: a.pitch,
             body_depth: -top.position.z,
-            body_trail: top.position.x,
-            body_cross_trail: -top.position.y,
+            body_trail: at_ship.trail,
+            body_cross_trail: at_ship.cross_trail,
             body_speed: c.ship_speed,
             body_turn_radius: None,
             ship_turn_radius: None,
             towpoint_tension: top.tension,
+            towpoint_force: at_ship.towpoint_force,
             body_tension: eq.cable_pull.norm(),
             junctions,
             iterations: 0,

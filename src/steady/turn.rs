@@ -2,7 +2,7 @@
 //! the faired cable up to the tow point, and the body radius found so that the cable's top
 //! lands on the tow point's radius.
 
-use super::model::Model;
+use super::model::{Model, in_ship_axes};
 use super::{Condition, Junction, RadiusMethod, SteadySolution, WarmStart};
 use crate::body::{self, Attitude};
 use crate::error::SolveError;
@@ -215,7 +215,12 @@ impl Model<'_> {
         warm: &WarmStart,
     ) -> Result<(SteadySolution, WarmStart, TurnTrial), SolveError> {
         let sign = c.turn_rate.signum();
-        let geometry = ship::turn_geometry(&self.system.ship, c.ship_speed, c.turn_rate);
+        let geometry = match self.drift {
+            Some(beta) => {
+                ship::turn_geometry_with_drift(&self.system.ship, c.ship_speed, c.turn_rate, beta)
+            }
+            None => ship::turn_geometry(&self.system.ship, c.ship_speed, c.turn_rate),
+        };
         let rtp = geometry.towpoint_radius;
         let scope_h = warm.horizontal_scope;
         // Tractrix estimate: the body runs inside on sqrt(Rtp^2 - L^2).
@@ -341,9 +346,7 @@ impl Model<'_> {
         let body_lag = (o.x * p.y - o.y * p.x)
             .atan2(trial.body_radius * trial.body_radius + o.x * p.x + o.y * p.y);
         let heading = body_lag + geometry.towpoint_lag + geometry.drift_angle;
-        let (sin_h, cos_h) = heading.sin_cos();
-        let trail = p.x * cos_h + p.y * sin_h;
-        let cross_trail = -(-p.x * sin_h + p.y * cos_h);
+        let at_ship = in_ship_axes(&trial.top, heading);
         let a = trial.attitude;
         let solution = SteadySolution {
             condition: *c,
@@ -355,12 +358,13 @@ impl Model<'_> {
             body_roll: a.roll,
             body_pitch: a.pitch,
             body_depth: -p.z,
-            body_trail: trail,
-            body_cross_trail: cross_trail,
+            body_trail: at_ship.trail,
+            body_cross_trail: at_ship.cross_trail,
             body_speed: c.turn_rate.abs() * trial.body_radius,
             body_turn_radius: Some(trial.body_radius),
             ship_turn_radius: Some(geometry.ship_radius),
             towpoint_tension: trial.top.tension,
+            towpoint_force: at_ship.towpoint_force,
             body_tension: trial.bottom_tension,
             junctions: trial.junctions,
             iterations,

@@ -177,3 +177,28 @@ def test_dynamic_mode_agrees_with_accurate_mode_in_the_steady_part_of_a_turn(fmu
     # 5 s into the turn, where accurate mode (filter off) has it already.
     early = np.searchsorted(dynamic["time"], 25.0)
     assert dynamic["headingDifferenceSymmetric"][early] < 0.9 * accurate["headingDifferenceSymmetric"][early]
+
+
+TOWPOINT_LOAD = ["towpoint.force.surge", "towpoint.force.sway", "towpoint.force.heave",
+                 "towpoint.moment.yaw", "towpoint.position.x", "towpoint.position.y", "towpoint.position.z"]
+
+
+def test_towpoint_load_reads_as_the_tension_along_the_cable_in_ship_axes(fmu_path):
+    # docs/interface.md Sec. 2.6: in a starboard turn the force holds the ship back, pulls the
+    # stern down and to starboard, |force| = cable.towpointTension, moment = x * sway.
+    rate = math.radians(1.0)
+    result = simulate_fmu(
+        fmu_path,
+        start_values={"mode": MODE_ACCURATE, "turnRateSource": TURN_RATE_FROM_YAW_RATE, "turnFilter": False,
+                      "ship.speed": TRIAL_SPEED, "cablePayedOut": TRIAL_CABLE_PAYED_OUT, "ship.yawRate": rate},
+        output=["cable.towpointTension"] + TOWPOINT_LOAD,
+        stop_time=1.0,
+        output_interval=STEP,
+    )
+    row = result[-1]
+    force = np.array([row[name] for name in TOWPOINT_LOAD[:3]])
+    assert np.linalg.norm(force) == pytest.approx(row["cable.towpointTension"], rel=1e-9)
+    assert force[0] < 0 and force[1] > 0 and force[2] > 0
+    assert row["towpoint.position.x"] == pytest.approx(-0.5 * 414.5 * FOOT)
+    assert row["towpoint.position.y"] == 0 and row["towpoint.position.z"] == 0
+    assert row["towpoint.moment.yaw"] == pytest.approx(row["towpoint.position.x"] * force[1], rel=1e-12)

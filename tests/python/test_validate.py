@@ -56,6 +56,14 @@ CONTRACT = {
     "body.yaw": ("output", "rad", "deg"),
     "body.speed": ("output", "m/s", "kn"),
     "cable.towpointTension": ("output", "N", "lbf"),
+    "ship.swayVelocity": ("input", "m/s", "kn"),
+    "towpoint.force.surge": ("output", "N", "lbf"),
+    "towpoint.force.sway": ("output", "N", "lbf"),
+    "towpoint.force.heave": ("output", "N", "lbf"),
+    "towpoint.moment.yaw": ("output", "N.m", "lbf.ft"),
+    "towpoint.position.x": ("output", "m", "ft"),
+    "towpoint.position.y": ("output", "m", "ft"),
+    "towpoint.position.z": ("output", "m", "ft"),
 }
 
 
@@ -83,6 +91,7 @@ CHOICES = {
     "mode": {1: "fast", 2: "accurate", 3: "dynamic"},
     "turnRateSource": {1: "heading", 2: "yawRate"},
     "fastHeadingDifference": {1: "paperDegree2", 2: "paperDegree4", 3: "table"},
+    "driftAngleSource": {1: "formula", 2: "swayVelocity"},
 }
 
 

@@ -104,6 +104,7 @@ pub fn type_of_unit(unit: &str) -> &'static str {
         "rad" => "Angle",
         "rad/s" => "AngularVelocity",
         "N" => "Force",
+        "N.m" => "Torque",
         "K" => "ThermodynamicTemperature",
         "s" => "Time",
         other => panic!("unit {other} has no Float64Type: add it to type_of_unit"),
