@@ -96,6 +96,8 @@ pub fn build(root: &Path) -> Result<PathBuf> {
     let plot =
         std::fs::read(&plot_path).with_context(|| format!("reading {}", plot_path.display()))?;
     write(root, FMI2_CONTENTS, &binaries, Some(plot.clone()), &path)?;
+    build_ship(root)?;
+    build_towed_ship(root)?;
     let fmi3_binaries = platforms::build(root, &platforms::FMI3)?;
     write(
         root,
@@ -104,8 +106,6 @@ pub fn build(root: &Path) -> Result<PathBuf> {
         Some(plot),
         &fmi3_fmu_path(root),
     )?;
-    build_ship(root)?;
-    build_towed_ship(root)?;
     Ok(path)
 }
 
