@@ -123,6 +123,65 @@ impl Binary {
         unsafe { self.library.get(name.as_bytes()) }.map_err(|e| format!("{name}: {e}"))
     }
 
+    /// Instantiates the FMU as a Co-Simulation slave named `name` (debug logging off), set up to
+    /// start at time 0 with no stop time.
+    pub fn instantiate(
+        &self,
+        name: &str,
+        resource_location: &str,
+        guid: &str,
+    ) -> Result<Instance<'_>, String> {
+        let functions = Functions {
+            instantiate: self.function("fmi2Instantiate")?,
+            setup: self.function("fmi2SetupExperiment")?,
+            enter_initialization: self.function("fmi2EnterInitializationMode")?,
+            exit_initialization: self.function("fmi2ExitInitializationMode")?,
+            terminate: self.function("fmi2Terminate")?,
+            set_real: self.function("fmi2SetReal")?,
+            set_integer: self.function("fmi2SetInteger")?,
+            set_boolean: self.function("fmi2SetBoolean")?,
+            get_real: self.function("fmi2GetReal")?,
+            do_step: self.function("fmi2DoStep")?,
+            free: self.function("fmi2FreeInstance")?,
+        };
+        let name = CString::new(name).map_err(|e| e.to_string())?;
+        let guid = CString::new(guid).map_err(|e| e.to_string())?;
+        let resources = CString::new(resource_location).map_err(|e| e.to_string())?;
+        let callbacks = Box::new(Callbacks {
+            logger: Some(logger),
+            allocate_memory: std::ptr::null(),
+            free_memory: std::ptr::null(),
+            step_finished: std::ptr::null(),
+            component_environment: std::ptr::null_mut(),
+        });
+        // SAFETY: valid NUL-terminated strings; the callbacks are boxed and kept by the
+        // instance, so they outlive the component.
+        let component = unsafe {
+            (functions.instantiate)(
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                resources.as_ptr(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
+        if component.is_null() {
+            return Err(format!("fmi2Instantiate({name:?}) failed"));
+        }
+        let instance = Instance {
+            functions,
+            component,
+            _callbacks: callbacks,
+        };
+        // SAFETY: a live component.
+        instance.check("fmi2SetupExperiment", unsafe {
+            (instance.functions.setup)(component, 0, 0.0, 0.0, 0, 0.0)
+        })?;
+        Ok(instance)
+    }
+
     /// Flies the maneuver in `mode`; returns the Real outputs after every step.
     pub fn fly(
         &self,
@@ -130,107 +189,152 @@ impl Binary {
         guid: &str,
         mode: i32,
     ) -> Result<Vec<[f64; 12]>, String> {
-        type Instantiate = unsafe extern "C" fn(
-            *const c_char,
-            c_int,
-            *const c_char,
-            *const c_char,
-            *const Callbacks,
-            c_int,
-            c_int,
-        ) -> Component;
-        type Setup = unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status;
-        type Call = unsafe extern "C" fn(Component) -> Status;
-        type SetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> Status;
-        type SetInteger =
-            unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> Status;
-        type GetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> Status;
-        type DoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
-        type Free = unsafe extern "C" fn(Component);
-
-        let instantiate: Symbol<Instantiate> = self.function("fmi2Instantiate")?;
-        let setup: Symbol<Setup> = self.function("fmi2SetupExperiment")?;
-        let enter: Symbol<Call> = self.function("fmi2EnterInitializationMode")?;
-        let exit: Symbol<Call> = self.function("fmi2ExitInitializationMode")?;
-        let terminate: Symbol<Call> = self.function("fmi2Terminate")?;
-        let set_real: Symbol<SetReal> = self.function("fmi2SetReal")?;
-        let set_integer: Symbol<SetInteger> = self.function("fmi2SetInteger")?;
-        let get_real: Symbol<GetReal> = self.function("fmi2GetReal")?;
-        let do_step: Symbol<DoStep> = self.function("fmi2DoStep")?;
-        let free: Symbol<Free> = self.function("fmi2FreeInstance")?;
-
-        let name = CString::new("abi-loader").expect("no NUL");
-        let guid = CString::new(guid).map_err(|e| e.to_string())?;
-        let resources = CString::new(resource_location).map_err(|e| e.to_string())?;
-        let callbacks = Callbacks {
-            logger: Some(logger),
-            allocate_memory: std::ptr::null(),
-            free_memory: std::ptr::null(),
-            step_finished: std::ptr::null(),
-            component_environment: std::ptr::null_mut(),
-        };
-        let check = |what: &str, status: Status| {
-            if status == 0 {
-                Ok(())
-            } else {
-                Err(format!("{what} returned status {status} in mode {mode}"))
+        let in_mode = |error: String| format!("{error} in mode {mode}");
+        let instance = self
+            .instantiate("abi-loader", resource_location, guid)
+            .map_err(in_mode)?;
+        let flight = || -> Result<Vec<[f64; 12]>, String> {
+            instance.set_integer(MODE, mode)?;
+            instance.set_real(SHIP_SPEED, SPEED)?;
+            instance.set_real(CABLE_PAYED_OUT, CABLE)?;
+            instance.set_real(SHIP_HEADING, heading(0.0))?;
+            instance.initialize()?;
+            let duration: f64 = LEGS.iter().map(|leg| leg.0).sum();
+            let steps = (duration / STEP).round() as usize;
+            let references: Vec<c_uint> = OUTPUTS.iter().map(|output| output.0).collect();
+            let mut samples = Vec::with_capacity(steps);
+            for step in 0..steps {
+                let time = step as f64 * STEP;
+                instance.set_real(SHIP_HEADING, heading(time + STEP))?;
+                instance.do_step(time, STEP)?;
+                let mut values = [0.0; 12];
+                instance.get_reals(&references, &mut values)?;
+                samples.push(values);
             }
+            instance.terminate()?;
+            Ok(samples)
         };
-        // SAFETY: the FMI 2.0 calling sequence with valid pointers; the strings and callbacks
-        // outlive the instance, which is freed before they are.
-        unsafe {
-            let c = instantiate(
-                name.as_ptr(),
-                1,
-                guid.as_ptr(),
-                resources.as_ptr(),
-                &callbacks,
-                0,
-                0,
-            );
-            if c.is_null() {
-                return Err(format!("fmi2Instantiate failed in mode {mode}"));
-            }
-            let result = (|| {
-                check("fmi2SetupExperiment", setup(c, 0, 0.0, 0.0, 0, 0.0))?;
-                check("fmi2SetInteger(mode)", set_integer(c, &MODE, 1, &mode))?;
-                let set =
-                    |vr: c_uint, value: f64, what: &str| check(what, set_real(c, &vr, 1, &value));
-                set(SHIP_SPEED, SPEED, "fmi2SetReal(ship.speed)")?;
-                set(CABLE_PAYED_OUT, CABLE, "fmi2SetReal(cablePayedOut)")?;
-                set(SHIP_HEADING, heading(0.0), "fmi2SetReal(ship.heading)")?;
-                check("fmi2EnterInitializationMode", enter(c))?;
-                check("fmi2ExitInitializationMode", exit(c))?;
-                let duration: f64 = LEGS.iter().map(|leg| leg.0).sum();
-                let steps = (duration / STEP).round() as usize;
-                let references: Vec<c_uint> = OUTPUTS.iter().map(|output| output.0).collect();
-                let mut samples = Vec::with_capacity(steps);
-                for step in 0..steps {
-                    let time = step as f64 * STEP;
-                    set(
-                        SHIP_HEADING,
-                        heading(time + STEP),
-                        "fmi2SetReal(ship.heading)",
-                    )?;
-                    check("fmi2DoStep", do_step(c, time, STEP, 1))?;
-                    let mut values = [0.0; 12];
-                    check(
-                        "fmi2GetReal",
-                        get_real(
-                            c,
-                            references.as_ptr(),
-                            references.len(),
-                            values.as_mut_ptr(),
-                        ),
-                    )?;
-                    samples.push(values);
-                }
-                check("fmi2Terminate", terminate(c))?;
-                Ok(samples)
-            })();
-            free(c);
-            result
+        flight().map_err(in_mode)
+    }
+}
+
+type Instantiate = unsafe extern "C" fn(
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const Callbacks,
+    c_int,
+    c_int,
+) -> Component;
+type Setup = unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status;
+type Call = unsafe extern "C" fn(Component) -> Status;
+type SetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> Status;
+type SetInteger = unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> Status;
+type GetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> Status;
+type DoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
+type Free = unsafe extern "C" fn(Component);
+
+/// The FMI 2.0 functions an [`Instance`] calls.
+struct Functions<'lib> {
+    instantiate: Symbol<'lib, Instantiate>,
+    setup: Symbol<'lib, Setup>,
+    enter_initialization: Symbol<'lib, Call>,
+    exit_initialization: Symbol<'lib, Call>,
+    terminate: Symbol<'lib, Call>,
+    set_real: Symbol<'lib, SetReal>,
+    set_integer: Symbol<'lib, SetInteger>,
+    set_boolean: Symbol<'lib, SetInteger>,
+    get_real: Symbol<'lib, GetReal>,
+    do_step: Symbol<'lib, DoStep>,
+    free: Symbol<'lib, Free>,
+}
+
+/// One Co-Simulation instance of the FMU, freed when dropped. Every call returns an error
+/// naming the function and status unless the FMU answers fmi2OK.
+pub struct Instance<'lib> {
+    functions: Functions<'lib>,
+    component: Component,
+    _callbacks: Box<Callbacks>,
+}
+
+impl Instance<'_> {
+    fn check(&self, what: &str, status: Status) -> Result<(), String> {
+        if status == 0 {
+            Ok(())
+        } else {
+            Err(format!("{what} returned status {status}"))
         }
+    }
+
+    /// `fmi2SetReal` of one variable.
+    pub fn set_real(&self, reference: c_uint, value: f64) -> Result<(), String> {
+        // SAFETY: a live component, one reference and one value.
+        let status = unsafe { (self.functions.set_real)(self.component, &reference, 1, &value) };
+        self.check(&format!("fmi2SetReal({reference})"), status)
+    }
+
+    /// `fmi2SetInteger` of one variable.
+    pub fn set_integer(&self, reference: c_uint, value: i32) -> Result<(), String> {
+        // SAFETY: a live component, one reference and one value.
+        let status =
+            unsafe { (self.functions.set_integer)(self.component, &reference, 1, &value) };
+        self.check(&format!("fmi2SetInteger({reference})"), status)
+    }
+
+    /// `fmi2SetBoolean` of one variable.
+    pub fn set_boolean(&self, reference: c_uint, value: bool) -> Result<(), String> {
+        let value = c_int::from(value);
+        // SAFETY: a live component, one reference and one value.
+        let status =
+            unsafe { (self.functions.set_boolean)(self.component, &reference, 1, &value) };
+        self.check(&format!("fmi2SetBoolean({reference})"), status)
+    }
+
+    /// `fmi2GetReal` of `references` into `values` (of the same length).
+    pub fn get_reals(&self, references: &[c_uint], values: &mut [f64]) -> Result<(), String> {
+        assert_eq!(references.len(), values.len(), "one value per reference");
+        // SAFETY: a live component; both arrays hold `references.len()` elements.
+        let status = unsafe {
+            (self.functions.get_real)(
+                self.component,
+                references.as_ptr(),
+                references.len(),
+                values.as_mut_ptr(),
+            )
+        };
+        self.check("fmi2GetReal", status)
+    }
+
+    /// `fmi2EnterInitializationMode` then `fmi2ExitInitializationMode`.
+    pub fn initialize(&self) -> Result<(), String> {
+        // SAFETY: a live component.
+        let status = unsafe { (self.functions.enter_initialization)(self.component) };
+        self.check("fmi2EnterInitializationMode", status)?;
+        // SAFETY: a live component.
+        let status = unsafe { (self.functions.exit_initialization)(self.component) };
+        self.check("fmi2ExitInitializationMode", status)
+    }
+
+    /// `fmi2DoStep` from `time` [s] over `step` [s].
+    pub fn do_step(&self, time: f64, step: f64) -> Result<(), String> {
+        // SAFETY: a live component.
+        let status = unsafe { (self.functions.do_step)(self.component, time, step, 1) };
+        self.check("fmi2DoStep", status)
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&self) -> Result<(), String> {
+        // SAFETY: a live component.
+        let status = unsafe { (self.functions.terminate)(self.component) };
+        self.check("fmi2Terminate", status)
+    }
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        // SAFETY: the component is live and freed once, here.
+        unsafe { (self.functions.free)(self.component) }
     }
 }
 
