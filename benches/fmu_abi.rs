@@ -1,5 +1,6 @@
-//! FMU speed through the C ABI: the cdylib (`target/release/libtowsim.so`, built by
-//! `cargo bench` itself) loaded with libloading and driven as an importer would.
+//! FMU speed through the C ABI: the cdylib (`target/release/deps/libtowsim.so`, which `cargo
+//! bench` itself builds beside the rlib the benchmark links) loaded with libloading and driven
+//! as an importer would.
 //! Targets: accurate-mode `fmi2DoStep`, warm, at most 0.5 ms median; fast-mode `fmi2DoStep`
 //! at most 2 us median; instantiate + initialise at most 20 ms. Dynamic-mode `fmi2DoStep` over
 //! the production system's 0.2 s step is measured and reported (no target: it is the
@@ -49,8 +50,18 @@ const HEADING_SOURCE: c_int = 1;
 const YAW_RATE_SOURCE: c_int = 2;
 const CO_SIMULATION: c_int = 1;
 
+/// The cdylib of this very `cargo bench` run: the bench profile builds every crate type of
+/// the library into `release/deps/` of the target directory (whose `tmp/` cargo names here).
 fn library_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/libtowsim.so")
+    std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .parent()
+        .expect("the target directory holds tmp/")
+        .join("release/deps")
+        .join(format!(
+            "{}towsim{}",
+            std::env::consts::DLL_PREFIX,
+            std::env::consts::DLL_SUFFIX
+        ))
 }
 
 fn guid() -> CString {
@@ -77,7 +88,7 @@ impl Fmu {
         // SAFETY: the library is this crate's own cdylib; loading runs no initialisers of note.
         let library = unsafe { Library::new(&path) }.unwrap_or_else(|e| {
             panic!(
-                "cannot load {} (run cargo bench, which builds it): {e}",
+                "cannot load {} (`cargo bench --bench fmu_abi` builds it): {e}",
                 path.display()
             )
         });

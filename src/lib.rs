@@ -8,6 +8,7 @@
 //! is the thin shell that exports it.
 
 pub mod body;
+#[cfg(feature = "tools")]
 pub mod calibration;
 pub mod corrections;
 pub mod digest;

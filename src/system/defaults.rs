@@ -177,6 +177,26 @@ impl WingedBody {
 mod tests {
     use super::*;
 
+    /// The FMU ships the default system as `resources/default-system.toml` (a file to start
+    /// one's own from); regenerate with `TOWSIM_BLESS=1 cargo test -p towsim --lib
+    /// shipped_default_system` (or `towsim default-system > fmu-build/resources/default-system.toml`).
+    #[test]
+    fn shipped_default_system_file_is_the_built_in_default_system() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("fmu-build/resources/default-system.toml");
+        let text = TowedSystem::default_system().to_toml_string();
+        if std::env::var_os("TOWSIM_BLESS").is_some() {
+            std::fs::write(&path, &text).unwrap();
+        }
+        let shipped = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            shipped == text,
+            "{} is not the built-in default system; regenerate it with\n  \
+             TOWSIM_BLESS=1 cargo test -p towsim --lib shipped_default_system\nand commit it.",
+            path.display()
+        );
+    }
+
     #[test]
     fn default_system_is_valid_and_round_trips_through_toml() {
         let system = TowedSystem::default_system();

@@ -6,7 +6,7 @@
 //! (entries sorted by name, a fixed timestamp, fixed permissions, one compression level).
 //!
 //! The documentation's demo plot is flown through the FMU being packaged: the FMU is written
-//! once without it, the demo maneuver runs through that FMU with the rust-fmi importer, and the
+//! once without it, the demo maneuver runs through that FMU (`xtask/demo`, over the C ABI), and the
 //! FMU is written again with the plot, so the picture always shows the binaries it ships with.
 //! The FMI 3.0 FMU carries the same plot: its binaries run the same simulation core, and the
 //! tests compare its outputs with the FMI 2.0 FMU's to 1e-12.
@@ -20,7 +20,7 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 use crate::command::{cargo, run};
-use crate::{LOADER_PACKAGES, apt, platforms, variables};
+use crate::{PLOT_FONT_PACKAGE, apt, platforms, variables};
 
 /// The FMU's `modelIdentifier`, so also the name of its shared library.
 pub const MODEL_IDENTIFIER: &str = "TowedSystem";
@@ -69,39 +69,38 @@ pub fn demo_dir(root: &Path) -> PathBuf {
 /// Builds the binaries for every platform and writes both FMUs, with the demo plot flown
 /// through the FMI 2.0 one; returns the FMI 2.0 FMU's path.
 pub fn build(root: &Path) -> Result<PathBuf> {
+    let (path, plot) = build_fmi2_with_demo(root)?;
+    build_fmi3(root, plot)?;
+    Ok(path)
+}
+
+/// Builds the FMI 2.0 binaries and writes `TowedSystem.fmu` with the demo plot flown through
+/// it; returns its path and the plot.
+pub fn build_fmi2_with_demo(root: &Path) -> Result<(PathBuf, Vec<u8>)> {
     let binaries = platforms::build(root, &platforms::FMI2)?;
     let path = fmu_path(root);
     write(root, FMI2_CONTENTS, &binaries, None, &path)?;
-    // The demo loads the FMU with the `fmi` crate, whose bindgen needs libclang. The test
-    // profile, so that `cargo test` reuses the build.
-    apt::ensure_installed(LOADER_PACKAGES)?;
+    // The demo flies the FMU through the project's own C-ABI loader (a light build: no
+    // importer crate, no towsim); its plots need the font. The test profile, so that `cargo
+    // test` reuses the build.
+    apt::ensure_installed(&[PLOT_FONT_PACKAGE])?;
     let out_dir = demo_dir(root);
     run(cargo(root)
-        .args([
-            "run",
-            "--profile",
-            "test",
-            "--package",
-            "fmu-tests",
-            "--bin",
-            "demo",
-            "--",
-        ])
+        .args(["run", "--profile", "test", "--package", "demo", "--"])
         .arg(&path)
         .arg(&out_dir))?;
     let plot_path = out_dir.join("demo.png");
     let plot =
         std::fs::read(&plot_path).with_context(|| format!("reading {}", plot_path.display()))?;
     write(root, FMI2_CONTENTS, &binaries, Some(plot.clone()), &path)?;
-    let fmi3_binaries = platforms::build(root, &platforms::FMI3)?;
-    write(
-        root,
-        FMI3_CONTENTS,
-        &fmi3_binaries,
-        Some(plot),
-        &fmi3_fmu_path(root),
-    )?;
-    Ok(path)
+    Ok((path, plot))
+}
+
+/// Builds the FMI 3.0 binaries and writes `TowedSystem-fmi3.fmu` with the FMI 2.0 FMU's demo
+/// `plot` (the same simulation core; the tests compare the two FMUs' outputs).
+pub fn build_fmi3(root: &Path, plot: Vec<u8>) -> Result<()> {
+    let binaries = platforms::build(root, &platforms::FMI3)?;
+    write(root, FMI3_CONTENTS, &binaries, Some(plot), &fmi3_fmu_path(root))
 }
 
 /// Writes the FMU of `version` with `binaries` and, if given, the demo plot.
@@ -145,15 +144,10 @@ fn entries(
             )
         })?;
     let mut entries = BTreeMap::new();
-    entries.insert(
-        "resources/default-system.toml".to_owned(),
-        towsim::TowedSystem::default_system()
-            .to_toml_string()
-            .into_bytes(),
-    );
     let build_dir = root.join("fmu-build");
-    // Committed resources: the default system's metamodel (fast mode), kept current by the
-    // test `shipped_default_metamodel_is_a_current_fit_of_the_default_system`.
+    // Committed resources: the default system's file and metamodel (fast mode), kept current
+    // by the tests `shipped_default_system_file_is_the_built_in_default_system` and
+    // `shipped_default_metamodel_is_a_current_fit_of_the_default_system`.
     let resources_dir = build_dir.join("resources");
     for name in sorted_file_names(&resources_dir)? {
         let bytes = std::fs::read(resources_dir.join(&name))?;

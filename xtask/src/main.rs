@@ -3,7 +3,8 @@
 //! - `fmu`: builds the binaries for every platform and packages `target/fmu/TowedSystem.fmu`
 //!   (FMI 2.0), its documentation's demo plot flown through that FMU, and
 //!   `target/fmu/TowedSystem-fmi3.fmu` (FMI 3.0, the same model).
-//! - `demo`: the same, and says where the demo's results are (`target/demo/`).
+//! - `demo`: the FMI 2.0 FMU and its demo (the maneuver in every mode, through the FMU), and
+//!   says where the results are (`target/demo/`).
 //! - `test`: every Rust test in the workspace (the `fmi` crate's FMI 2.0 and FMI 3.0 imports
 //!   among them), the hostile-input suite's valgrind runs, then the Python tests (fmpy on both
 //!   FMUs, libcosimpy and ecospy on the FMI 2.0 one) and the tests of the study package
@@ -33,7 +34,9 @@ use command::{cargo, run};
 
 /// Debian packages the loader crate needs: libclang for `fmi-sys`'s bindgen, DejaVu Sans for
 /// the plots' text.
-pub const LOADER_PACKAGES: &[&str] = &["libclang-dev", "fonts-dejavu-core"];
+pub const LOADER_PACKAGES: &[&str] = &["libclang-dev", PLOT_FONT_PACKAGE];
+/// The Debian package of the TTF font the plots' text uses (DejaVu Sans).
+pub const PLOT_FONT_PACKAGE: &str = "fonts-dejavu-core";
 /// Debian packages the tests need besides: Wine, which runs the win64 binary, and oneTBB,
 /// which ecos's library (Python package ecospy) links against.
 const TEST_PACKAGES: &[&str] = &["wine64", "libtbb12"];
@@ -44,8 +47,8 @@ commands:
   fmu    build target/fmu/TowedSystem.fmu (FMI 2.0; linux64 and win64 binaries; the
          documentation's demo plot flown through it) and target/fmu/TowedSystem-fmi3.fmu
          (FMI 3.0; x86_64-linux and x86_64-windows binaries)
-  demo   build the FMU and show where the demo maneuver's results are (target/demo/demo.csv,
-         demo.png)
+  demo   build target/fmu/TowedSystem.fmu and fly the demo maneuver through it in every
+         mode (target/demo/demo.csv, demo.png)
   test   all Rust tests of the workspace (two hostile-input tests under valgrind), then the
          Python tests against both FMUs
   hostile [--long]
@@ -92,7 +95,8 @@ fn demo(args: &[String]) -> Result<()> {
         bail!("unexpected arguments {args:?}\n{USAGE}");
     }
     let root = workspace_root();
-    fmu::build(&root)?;
+    // The FMI 2.0 FMU only: `cargo xtask fmu` and `test` build the FMI 3.0 one too.
+    fmu::build_fmi2_with_demo(&root)?;
     let out_dir = fmu::demo_dir(&root);
     println!(
         "xtask: the demo maneuver's results are {} and {}",
@@ -134,7 +138,10 @@ fn test() -> Result<()> {
         failures.push(error);
     }
     // The Python tests compare the FMU with the steady solver called through this binary.
-    run(cargo(&root).args(["build", "--package", "towsim", "--bin", "towsim"]))?;
+    // The test profile's build, which `cargo test` made already.
+    run(cargo(&root).args([
+        "build", "--profile", "test", "--package", "towsim", "--bin", "towsim",
+    ]))?;
     let python = python_venv(&root)?;
     // The Python tests, then the study package's tests (their own pytest run: each suite has
     // its own conftest).

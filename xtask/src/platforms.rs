@@ -2,14 +2,15 @@
 //!
 //! - `linux64`: linked by cargo-zigbuild against glibc 2.17 (RHEL 7 and everything newer), not
 //!   against this machine's glibc, so that it loads on the older Linux servers simulations run
-//!   on. Zig comes from the Python package index (`ziglang`), cargo-zigbuild from crates.io.
+//!   on. Zig (`ziglang`) and cargo-zigbuild's prebuilt binary come from the Python package
+//!   index.
 //! - `win64`: cross-built for `x86_64-pc-windows-gnu` with Debian's MinGW-w64 linker; the DLL
 //!   imports only Windows system DLLs.
 //!
-//! Each FMI version has its own binaries ([`Abi`]): the FMI 2.0 ones are built with the default
-//! features and the profile `fmu` (release, stripped to the exported functions), the FMI 3.0
-//! ones with the feature `fmi3-abi` alone and the profile `fmu-fmi3` (the same settings in a
-//! directory of its own). Every tool is installed only when it is missing, so a second run
+//! Each FMI version has its own binaries ([`Abi`]): the FMI 2.0 ones are built with the feature
+//! `fmi2-abi` alone and the profile `fmu` (release, stripped to the exported functions), the
+//! FMI 3.0 ones with the feature `fmi3-abi` alone and the profile `fmu-fmi3` (the same settings
+//! in a directory of its own). Every tool is installed only when it is missing, so a second run
 //! installs nothing.
 
 use std::path::{Path, PathBuf};
@@ -32,12 +33,12 @@ pub struct Abi {
     features: &'static [&'static str],
 }
 
-/// The FMI 2.0 binaries of `TowedSystem.fmu`: the 34 `fmi2` functions (feature `fmi2-abi`, the
-/// default).
+/// The FMI 2.0 binaries of `TowedSystem.fmu`: the 34 `fmi2` functions (feature `fmi2-abi`),
+/// without the command-line tool's feature `tools` (the model needs none of its crates).
 pub const FMI2: Abi = Abi {
     fmi_version: "2.0",
     profile: "fmu",
-    features: &[],
+    features: &["--no-default-features", "--features=fmi2-abi"],
 };
 
 /// The FMI 3.0 binaries of `TowedSystem-fmi3.fmu`: the 75 `fmi3` functions and no others.
@@ -46,10 +47,8 @@ pub const FMI3: Abi = Abi {
     profile: "fmu-fmi3",
     features: &["--no-default-features", "--features=fmi3-abi"],
 };
-/// cargo-zigbuild, pinned.
-const CARGO_ZIGBUILD_VERSION: &str = "0.25.0";
-/// Zig, from the Python package index, pinned.
-const ZIGLANG_REQUIREMENT: &str = "ziglang==0.15.2";
+/// Zig and cargo-zigbuild, from the Python package index, pinned.
+const ZIG_TOOLS: &[&str] = &["ziglang==0.15.2", "cargo-zigbuild==0.24.1"];
 /// The oldest glibc the linux64 binary is linked against.
 pub const LINUX_GLIBC: &str = "2.17";
 /// The Windows target and Debian's linker for it.
@@ -111,19 +110,22 @@ impl Platform {
 /// Builds the library exporting `abi`'s functions for every platform (installing what the
 /// builds need first); returns (path inside the FMU, bytes) of each.
 pub fn build(root: &Path, abi: &Abi) -> Result<Vec<(String, Vec<u8>)>> {
-    let zig_python = ensure_zig(root)?;
-    ensure_cargo_zigbuild(root)?;
+    let (zig_python, cargo_zigbuild) = ensure_zig_tools(root)?;
     ensure_windows_target()?;
     let mut binaries = Vec::new();
     for platform in PLATFORMS {
-        let mut command = cargo(root);
+        let mut command;
         if platform.fmi_name == LINUX64.fmi_name {
-            // cargo-zigbuild takes the glibc version as a suffix of the target triple.
+            // cargo-zigbuild takes the glibc version as a suffix of the target triple; it runs
+            // the cargo that runs xtask.
+            command = Command::new(&cargo_zigbuild);
             command
+                .current_dir(root)
                 .env("CARGO_ZIGBUILD_PYTHON_PATH", &zig_python)
                 .arg("zigbuild")
                 .arg(format!("--target={}.{LINUX_GLIBC}", platform.target));
         } else {
+            command = cargo(root);
             command
                 .arg("build")
                 .arg(format!("--target={}", platform.target));
@@ -150,57 +152,34 @@ pub fn build(root: &Path, abi: &Abi) -> Result<Vec<(String, Vec<u8>)>> {
     Ok(binaries)
 }
 
-/// Zig in a virtual environment of its own under `target/tools/zig`; returns that
-/// environment's interpreter, which cargo-zigbuild runs as `python -m ziglang`.
-fn ensure_zig(root: &Path) -> Result<PathBuf> {
+/// The linux64 build's tools from the Python package index, in a virtual environment of
+/// their own under `target/tools/zig`: Zig (the linker for the old glibc) and cargo-zigbuild's
+/// prebuilt binary (seconds to install, where `cargo install` compiles it for a minute and a
+/// half). Returns (that environment's interpreter, which cargo-zigbuild runs as
+/// `python -m ziglang`; the `cargo-zigbuild` executable).
+fn ensure_zig_tools(root: &Path) -> Result<(PathBuf, PathBuf)> {
     let venv = target_dir(root).join("tools/zig");
     let python = python::venv(root, &venv)?;
-    let installed = Command::new(&python)
+    let frozen = Command::new(&python)
         .args(["-m", "pip", "freeze", "--disable-pip-version-check"])
         .output()
-        .is_ok_and(|output| {
-            String::from_utf8_lossy(&output.stdout)
-                .lines()
-                .any(|line| line.trim() == ZIGLANG_REQUIREMENT)
-        });
+        .map(|output| String::from_utf8_lossy(&output.stdout).into_owned())
+        .unwrap_or_default();
+    let installed = ZIG_TOOLS
+        .iter()
+        .all(|requirement| frozen.lines().any(|line| line.trim() == *requirement));
     if !installed {
-        run(Command::new(&python).args([
-            "-m",
-            "pip",
-            "install",
-            "--quiet",
-            "--disable-pip-version-check",
-            ZIGLANG_REQUIREMENT,
-        ]))?;
+        run(Command::new(&python)
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--disable-pip-version-check",
+            ])
+            .args(ZIG_TOOLS))?;
     }
-    Ok(python)
-}
-
-/// `cargo zigbuild`, the pinned version, installed with `cargo install` when missing.
-fn ensure_cargo_zigbuild(root: &Path) -> Result<()> {
-    // Where `cargo install` puts it, which cargo searches for subcommands even off the PATH.
-    let installed = std::env::var_os("CARGO_HOME")
-        .map(PathBuf::from)
-        .or_else(|| std::env::var_os("HOME").map(|home| Path::new(&home).join(".cargo")))
-        .map(|home| home.join("bin/cargo-zigbuild"))
-        .filter(|path| path.exists())
-        .unwrap_or_else(|| PathBuf::from("cargo-zigbuild"));
-    let current = Command::new(installed)
-        .arg("--version")
-        .output()
-        .is_ok_and(|output| {
-            String::from_utf8_lossy(&output.stdout).contains(CARGO_ZIGBUILD_VERSION)
-        });
-    if !current {
-        run(cargo(root).args([
-            "install",
-            "--locked",
-            "cargo-zigbuild",
-            "--version",
-            CARGO_ZIGBUILD_VERSION,
-        ]))?;
-    }
-    Ok(())
+    Ok((python, venv.join("bin/cargo-zigbuild")))
 }
 
 /// The Windows standard library (rustup) and Debian's MinGW-w64 linker.

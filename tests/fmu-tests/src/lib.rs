@@ -10,6 +10,12 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use fmi::traits::{FmiImport, FmiInstance, FmiStatus};
 
+/// The README's Rust snippet ("Using the FMU"), compiled and run as a doctest of this crate,
+/// which has the `fmi` crate (`TOWSIM_FMU` names the packaged FMU: `.cargo/config.toml`).
+#[doc = include_str!("../../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeSnippets;
+
 /// Value of `mode` for the accurate steady solve each step (docs/interface.md Sec. 2.2; the
 /// codes are the simulation core's, `src/simulation/codes.rs`).
 pub const MODE_ACCURATE: i32 = towsim::fmi::variables::MODE_ACCURATE;
@@ -394,23 +400,6 @@ pub struct Maneuver {
 }
 
 impl Maneuver {
-    /// The demo's course change and back (README): 60 s straight, a starboard turn at 1 deg/s
-    /// through 90 deg, 120 s straight, a port turn at 1 deg/s back through 90 deg, 120 s
-    /// straight.
-    pub fn demo() -> Maneuver {
-        let rate = rad(1.0);
-        Maneuver {
-            legs: vec![
-                (60.0, 0.0),
-                (90.0, rate),
-                (120.0, 0.0),
-                (90.0, -rate),
-                (120.0, 0.0),
-            ],
-            initial_heading: 0.0,
-        }
-    }
-
     /// Total duration [s].
     pub fn duration(&self) -> f64 {
         self.legs.iter().map(|(duration, _)| duration).sum()
@@ -442,12 +431,4 @@ impl Maneuver {
         }
         heading
     }
-}
-
-/// Start time of leg `index` of `maneuver` [s].
-pub fn leg_start(maneuver: &Maneuver, index: usize) -> f64 {
-    maneuver.legs[..index]
-        .iter()
-        .map(|(duration, _)| duration)
-        .sum()
 }

@@ -1,0 +1,56 @@
+"""The README's "Using the FMU" snippets run as written: each Python block of that section is run
+from a scratch directory laid out as the repository's root (its `target/` is the repository's,
+where `cargo xtask fmu` put the FMU), with this test's interpreter (the venv with fmpy and
+libcosimpy). The Rust snippet of the same section is a doctest of `tests/fmu-tests`."""
+
+import re
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+SECTION = "## Using the FMU"
+
+
+def python_snippets():
+    text = (ROOT / "README.md").read_text()
+    start = text.index(SECTION)
+    end = text.find("\n## ", start + len(SECTION))
+    section = text[start : end if end >= 0 else len(text)]
+    return re.findall(r"```python\n(.*?)```", section, flags=re.DOTALL)
+
+
+def run_snippet(code, tmp_path):
+    (tmp_path / "target").symlink_to(ROOT / "target", target_is_directory=True)
+    (tmp_path / "snippet.py").write_text(code)
+    return subprocess.run(
+        [sys.executable, "snippet.py"], cwd=tmp_path, capture_output=True, text=True, timeout=300
+    )
+
+
+def test_readme_has_the_fmpy_and_libcosim_snippets():
+    snippets = python_snippets()
+    assert len(snippets) == 2
+    assert "simulate_fmu" in snippets[0] and "CosimExecution" in snippets[1]
+
+
+def test_readme_fmpy_snippet_runs_and_the_body_swings_out_to_starboard(tmp_path):
+    result = run_snippet(python_snippets()[0], tmp_path)
+    assert result.returncode == 0, result.stderr
+    # A starboard turn puts the body inside the ship's track: a positive heading difference,
+    # about the steady turn's 28 deg at 1 deg/s, 15 kn, 520 ft (README, accurate mode).
+    found = re.search(r"heading difference after 3 min of turning: (-?[\d.]+) deg", result.stdout)
+    assert found, result.stdout
+    assert 20.0 < float(found.group(1)) < 35.0
+    assert (tmp_path / "heading-difference.png").stat().st_size > 10_000
+
+
+def test_readme_libcosim_snippet_runs_and_the_body_swings_out_to_starboard(tmp_path):
+    result = run_snippet(python_snippets()[1], tmp_path)
+    assert result.returncode == 0, result.stderr
+    found = re.search(r"heading difference after 300 s at 0.5 deg/s: (-?[\d.]+) deg", result.stdout)
+    assert found, result.stdout
+    # About the steady turn's value at 0.5 deg/s (between the README's 7.2 at 0.25 and 28.0 at 1).
+    assert 8.0 < float(found.group(1)) < 25.0
