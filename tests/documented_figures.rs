@@ -8,8 +8,8 @@
 use std::path::Path;
 
 use towsim::TowedSystem;
-use towsim::system::BodySpec;
 use towsim::metamodel::Metamodel;
+use towsim::system::BodySpec;
 use towsim::units::FOOT;
 
 fn text(relative: &str) -> String {
@@ -32,7 +32,11 @@ fn accuracy(metamodel: &Metamodel, model: &str) -> (f64, f64, f64) {
         .iter()
         .find(|a| a.model == model)
         .unwrap_or_else(|| panic!("the metamodel reports no accuracy for {model:?}"));
-    (entry.validation.max, entry.validation.rms, entry.fit_grid.max)
+    (
+        entry.validation.max,
+        entry.validation.rms,
+        entry.fit_grid.max,
+    )
 }
 
 fn assert_states(document: &str, file: &str, expected: &str) {
@@ -91,7 +95,7 @@ fn documentation_page_states_the_default_system_and_the_parameters_defaults() {
     let system = TowedSystem::default_system();
     let page = text("fmu-build/documentation/index.html");
     let feet = |metres: f64| format!("{}", (metres / FOOT * 10.0).round() / 10.0);
-    let [tether, array, drogue] = [0, 1, 2].map(|i| feet(system.trailing[i].length));
+    let [tether, array, drogue] = [0, 1, 2].map(|i| feet(system.trailing[i].length()));
     let body_mass = match &system.body {
         BodySpec::Winged(body) => body.mass,
         BodySpec::Point(body) => body.mass,
@@ -102,7 +106,7 @@ fn documentation_page_states_the_default_system_and_the_parameters_defaults() {
         &format!(
             "{} ft faired cable, {:.0} lb body, {tether} ft tether, {array} ft array, {drogue} ft \
              drogue",
-            feet(system.cable.length),
+            feet(system.cable.length()),
             body_mass / 0.45359237
         ),
     );

@@ -100,7 +100,13 @@ pub fn build_fmi2_with_demo(root: &Path) -> Result<(PathBuf, Vec<u8>)> {
 /// `plot` (the same simulation core; the tests compare the two FMUs' outputs).
 pub fn build_fmi3(root: &Path, plot: Vec<u8>) -> Result<()> {
     let binaries = platforms::build(root, &platforms::FMI3)?;
-    write(root, FMI3_CONTENTS, &binaries, Some(plot), &fmi3_fmu_path(root))
+    write(
+        root,
+        FMI3_CONTENTS,
+        &binaries,
+        Some(plot),
+        &fmi3_fmu_path(root),
+    )
 }
 
 /// Writes the FMU of `version` with `binaries` and, if given, the demo plot.

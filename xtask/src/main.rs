@@ -140,7 +140,13 @@ fn test() -> Result<()> {
     // The Python tests compare the FMU with the steady solver called through this binary.
     // The test profile's build, which `cargo test` made already.
     run(cargo(&root).args([
-        "build", "--profile", "test", "--package", "towsim", "--bin", "towsim",
+        "build",
+        "--profile",
+        "test",
+        "--package",
+        "towsim",
+        "--bin",
+        "towsim",
     ]))?;
     let python = python_venv(&root)?;
     // The Python tests, then the study package's tests (their own pytest run: each suite has

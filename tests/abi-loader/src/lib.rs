@@ -277,8 +277,7 @@ impl Instance<'_> {
     /// `fmi2SetInteger` of one variable.
     pub fn set_integer(&self, reference: c_uint, value: i32) -> Result<(), String> {
         // SAFETY: a live component, one reference and one value.
-        let status =
-            unsafe { (self.functions.set_integer)(self.component, &reference, 1, &value) };
+        let status = unsafe { (self.functions.set_integer)(self.component, &reference, 1, &value) };
         self.check(&format!("fmi2SetInteger({reference})"), status)
     }
 
@@ -286,8 +285,7 @@ impl Instance<'_> {
     pub fn set_boolean(&self, reference: c_uint, value: bool) -> Result<(), String> {
         let value = c_int::from(value);
         // SAFETY: a live component, one reference and one value.
-        let status =
-            unsafe { (self.functions.set_boolean)(self.component, &reference, 1, &value) };
+        let status = unsafe { (self.functions.set_boolean)(self.component, &reference, 1, &value) };
         self.check(&format!("fmi2SetBoolean({reference})"), status)
     }
 

@@ -29,7 +29,8 @@ impl UnpackedFmu {
     pub fn unpack(fmu: &Path, dir: &Path) -> Result<UnpackedFmu> {
         let _ = std::fs::remove_dir_all(dir);
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        let file = std::fs::File::open(fmu).with_context(|| format!("opening {}", fmu.display()))?;
+        let file =
+            std::fs::File::open(fmu).with_context(|| format!("opening {}", fmu.display()))?;
         zip::ZipArchive::new(file)
             .and_then(|mut archive| archive.extract(dir))
             .with_context(|| format!("unpacking {}", fmu.display()))?;

@@ -53,9 +53,7 @@ pub fn draw(runs: &[Run], path: &Path) -> Result<()> {
         .draw()?;
     let times: Vec<f64> = runs[0].samples.iter().map(|s| s.time).collect();
     rate.draw_series(LineSeries::new(
-        times
-            .iter()
-            .map(|&t| (t, degrees(maneuver::yaw_rate(t)))),
+        times.iter().map(|&t| (t, degrees(maneuver::yaw_rate(t)))),
         BLACK.stroke_width(2),
     ))?;
 
