@@ -73,21 +73,16 @@ impl Demo {
     }
 
     /// One line per run: its worst and RMS heading-difference error against the reference
-    /// [deg], and its largest heading difference [deg].
-    pub fn summary(&self) -> Vec<(&'static str, f64, f64, f64)> {
+    /// [deg].
+    pub fn summary(&self) -> Vec<(&'static str, f64, f64)> {
         self.runs
             .iter()
             .map(|run| {
                 let (worst, rms) = runs::error_against(run, self.reference());
-                let largest = run
-                    .samples
-                    .iter()
-                    .fold(0.0_f64, |m, s| m.max(s.heading_difference.abs()));
                 (
                     run.configuration.label,
                     worst.to_degrees(),
                     rms.to_degrees(),
-                    largest.to_degrees(),
                 )
             })
             .collect()

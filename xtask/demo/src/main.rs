@@ -24,11 +24,8 @@ fn main() -> Result<()> {
         started.elapsed().as_secs_f64()
     );
     println!("demo: heading difference against the dynamic model (the reference):");
-    for (label, worst, rms, largest) in demo.summary() {
-        println!(
-            "demo:   {label:<52} worst error {worst:5.1} deg, RMS {rms:4.1} deg \
-             (largest heading difference {largest:4.1} deg)"
-        );
+    for (label, worst, rms) in demo.summary() {
+        println!("demo:   {label:<52} worst error {worst:5.1} deg, RMS {rms:4.1} deg");
     }
     println!(
         "demo: wrote {} and {}",

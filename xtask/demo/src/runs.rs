@@ -81,7 +81,14 @@ pub fn fly(
     instance
         .set_boolean(reference("turnFilter")?, configuration.turn_filter)
         .map_err(error)?;
+    // The turn rate from `ship.yawRate` (code 2): the exact rate of each step, where rates
+    // differenced from headings sit a rounding error off it (1 deg/s, the edge of fast mode's
+    // envelope, would be clamped with a warning).
+    instance
+        .set_integer(reference("turnRateSource")?, 2)
+        .map_err(error)?;
     let heading = reference("ship.heading")?;
+    let yaw_rate = reference("ship.yawRate")?;
     instance
         .set_real(reference("ship.speed")?, SPEED)
         .map_err(error)?;
@@ -90,6 +97,9 @@ pub fn fly(
         .map_err(error)?;
     instance
         .set_real(heading, maneuver::heading(0.0))
+        .map_err(error)?;
+    instance
+        .set_real(yaw_rate, maneuver::yaw_rate(0.0))
         .map_err(error)?;
     instance.initialize().map_err(error)?;
     let outputs = [reference("headingDifference")?, reference("body.depth")?];
@@ -108,9 +118,13 @@ pub fn fly(
     for step in 0..steps {
         let time = step as f64 * STEP;
         // The heading the ship reaches at the end of the step, so that the outputs read at
-        // t + h and the ship's heading of that row belong to the same instant.
+        // t + h and the ship's heading of that row belong to the same instant; the yaw rate
+        // of the step.
         instance
             .set_real(heading, maneuver::heading(time + STEP))
+            .map_err(error)?;
+        instance
+            .set_real(yaw_rate, maneuver::yaw_rate(time))
             .map_err(error)?;
         instance
             .do_step(time, STEP)

@@ -62,7 +62,7 @@ fn packaged_demo_plot_and_results_are_the_packaged_binary_s() {
 #[test]
 fn readme_table_of_the_modes_errors_is_the_demo_s() {
     let readme = std::fs::read_to_string(workspace().join("README.md")).expect("README.md");
-    for (label, worst, rms, _) in fly_again().summary().into_iter().take(3) {
+    for (label, worst, rms) in fly_again().summary().into_iter().take(3) {
         let row = format!("| {label} | {worst:.1} deg | {rms:.1} deg |");
         assert!(
             readme.lines().any(|line| line.trim() == row),
