@@ -1,12 +1,16 @@
-//! Time-domain model speed (target: at least 100 times faster than real time on one core with the
-//! default discretization, goal 1000; docs/dynamic-model.md, "Measured"): each benchmark advances
-//! the default system by 10 s of model time in 1 s communication steps, so the real-time factor is
-//! 10 s over the time shown. Default discretization: 4 m segments (faired cable and trailing
-//! lines), EA from a 1700 m/s axial wave speed, semi-implicit Euler at 0.9 of its stability limit.
+//! Time-domain model speed, the implicit scheme beside the explicit reference in one run
+//! (docs/dynamic-model.md, "Measured"). Targets of the implicit scheme on the default system
+//! (15 kn, 520 ft, 1 deg/s): a 0.2 s communication step at most 40 us (5000 times real time)
+//! and at least 8 times faster than the explicit scheme; the start (steady solve and the
+//! settling run before time 0) at least as much faster; its cost independent of the cables'
+//! EA (the default EA and ten times it).
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use towsim::dynamic::{DynamicInputs, DynamicModel, DynamicOptions, Steering};
+use towsim::dynamic::{
+    DynamicInputs, DynamicModel, DynamicOptions, Steering, TimeScheme, dynamic_system,
+};
+use towsim::system::LineSpec;
 use towsim::units::{FOOT, KNOT};
 use towsim::{Condition, TowedSystem};
 
@@ -18,48 +22,91 @@ fn condition(turn_rate_deg_per_s: f64) -> Condition {
     }
 }
 
-fn ten_seconds(model: &mut DynamicModel, rate_deg_per_s: f64) {
-    let c = condition(rate_deg_per_s);
-    let inputs = DynamicInputs {
-        ship_speed: c.ship_speed,
-        steering: Steering::YawRate(c.turn_rate),
-        cable_payed_out: c.cable_payed_out,
-    };
-    for _ in 0..10 {
-        model.advance(black_box(&inputs), 1.0).unwrap();
+fn options(scheme: TimeScheme) -> DynamicOptions {
+    DynamicOptions {
+        scheme,
+        ..DynamicOptions::default()
     }
+}
+
+/// The default system with every line's EA `factor` times the dynamic model's default.
+fn stiffened(factor: f64) -> TowedSystem {
+    let mut system = dynamic_system(&TowedSystem::default_system(), &DynamicOptions::default());
+    let scale = |line: &mut LineSpec| match line {
+        LineSpec::General {
+            axial_stiffness, ..
+        }
+        | LineSpec::Cylinder {
+            axial_stiffness, ..
+        } => *axial_stiffness = axial_stiffness.map(|ea| ea * factor),
+    };
+    scale(&mut system.cable);
+    system.trailing.iter_mut().for_each(scale);
+    system
+}
+
+const SCHEMES: [(&str, TimeScheme); 2] = [
+    ("explicit", TimeScheme::SemiImplicitEuler),
+    ("implicit", TimeScheme::Sdirk2),
+];
+
+/// One 0.2 s communication step of a steady 1 deg/s turn, the model running on from step to
+/// step (as an FMU's `fmi2DoStep` does).
+fn bench_step(
+    c: &mut Criterion,
+    group: &str,
+    system: &TowedSystem,
+    schemes: &[(&str, TimeScheme)],
+) {
+    let c1 = condition(1.0);
+    let inputs = DynamicInputs {
+        ship_speed: c1.ship_speed,
+        steering: Steering::YawRate(c1.turn_rate),
+        cable_payed_out: c1.cable_payed_out,
+    };
+    let mut g = c.benchmark_group(group);
+    for (name, scheme) in schemes {
+        let mut model = DynamicModel::start(system, options(*scheme), &c1, 0.0).unwrap();
+        g.bench_function(*name, |b| {
+            b.iter(|| model.advance(black_box(&inputs), 0.2).unwrap())
+        });
+    }
+    g.finish();
 }
 
 fn dynamic(c: &mut Criterion) {
     let system = TowedSystem::default_system();
-    let options = DynamicOptions::default();
-    let straight = DynamicModel::start(&system, options, &condition(0.0), 0.0).unwrap();
-    let turning = DynamicModel::start(&system, options, &condition(1.0), 0.0).unwrap();
-    let mut group = c.benchmark_group("dynamic, 10 s of model time");
-    group.sample_size(20);
-    group.bench_function("straight tow", |b| {
-        b.iter_batched_ref(
-            || straight.clone(),
-            |m| ten_seconds(m, 0.0),
-            criterion::BatchSize::LargeInput,
-        )
-    });
-    group.bench_function("steady turn 1 deg/s", |b| {
-        b.iter_batched_ref(
-            || turning.clone(),
-            |m| ten_seconds(m, 1.0),
-            criterion::BatchSize::LargeInput,
-        )
-    });
-    // Transient: the first 10 s of a 1 deg/s turn entered from straight tow.
-    group.bench_function("turn entry 0 -> 1 deg/s", |b| {
-        b.iter_batched_ref(
-            || straight.clone(),
-            |m| ten_seconds(m, 1.0),
-            criterion::BatchSize::LargeInput,
-        )
-    });
-    group.finish();
+    bench_step(
+        c,
+        "dynamic 0.2 s step, 15 kn, 520 ft, 1 deg/s",
+        &system,
+        &SCHEMES,
+    );
+
+    let mut g = c.benchmark_group("dynamic start, 15 kn, 520 ft, 1 deg/s");
+    g.sample_size(10);
+    for (name, scheme) in SCHEMES {
+        g.bench_function(name, |b| {
+            b.iter(|| DynamicModel::start(&system, options(scheme), &condition(1.0), 0.0).unwrap())
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("dynamic implicit 0.2 s step against EA");
+    let c1 = condition(1.0);
+    let inputs = DynamicInputs {
+        ship_speed: c1.ship_speed,
+        steering: Steering::YawRate(c1.turn_rate),
+        cable_payed_out: c1.cable_payed_out,
+    };
+    for factor in [1.0, 10.0] {
+        let stiff = stiffened(factor);
+        let mut model = DynamicModel::start(&stiff, options(TimeScheme::Sdirk2), &c1, 0.0).unwrap();
+        g.bench_function(BenchmarkId::new("EA times", factor), |b| {
+            b.iter(|| model.advance(black_box(&inputs), 0.2).unwrap())
+        });
+    }
+    g.finish();
 }
 
 criterion_group!(benches, dynamic);

@@ -79,18 +79,20 @@ impl BodyInertia {
         }
     }
 
-    /// Acceleration of the tow point [m/s^2] and angular acceleration [rad/s^2], earth axes,
-    /// of `body` moving with `motion` in still `water`, with the faired cable's bottom node at
-    /// the tow point (`cable`, offset zero) and the trailing chain's top node at the tail
-    /// (`tail`) on it. NaN if the mass matrix is singular.
-    pub fn acceleration(
+    /// The equations of motion `M a = G` of `body` moving with `motion` in still `water`, with
+    /// the faired cable's bottom node at the tow point (`cable`, offset zero) and the trailing
+    /// chain's top node at the tail (`tail`) on it: the 6x6 mass matrix `M` about the tow point
+    /// with the attached nodes [kg, kg m, kg m^2] and the generalised force `G`, force and
+    /// moment about the tow point with the gyroscopic and centripetal terms [N, N m], earth
+    /// axes. `a` is the tow point's acceleration and the angular acceleration.
+    pub fn equations(
         &self,
         body: &BodySpec,
         water: &Water,
         motion: &BodyMotion,
         cable: &Attachment,
         tail: &Attachment,
-    ) -> Vector6<f64> {
+    ) -> (Matrix6<f64>, Vector6<f64>) {
         let rot = motion.rotation;
         let v_origin = motion.velocity;
         let omega = motion.angular_velocity;
@@ -140,9 +142,7 @@ impl BodyInertia {
             moment -= r.cross(&centripetal);
         }
         let rhs = Vector6::new(force.x, force.y, force.z, moment.x, moment.y, moment.z);
-        m6.lu()
-            .solve(&rhs)
-            .unwrap_or_else(|| Vector6::repeat(f64::NAN))
+        (m6, rhs)
     }
 }
 

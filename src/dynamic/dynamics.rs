@@ -10,13 +10,44 @@
 
 use super::DynamicError;
 use super::body::{self, Attachment, BodyInertia, BodyMotion};
-use super::line::{ChainNodes, Segment, trailing_mesh};
-use super::options::{DynamicOptions, MAX_CHAIN_SEGMENTS, check_options, dynamic_system};
-use super::scheme::{SemiImplicitEuler, SplitRightHandSide};
+use super::line::{ChainNodes, NodeJacobian, Segment, trailing_mesh};
+use super::options::{
+    DynamicOptions, MAX_CHAIN_SEGMENTS, TimeScheme, check_options, dynamic_system,
+};
+use super::scheme::{ImplicitRightHandSide, SemiImplicitEuler, SplitRightHandSide};
 use super::ship::{ShipMotion, ShipPose};
 use super::state::{Layout, put_quaternion, put3, quaternion_at, rotation_of, vec3};
+use crate::numerics::chains_at_hub::{Arm, ChainsAtHub, ChainsAtHubFactors};
 use crate::system::{LineProperties, LineSpec, TowedSystem};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{
+    Matrix3, Matrix3x6, Matrix6, Matrix6x3, Rotation3, UnitQuaternion, Vector3, Vector6,
+};
+
+/// The winch running through one implicit step: the cable's top segment lengthens (or
+/// shortens) at a constant rate over the step, so that every stage sees its own length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct WinchInStep {
+    /// Start of the step [s].
+    pub start: f64,
+    /// Unstretched length of the top segment at the start [m].
+    pub top_length: f64,
+    /// Rate of payout, positive paying out [m/s].
+    pub rate: f64,
+}
+
+/// Scratch of the implicit scheme's Newton matrix: both chains' node loads and their
+/// derivatives, the block system and its factors.
+#[derive(Debug, Clone, Default)]
+struct NewtonScratch {
+    cable: ChainNodes,
+    trailing: ChainNodes,
+    ends: ChainNodes,
+    cable_jacobian: Vec<NodeJacobian>,
+    trailing_jacobian: Vec<NodeJacobian>,
+    system: ChainsAtHub,
+    factors: ChainsAtHubFactors,
+    arm_rhs: [Vec<Vector3<f64>>; 2],
+}
 
 /// Everything the right-hand side needs besides the state.
 #[derive(Debug, Clone)]
@@ -37,8 +68,11 @@ pub(super) struct Dynamics {
     pub ship: ShipMotion,
     /// Winch speed over the last internal step, positive paying out [m/s].
     pub payout_rate: f64,
-    /// Scratch for one chain's evaluation.
-    nodes: ChainNodes,
+    /// The winch within the current implicit step; `None` outside one (the explicit scheme
+    /// pays out between its steps).
+    pub winch_in_step: Option<WinchInStep>,
+    /// Scratch for the chains' evaluation and the Newton matrix.
+    scratch: NewtonScratch,
 }
 
 impl Dynamics {
@@ -90,7 +124,8 @@ impl Dynamics {
             inertia,
             ship,
             payout_rate: 0.0,
-            nodes: ChainNodes::default(),
+            winch_in_step: None,
+            scratch: NewtonScratch::default(),
         })
     }
 
@@ -105,6 +140,15 @@ impl Dynamics {
     /// A segment of `line` with unstretched `length` [m].
     pub fn segment(&self, line: usize, length: f64) -> Segment {
         Segment::new(&self.lines, &self.options, line, length)
+    }
+
+    /// The internal step of the options' scheme [s]: the explicit scheme's stable step, or
+    /// the implicit scheme's step (set by accuracy alone).
+    pub fn internal_step(&self) -> f64 {
+        match self.options.scheme {
+            TimeScheme::SemiImplicitEuler => self.stable_step(),
+            TimeScheme::Sdirk2 => self.options.implicit_step,
+        }
     }
 
     /// Longest stable internal step for the current mesh [s]: the semi-implicit Euler limit
@@ -161,25 +205,35 @@ impl Dynamics {
     }
 }
 
-impl SplitRightHandSide for Dynamics {
-    fn velocity_rate(&mut self, t: f64, q: &[f64], v: &[f64], dv: &mut [f64]) {
+impl Dynamics {
+    /// Sets the top segment's length for time `t` [s] within an implicit step (nothing
+    /// outside one).
+    fn set_top_length(&mut self, t: f64) {
+        if let Some(w) = self.winch_in_step {
+            let top = self.cable.len() - 1;
+            self.cable[top].length = w.top_length + w.rate * (t - w.start);
+        }
+    }
+
+    /// Loads both chains' nodes at `(t, q, v)` into the scratch and returns the body's
+    /// equations of motion, mass matrix and generalised force (with the chains' end nodes on
+    /// it).
+    fn evaluate(&mut self, t: f64, q: &[f64], v: &[f64]) -> (Matrix6<f64>, Vector6<f64>) {
+        self.set_top_length(t);
         let layout = self.layout();
         let b = layout.body();
         let density = self.system.water.density;
         let rotation = rotation_of(q, layout.attitude());
-        let mut nodes = std::mem::take(&mut self.nodes);
+        let mut cable = std::mem::take(&mut self.scratch.cable);
+        let mut trailing = std::mem::take(&mut self.scratch.trailing);
 
         // Faired cable: node 0 on the body's tow point, the last at the ship's tow point.
         let pose = self.ship.pose(t);
-        self.cable_nodes(q, v, &pose, &mut nodes);
-        nodes.load(&self.cable, &self.lines, density);
-        for k in 1..self.cable.len() {
-            let a = nodes.inertias[k].accelerate(&nodes.forces[k]);
-            put3(dv, layout.cable_node(k), &a);
-        }
-        let cable = Attachment {
-            force: nodes.forces[0],
-            inertia: nodes.inertias[0].matrix(),
+        self.cable_nodes(q, v, &pose, &mut cable);
+        cable.load(&self.cable, &self.lines, density);
+        let cable_end = Attachment {
+            force: cable.forces[0],
+            inertia: cable.inertias[0].matrix(),
             offset: Vector3::zeros(),
         };
 
@@ -191,20 +245,17 @@ impl SplitRightHandSide for Dynamics {
                 offset: rotation * self.inertia.tail,
             }
         } else {
-            let offset = self.trailing_nodes(q, v, &rotation, &mut nodes);
-            nodes.load(&self.trailing, &self.lines, density);
+            let offset = self.trailing_nodes(q, v, &rotation, &mut trailing);
+            trailing.load(&self.trailing, &self.lines, density);
             let nt = self.trailing.len();
-            for j in 0..nt {
-                let a = nodes.inertias[j].accelerate(&nodes.forces[j]);
-                put3(dv, layout.trailing_node(j), &a);
-            }
             Attachment {
-                force: nodes.forces[nt],
-                inertia: nodes.inertias[nt].matrix(),
+                force: trailing.forces[nt],
+                inertia: trailing.inertias[nt].matrix(),
                 offset,
             }
         };
-        self.nodes = nodes;
+        self.scratch.cable = cable;
+        self.scratch.trailing = trailing;
 
         // The body with the nodes on it as rigid point masses, about its tow point.
         let motion = BodyMotion {
@@ -212,13 +263,214 @@ impl SplitRightHandSide for Dynamics {
             velocity: vec3(v, b),
             angular_velocity: vec3(v, layout.attitude()),
         };
-        let a = self.inertia.acceleration(
+        self.inertia.equations(
             &self.system.body,
             &self.system.water,
             &motion,
-            &cable,
+            &cable_end,
             &tail,
-        );
+        )
+    }
+
+    /// The body's generalised force [N, N m] with its tow point moved by `dq[..3]` [m], turned
+    /// by the rotation vector `dq[3..]` [rad] and its velocities changed by `dv` [m/s, rad/s],
+    /// every free node where `(q, v)` has it (scratch's chains loaded at `t` first).
+    fn body_force_moved(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        dq: &Vector6<f64>,
+        dv: &Vector6<f64>,
+    ) -> Vector6<f64> {
+        let layout = self.layout();
+        let (b, at) = (layout.body(), layout.attitude());
+        let density = self.system.water.density;
+        let turn = Rotation3::new(Vector3::new(dq[3], dq[4], dq[5]));
+        let rotation = turn.matrix() * rotation_of(q, at);
+        let p_b = vec3(q, b) + dq.fixed_rows::<3>(0);
+        let v_b = vec3(v, b) + dv.fixed_rows::<3>(0);
+        let omega = vec3(v, at) + dv.fixed_rows::<3>(3);
+        let mut ends = std::mem::take(&mut self.scratch.ends);
+        ends.clear();
+        ends.push(p_b, v_b);
+        ends.push(vec3(q, layout.cable_node(1)), vec3(v, layout.cable_node(1)));
+        ends.load(&self.cable[..1], &self.lines, density);
+        let cable_end = Attachment {
+            force: ends.forces[0],
+            inertia: ends.inertias[0].matrix(),
+            offset: Vector3::zeros(),
+        };
+        let r_tail = rotation * self.inertia.tail;
+        let tail = match self.trailing.len() {
+            0 => Attachment {
+                force: Vector3::zeros(),
+                inertia: Matrix3::zeros(),
+                offset: r_tail,
+            },
+            nt => {
+                let last = layout.trailing_node(nt - 1);
+                ends.clear();
+                ends.push(vec3(q, last), vec3(v, last));
+                ends.push(p_b + r_tail, v_b + omega.cross(&r_tail));
+                ends.load(&self.trailing[nt - 1..], &self.lines, density);
+                Attachment {
+                    force: ends.forces[1],
+                    inertia: ends.inertias[1].matrix(),
+                    offset: r_tail,
+                }
+            }
+        };
+        self.scratch.ends = ends;
+        let motion = BodyMotion {
+            rotation,
+            velocity: v_b,
+            angular_velocity: omega,
+        };
+        self.inertia
+            .equations(
+                &self.system.body,
+                &self.system.water,
+                &motion,
+                &cable_end,
+                &tail,
+            )
+            .1
+    }
+
+    /// Derivatives of the body's generalised force with respect to its own positions (tow
+    /// point, rotation vector) and velocities, the free nodes held [N/m, N, N m/m, N m; N s/m,
+    /// ...]: central differences of [`Dynamics::body_force_moved`] (the body's own loads,
+    /// shared with the steady solver, and its end nodes), twelve columns.
+    fn body_jacobian(&mut self, q: &[f64], v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        let (mut d_q, mut d_v) = (Matrix6::zeros(), Matrix6::zeros());
+        let steps = [1e-5, 1e-5, 1e-5, 1e-6, 1e-6, 1e-6];
+        for c in 0..6 {
+            let mut e = Vector6::zeros();
+            e[c] = steps[c];
+            let zero = Vector6::zeros();
+            let plus = self.body_force_moved(q, v, &e, &zero);
+            let minus = self.body_force_moved(q, v, &-e, &zero);
+            d_q.set_column(c, &((plus - minus) / (2.0 * steps[c])));
+            let plus = self.body_force_moved(q, v, &zero, &e);
+            let minus = self.body_force_moved(q, v, &zero, &-e);
+            d_v.set_column(c, &((plus - minus) / (2.0 * steps[c])));
+        }
+        (d_q, d_v)
+    }
+
+    /// The derivatives of the generalised forces of every free node and the body with
+    /// respect to every position and velocity at `(t, q, v)`, as the blocks of
+    /// `-(c_v dG/dv + c_q dG/dq)` plus the mass matrix `M` (the implicit scheme's Newton matrix)
+    /// into the scratch's block system.
+    fn assemble_newton_matrix(&mut self, t: f64, q: &[f64], v: &[f64], c_v: f64, c_q: f64) {
+        let (m6, _) = self.evaluate(t, q, v);
+        let density = self.system.water.density;
+        let layout = self.layout();
+        let at = layout.attitude();
+        let mut s = std::mem::take(&mut self.scratch);
+        s.cable
+            .jacobian(&self.cable, &self.lines, density, &mut s.cable_jacobian);
+        let nt = self.trailing.len();
+        if nt > 0 {
+            s.trailing.jacobian(
+                &self.trailing,
+                &self.lines,
+                density,
+                &mut s.trailing_jacobian,
+            );
+        }
+        s.system.arms.resize_with(2, Arm::default);
+        let block = |j: &NodeJacobian, k: usize| j.newton_block(k, c_v, c_q);
+
+        // Arm 0: the trailing chain's free nodes from the tail (the far end) up to the body.
+        let arm = &mut s.system.arms[0];
+        arm.reset(nt);
+        let jt = &s.trailing_jacobian;
+        for j in 0..nt {
+            arm.diagonal[j] = s.trailing.inertias[j].matrix() + block(&jt[j], 1);
+            if j + 1 < nt {
+                arm.upper[j] = block(&jt[j], 2);
+                arm.lower[j] = block(&jt[j + 1], 0);
+            }
+        }
+        if nt > 0 {
+            // The tail node sits at p_b + R r with velocity v_b + omega x R r: a body
+            // displacement (dp, dtheta) moves it by dp - [R r]x dtheta, a velocity change
+            // (dv, domega) by dv - [R r]x domega, and dtheta changes its velocity by
+            // -[omega]x [R r]x dtheta.
+            let r = rotation_of(q, at) * self.inertia.tail;
+            let rx = r.cross_matrix();
+            let wx = vec3(v, at).cross_matrix();
+            let row = &jt[nt - 1];
+            let (jp, jv) = (row.position[2], row.velocity[2]);
+            let mut to_hub = Matrix3x6::zeros();
+            to_hub
+                .fixed_view_mut::<3, 3>(0, 0)
+                .copy_from(&-(jv * c_v + jp * c_q));
+            to_hub
+                .fixed_view_mut::<3, 3>(0, 3)
+                .copy_from(&((jv * c_v + (jp + jv * wx) * c_q) * rx));
+            arm.to_hub = to_hub;
+            // The tail node's load is a force on the body at r: force and moment rows.
+            let pull = block(&jt[nt], 0);
+            let mut from_hub = Matrix6x3::zeros();
+            from_hub.fixed_view_mut::<3, 3>(0, 0).copy_from(&pull);
+            from_hub
+                .fixed_view_mut::<3, 3>(3, 0)
+                .copy_from(&(rx * pull));
+            arm.from_hub = from_hub;
+        }
+
+        // Arm 1: the faired cable's free nodes from the ship (the far end) down to the body;
+        // block i is node nc - i.
+        let nc = self.cable.len() - 1;
+        let arm = &mut s.system.arms[1];
+        arm.reset(nc);
+        let jc = &s.cable_jacobian;
+        for i in 0..nc {
+            let k = nc - i;
+            arm.diagonal[i] = s.cable.inertias[k].matrix() + block(&jc[k], 1);
+            if i + 1 < nc {
+                arm.upper[i] = block(&jc[k], 0);
+                arm.lower[i] = block(&jc[k - 1], 2);
+            }
+        }
+        // Node 1 next to the body's tow point (node 0, no offset).
+        let mut to_hub = Matrix3x6::zeros();
+        to_hub
+            .fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&block(&jc[1], 0));
+        arm.to_hub = to_hub;
+        let mut from_hub = Matrix6x3::zeros();
+        from_hub
+            .fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&block(&jc[0], 2));
+        arm.from_hub = from_hub;
+        self.scratch = s;
+
+        let (d_q, d_v) = self.body_jacobian(q, v);
+        self.scratch.system.hub = m6 - d_v * c_v - d_q * c_q;
+    }
+}
+
+impl SplitRightHandSide for Dynamics {
+    fn velocity_rate(&mut self, t: f64, q: &[f64], v: &[f64], dv: &mut [f64]) {
+        let (m6, rhs) = self.evaluate(t, q, v);
+        let layout = self.layout();
+        let (cable, trailing) = (&self.scratch.cable, &self.scratch.trailing);
+        for k in 1..self.cable.len() {
+            let a = cable.inertias[k].accelerate(&cable.forces[k]);
+            put3(dv, layout.cable_node(k), &a);
+        }
+        for j in 0..self.trailing.len() {
+            let a = trailing.inertias[j].accelerate(&trailing.forces[j]);
+            put3(dv, layout.trailing_node(j), &a);
+        }
+        let a = m6
+            .lu()
+            .solve(&rhs)
+            .unwrap_or_else(|| Vector6::repeat(f64::NAN));
+        let b = layout.body();
         dv[b..b + 6].copy_from_slice(a.as_slice());
     }
 
@@ -228,6 +480,73 @@ impl SplitRightHandSide for Dynamics {
         dq[..b + 3].copy_from_slice(&v[..b + 3]);
         let rate = body::attitude_rate(&quaternion_at(q, at), &vec3(v, at));
         put_quaternion(dq, at, &rate);
+    }
+
+    fn project(&mut self, q: &mut [f64], _v: &mut [f64]) {
+        let at = self.layout().attitude();
+        body::normalise_attitude(&mut q[at..at + 4]);
+    }
+}
+
+impl ImplicitRightHandSide for Dynamics {
+    fn displace(&self, q0: &[f64], dx: &[f64], q: &mut [f64]) {
+        let at = self.layout().attitude();
+        for i in 0..at {
+            q[i] = q0[i] + dx[i];
+        }
+        // Earth-axes rotation vector: the attitude turns by exp(dtheta) from the left.
+        let turn = UnitQuaternion::from_scaled_axis(vec3(dx, at));
+        let turned = turn.quaternion() * quaternion_at(q0, at);
+        put_quaternion(q, at, &turned);
+    }
+
+    fn residual(&mut self, t: f64, q: &[f64], v: &[f64], a: &[f64], r: &mut [f64]) {
+        let (m6, rhs) = self.evaluate(t, q, v);
+        let layout = self.layout();
+        let (cable, trailing) = (&self.scratch.cable, &self.scratch.trailing);
+        for k in 1..self.cable.len() {
+            let i = layout.cable_node(k);
+            let f = cable.inertias[k].force_for(&vec3(a, i)) - cable.forces[k];
+            put3(r, i, &f);
+        }
+        for j in 0..self.trailing.len() {
+            let i = layout.trailing_node(j);
+            let f = trailing.inertias[j].force_for(&vec3(a, i)) - trailing.forces[j];
+            put3(r, i, &f);
+        }
+        let b = layout.body();
+        let body = m6 * Vector6::from_column_slice(&a[b..b + 6]) - rhs;
+        r[b..b + 6].copy_from_slice(body.as_slice());
+    }
+
+    fn factorise(&mut self, t: f64, q: &[f64], v: &[f64], c_v: f64, c_q: f64) -> bool {
+        self.assemble_newton_matrix(t, q, v, c_v, c_q);
+        let s = &mut self.scratch;
+        s.factors.factorise(&s.system).is_ok()
+    }
+
+    fn solve(&mut self, r: &mut [f64]) {
+        let layout = self.layout();
+        let (nc, nt) = (self.cable.len() - 1, self.trailing.len());
+        let s = &mut self.scratch;
+        let [trailing, cable] = &mut s.arm_rhs;
+        trailing.clear();
+        trailing.extend((0..nt).map(|j| vec3(r, layout.trailing_node(j))));
+        cable.clear();
+        cable.extend((0..nc).map(|i| vec3(r, layout.cable_node(nc - i))));
+        let b = layout.body();
+        let mut hub = Vector6::from_column_slice(&r[b..b + 6]);
+        s.factors.solve(
+            &mut [trailing.as_mut_slice(), cable.as_mut_slice()],
+            &mut hub,
+        );
+        for (j, x) in trailing.iter().enumerate() {
+            put3(r, layout.trailing_node(j), x);
+        }
+        for (i, x) in cable.iter().enumerate() {
+            put3(r, layout.cable_node(nc - i), x);
+        }
+        r[b..b + 6].copy_from_slice(hub.as_slice());
     }
 
     fn project(&mut self, q: &mut [f64], _v: &mut [f64]) {

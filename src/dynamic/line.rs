@@ -79,6 +79,40 @@ impl Segment {
         (tension, strain, dir)
     }
 
+    /// Derivatives of the force `T u` the segment puts on its first node `a` (`u` the unit
+    /// direction from `a` to `b`): with respect to `pb` [N/m] and to `vb` [N s/m]. The force on
+    /// `b` is the opposite and each derivative with respect to `a`'s motion the opposite too.
+    /// Zero while slack (or when the damping would make the tension negative, where it is
+    /// clipped to zero).
+    #[inline]
+    pub fn tension_jacobian(
+        &self,
+        pa: &Vector3<f64>,
+        pb: &Vector3<f64>,
+        va: &Vector3<f64>,
+        vb: &Vector3<f64>,
+    ) -> (Matrix3<f64>, Matrix3<f64>) {
+        let d = pb - pa;
+        let len = d.norm();
+        let zero = (Matrix3::zeros(), Matrix3::zeros());
+        if len <= 0.0 {
+            return zero;
+        }
+        let u = d / len;
+        let strain = len / self.length - 1.0;
+        let dv = vb - va;
+        let tension = self.stiffness * strain + self.damping * u.dot(&dv) / self.length;
+        if strain <= 0.0 || tension <= 0.0 {
+            return zero;
+        }
+        let across = (Matrix3::identity() - u * u.transpose()) / len;
+        let d_tension =
+            u * (self.stiffness / self.length) + across * dv * (self.damping / self.length);
+        let position = u * d_tension.transpose() + across * tension;
+        let velocity = u * u.transpose() * (self.damping / self.length);
+        (position, velocity)
+    }
+
     /// Angular frequency of the highest axial mode the segment can carry, `2 sqrt(EA / m) / l`
     /// [rad/s]. The cable's top segment counts as a nominal one: it is never shorter at the
     /// start, so the frequency (and the internal step) depends on the system only (a restored
@@ -115,6 +149,11 @@ impl NodeInertia {
     pub fn matrix(&self) -> Matrix3<f64> {
         let tt = self.tangent * self.tangent.transpose();
         Matrix3::identity() * (self.mass + self.added) - tt * self.added
+    }
+
+    /// The force [N] that gives the node the acceleration `a` [m/s^2]: `M a`.
+    pub fn force_for(&self, a: &Vector3<f64>) -> Vector3<f64> {
+        a * (self.mass + self.added) - self.tangent * (self.added * self.tangent.dot(a))
     }
 
     /// The acceleration `force` [N] gives the node [m/s^2].
@@ -210,6 +249,126 @@ impl ChainNodes {
     }
 }
 
+/// Derivatives of one node's load ([`ChainNodes::forces`]) with respect to the positions
+/// [N/m] and velocities [N s/m] of the node before it (index 0), itself (1) and the node after
+/// it (2); zero where there is no such node.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct NodeJacobian {
+    /// With respect to positions [N/m].
+    pub position: [Matrix3<f64>; 3],
+    /// With respect to velocities [N s/m].
+    pub velocity: [Matrix3<f64>; 3],
+}
+
+impl NodeJacobian {
+    const ZERO: NodeJacobian = NodeJacobian {
+        position: [Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0); 3],
+        velocity: [Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0); 3],
+    };
+
+    /// `-(c_v dF/dv + c_q dF/dq)` for the neighbour `k` (0, 1, 2): a block of the Newton
+    /// matrix without the mass [kg].
+    pub fn newton_block(&self, k: usize, c_v: f64, c_q: f64) -> Matrix3<f64> {
+        -(self.velocity[k] * c_v + self.position[k] * c_q)
+    }
+}
+
+/// Derivatives of [`hydrodynamic_load_in_flow`] with respect to the unit tangent `t` and the
+/// water velocity `u` [N s/m per m]: the normal part `k_n |u_n| u_n` and the tangential part
+/// `k_t |u_t| u_t` with `u_t = t (t . u)`, `u_n = u - u_t`.
+fn hydrodynamic_load_jacobian(
+    line: &LineProperties,
+    density: f64,
+    t: &Vector3<f64>,
+    u: &Vector3<f64>,
+) -> (Matrix3<f64>, Matrix3<f64>) {
+    let kn = 0.5 * density * line.normal_drag_width * line.normal_drag_coefficient;
+    let kt = 0.5
+        * density
+        * std::f64::consts::PI
+        * line.tangential_drag_diameter
+        * line.tangential_drag_coefficient;
+    let along = u.dot(t);
+    let un = u - t * along;
+    let n = un.norm();
+    let identity = Matrix3::identity();
+    // d(|un| un)/d(un).
+    let normal = if n > 0.0 {
+        (identity * n + un * un.transpose() / n) * kn
+    } else {
+        Matrix3::zeros()
+    };
+    let tt = t * t.transpose();
+    let d_u = normal * (identity - tt) + tt * (2.0 * kt * along.abs());
+    let d_t = -normal * (identity * along + t * u.transpose())
+        + (t * u.transpose() * (2.0 * along.abs()) + identity * (along.abs() * along)) * kt;
+    (d_t, d_u)
+}
+
+impl ChainNodes {
+    /// The derivatives of every node's load of [`ChainNodes::load`] (same `segments`, `lines`
+    /// and `density`) into `out`, one per node: the segments' tensions and the half segments'
+    /// drag through each node's velocity and its tangent (the chord to its neighbours).
+    pub fn jacobian(
+        &self,
+        segments: &[Segment],
+        lines: &[LineProperties],
+        density: f64,
+        out: &mut Vec<NodeJacobian>,
+    ) {
+        let n = segments.len();
+        let (p, v) = (&self.positions, &self.velocities);
+        out.clear();
+        out.resize(n + 1, NodeJacobian::ZERO);
+        for (j, seg) in segments.iter().enumerate() {
+            let (k, c) = seg.tension_jacobian(&p[j], &p[j + 1], &v[j], &v[j + 1]);
+            let a = &mut out[j];
+            a.position[2] += k;
+            a.position[1] -= k;
+            a.velocity[2] += c;
+            a.velocity[1] -= c;
+            let b = &mut out[j + 1];
+            b.position[0] += k;
+            b.position[1] -= k;
+            b.velocity[0] += c;
+            b.velocity[1] -= c;
+        }
+        for i in 0..=n {
+            let (before, after) = (i.saturating_sub(1), (i + 1).min(n));
+            let chord = p[after] - p[before];
+            let norm = chord.norm();
+            let tangent = self.inertias[i].tangent;
+            let u = -v[i];
+            let (mut d_t, mut d_u) = (Matrix3::zeros(), Matrix3::zeros());
+            let mut half = |seg: &Segment, share: f64| {
+                let (a, b) = hydrodynamic_load_jacobian(&lines[seg.line], density, &tangent, &u);
+                d_t += a * share;
+                d_u += b * share;
+            };
+            match (i.checked_sub(1).map(|k| &segments[k]), segments.get(i)) {
+                (Some(a), Some(b)) if a.line == b.line => half(a, 0.5 * (a.length + b.length)),
+                (a, b) => {
+                    if let Some(a) = a {
+                        half(a, 0.5 * a.length);
+                    }
+                    if let Some(b) = b {
+                        half(b, 0.5 * b.length);
+                    }
+                }
+            }
+            let node = &mut out[i];
+            node.velocity[1] -= d_u;
+            if norm > 0.0 {
+                // The tangent is the chord from `before` to `after` normalised.
+                let d_chord = d_t * (Matrix3::identity() - tangent * tangent.transpose()) / norm;
+                let (lo, hi) = (if i == 0 { 1 } else { 0 }, if i == n { 1 } else { 2 });
+                node.position[hi] += d_chord;
+                node.position[lo] -= d_chord;
+            }
+        }
+    }
+}
+
 /// Adds the energy of the chain of `segments` with nodes at `p` [m] moving at `v` [m/s] to
 /// `energy`: strain energy of its taut segments, kinetic energy of its structural mass and the
 /// potential of its wet weight, each segment's half on each of its nodes.
@@ -262,4 +421,78 @@ pub(super) fn trailing_mesh(lines: &[LineProperties], options: &DynamicOptions) 
         segments.extend(std::iter::repeat_n(seg, n));
     }
     segments
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::system::TowedSystem;
+
+    #[test]
+    fn node_load_derivatives_equal_central_differences() {
+        // A taut, moving chain of the default array and tether, against central differences
+        // of `ChainNodes::load`, position and velocity columns alike.
+        let system = TowedSystem::default_system();
+        let mut lines = vec![system.cable_properties()];
+        lines.extend(system.trailing_properties());
+        let options = DynamicOptions::default();
+        let segments: Vec<Segment> = (0..5)
+            .map(|j| Segment::new(&lines, &options, if j < 3 { 2 } else { 1 }, 4.0))
+            .collect();
+        let mut nodes = ChainNodes::default();
+        for i in 0..=5 {
+            let s = i as f64;
+            nodes.push(
+                Vector3::new(-4.01 * s, 0.3 * s.sin(), 0.2 * s + 0.01 * s * s),
+                Vector3::new(7.5 + 0.1 * s, 0.4 * (0.7 * s).cos(), 0.2 - 0.05 * s),
+            );
+        }
+        let density = 1025.0;
+        nodes.load(&segments, &lines, density);
+        let mut jacobian = Vec::new();
+        nodes.jacobian(&segments, &lines, density, &mut jacobian);
+        let eps = 1e-6;
+        let mut worst: f64 = 0.0;
+        for moved in 0..=5 {
+            for axis in 0..3 {
+                for velocity in [false, true] {
+                    let force_at = |sign: f64| {
+                        let mut n = nodes.clone();
+                        let x = if velocity {
+                            &mut n.velocities[moved]
+                        } else {
+                            &mut n.positions[moved]
+                        };
+                        x[axis] += sign * eps;
+                        n.load(&segments, &lines, density);
+                        n.forces
+                    };
+                    let (plus, minus) = (force_at(1.0), force_at(-1.0));
+                    for i in 0..=5 {
+                        let fd = (plus[i] - minus[i]) / (2.0 * eps);
+                        let analytic = match moved as isize - i as isize {
+                            k @ -1..=1 => {
+                                let j = &jacobian[i];
+                                let m = if velocity {
+                                    j.velocity[(k + 1) as usize]
+                                } else {
+                                    j.position[(k + 1) as usize]
+                                };
+                                m.column(axis).into_owned()
+                            }
+                            _ => Vector3::zeros(),
+                        };
+                        let scale = fd.norm().max(1.0);
+                        worst = worst.max((fd - analytic).norm() / scale);
+                        assert!(
+                            (fd - analytic).norm() < 1e-4 * scale,
+                            "node {i} by node {moved} axis {axis} velocity {velocity}: \
+                             {fd:?} against {analytic:?}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(worst < 1e-4);
+    }
 }

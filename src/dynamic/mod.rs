@@ -29,7 +29,8 @@ mod winch;
 pub use inputs::{DynamicInputs, Steering};
 pub use model::DynamicModel;
 pub use options::{
-    DynamicOptions, MAX_CHAIN_SEGMENTS, MAX_NODE_STEPS_PER_CALL, MIN_INTERNAL_STEP, dynamic_system,
+    DynamicOptions, MAX_CHAIN_SEGMENTS, MAX_NODE_STEPS_PER_CALL, MIN_INTERNAL_STEP, TimeScheme,
+    dynamic_system,
 };
 pub use outputs::{DynamicOutputs, Energy};
 pub use state::SavedModel;
@@ -55,6 +56,16 @@ pub enum DynamicError {
     NotFinite {
         /// Model time [s].
         time: f64,
+    },
+    /// The implicit scheme's Newton iteration did not converge even on the shortest step it
+    /// cuts down to, at model time `time` [s].
+    NonConvergence {
+        /// Model time at the start of the step that failed [s].
+        time: f64,
+        /// Newton iterations of the stage that failed [-].
+        iterations: usize,
+        /// Its last velocity correction [m/s or rad/s].
+        residual: f64,
     },
     /// A state vector does not fit this model.
     BadState {
@@ -82,6 +93,15 @@ impl fmt::Display for DynamicError {
                     "the dynamic model's state became non-finite at t = {time} s"
                 )
             }
+            DynamicError::NonConvergence {
+                time,
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "the dynamic model's implicit step did not converge at t = {time} s \
+                 ({iterations} Newton iterations, last correction {residual})"
+            ),
             DynamicError::BadState { reason } => write!(f, "bad dynamic-model state: {reason}"),
         }
     }
@@ -95,5 +115,7 @@ impl From<SolveError> for DynamicError {
     }
 }
 
+#[cfg(test)]
+mod implicit_tests;
 #[cfg(test)]
 mod tests;

@@ -3,9 +3,9 @@
 //! [`super::scheme`]; starting, the winch, the outputs and the serialized state have their own
 //! modules.
 
-use super::dynamics::Dynamics;
-use super::options::MAX_NODE_STEPS_PER_CALL;
-use super::scheme::SemiImplicitEuler;
+use super::dynamics::{Dynamics, WinchInStep};
+use super::options::{MAX_NODE_STEPS_PER_CALL, TimeScheme};
+use super::scheme::{Sdirk2, SemiImplicitEuler};
 use super::{DynamicError, DynamicInputs};
 use crate::system::TowedSystem;
 use nalgebra::Vector3;
@@ -15,6 +15,8 @@ use nalgebra::Vector3;
 pub struct DynamicModel {
     pub(super) dynamics: Dynamics,
     pub(super) scheme: SemiImplicitEuler,
+    /// The implicit scheme (its factorisation kept within one call of `advance`).
+    pub(super) implicit: Sdirk2,
     /// Model time [s].
     pub(super) time: f64,
     /// Positions, laid out as [`super::state::Layout`] says.
@@ -64,7 +66,8 @@ impl DynamicModel {
     }
 
     /// Advances by `dt` [s] with `inputs` held over it, in equal internal steps no longer than
-    /// the stable step (independent of `dt`).
+    /// the internal step (independent of `dt`); the implicit scheme halves a step where Newton
+    /// does not converge, down to [`MAX_STEP_CUTS`] halvings.
     pub fn advance(&mut self, inputs: &DynamicInputs, dt: f64) -> Result<(), DynamicError> {
         let longest = self.max_advance();
         if !(dt.is_finite() && dt > 0.0 && dt <= longest) {
@@ -80,16 +83,77 @@ impl DynamicModel {
         let steps = (dt / self.max_step).ceil().max(1.0) as usize;
         let h = dt / steps as f64;
         let start = self.time;
-        for i in 0..steps {
-            let t = start + h * i as f64;
-            self.scheme
-                .step(&mut self.dynamics, t, h, &mut self.q, &mut self.v);
-            self.run_winch(payed_out, h, t + h);
+        match self.dynamics.options.scheme {
+            TimeScheme::SemiImplicitEuler => {
+                for i in 0..steps {
+                    let t = start + h * i as f64;
+                    self.scheme
+                        .step(&mut self.dynamics, t, h, &mut self.q, &mut self.v);
+                    self.run_winch(payed_out, h, t + h);
+                }
+            }
+            TimeScheme::Sdirk2 => {
+                // A call's result depends on the state and the inputs alone (a restored state
+                // continues bit for bit): no factorisation or guess from the last call.
+                self.implicit.forget();
+                for i in 0..steps {
+                    let t = start + h * i as f64;
+                    self.implicit_step(payed_out, t, h, 0)?;
+                }
+            }
         }
         self.time = start + dt;
         if !self.q.iter().chain(self.v.iter()).all(|x| x.is_finite()) {
             return Err(DynamicError::NotFinite { time: self.time });
         }
         Ok(())
+    }
+}
+
+/// Most times the implicit scheme halves a step where Newton does not converge (a step of
+/// 0.1 s goes down to about 0.4 ms).
+pub const MAX_STEP_CUTS: usize = 8;
+
+impl DynamicModel {
+    /// One implicit step of `h` [s] from `t` [s], the winch running towards `payed_out` [m]
+    /// through it; cut into halves where Newton does not converge (`cuts` so far).
+    fn implicit_step(
+        &mut self,
+        payed_out: f64,
+        t: f64,
+        h: f64,
+        cuts: usize,
+    ) -> Result<(), DynamicError> {
+        let change = self.winch_change(payed_out, h);
+        let top = self.dynamics.cable.len() - 1;
+        self.dynamics.winch_in_step = Some(WinchInStep {
+            start: t,
+            top_length: self.dynamics.cable[top].length,
+            rate: change / h,
+        });
+        let result = self
+            .implicit
+            .step(&mut self.dynamics, t, h, &mut self.q, &mut self.v);
+        if let Some(w) = self.dynamics.winch_in_step.take() {
+            self.dynamics.cable[top].length = w.top_length;
+        }
+        match result {
+            Ok(()) => {
+                self.dynamics.payout_rate = change / h;
+                if change != 0.0 {
+                    self.pay_out(change, t + h);
+                }
+                Ok(())
+            }
+            Err(e) if cuts >= MAX_STEP_CUTS => Err(DynamicError::NonConvergence {
+                time: t,
+                iterations: e.iterations,
+                residual: e.residual,
+            }),
+            Err(_) => {
+                self.implicit_step(payed_out, t, 0.5 * h, cuts + 1)?;
+                self.implicit_step(payed_out, t + 0.5 * h, 0.5 * h, cuts + 1)
+            }
+        }
     }
 }

@@ -4,6 +4,17 @@
 use super::DynamicError;
 use crate::system::{LineSpec, TowedSystem};
 
+/// The time scheme of the time-domain model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TimeScheme {
+    /// Semi-implicit Euler at a fraction of its stability limit for the stiffest axial mode
+    /// (some 1.9 ms with the default system): the explicit reference.
+    SemiImplicitEuler,
+    /// The L-stable two-stage SDIRK scheme with Newton's method on the model's Jacobian, at
+    /// [`DynamicOptions::implicit_step`] whatever the stiffness.
+    Sdirk2,
+}
+
 /// Numerical and representative physical settings of the time-domain model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DynamicOptions {
@@ -23,6 +34,11 @@ pub struct DynamicOptions {
     pub internal_damping_ratio: f64,
     /// Fraction of the semi-implicit Euler stability limit used as the internal step [-].
     pub step_safety: f64,
+    /// The time scheme.
+    pub scheme: TimeScheme,
+    /// Longest internal step of the implicit scheme [s]: set by the accuracy of the slow
+    /// motions (the body's heading and depth), not by the axial waves, which it damps.
+    pub implicit_step: f64,
     /// Radii of gyration of the winged body about its centre of gravity, roll, pitch and yaw
     /// [m]. Representative: 0.4 m in roll, L/sqrt(12) = 1.15 m in pitch and yaw for a 4 m body.
     pub body_radii_of_gyration: [f64; 3],
@@ -42,6 +58,8 @@ impl Default for DynamicOptions {
             default_wave_speed: 1700.0,
             internal_damping_ratio: 0.1,
             step_safety: 0.9,
+            scheme: TimeScheme::SemiImplicitEuler,
+            implicit_step: 0.1,
             body_radii_of_gyration: [0.4, 1.15, 1.15],
             winch_speed: 1.0,
             relaxation_transits: 2.0,
@@ -117,6 +135,7 @@ pub(super) fn check_options(o: &DynamicOptions) -> Result<(), DynamicError> {
         ("trailing segment length [m]", o.trailing_segment_length),
         ("default axial wave speed [m/s]", o.default_wave_speed),
         ("step safety factor [-]", o.step_safety),
+        ("implicit step [s]", o.implicit_step),
         ("winch speed [m/s]", o.winch_speed),
         (
             "body roll radius of gyration [m]",
@@ -151,6 +170,13 @@ pub(super) fn check_options(o: &DynamicOptions) -> Result<(), DynamicError> {
                 allowed: format!("[0, {hi}]"),
             });
         }
+    }
+    if !(o.implicit_step >= MIN_INTERNAL_STEP && o.implicit_step <= 1.0) {
+        return Err(DynamicError::InvalidInput {
+            name: "implicit step [s]",
+            value: o.implicit_step,
+            allowed: format!("[{MIN_INTERNAL_STEP}, 1]"),
+        });
     }
     if o.step_safety > 1.0 {
         return Err(DynamicError::InvalidInput {

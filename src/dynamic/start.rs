@@ -4,7 +4,7 @@
 use super::dynamics::Dynamics;
 use super::line::cable_mesh;
 use super::options::{DynamicOptions, check_internal_step};
-use super::scheme::SemiImplicitEuler;
+use super::scheme::{Sdirk2, SemiImplicitEuler};
 use super::ship::ShipMotion;
 use super::state::{put_quaternion, put3, quaternion_at, vec3};
 use super::{DynamicError, DynamicInputs, DynamicModel, Steering};
@@ -62,12 +62,13 @@ impl DynamicModel {
         let mut model = DynamicModel {
             dynamics,
             scheme: SemiImplicitEuler::default(),
+            implicit: Sdirk2::default(),
             time: 0.0,
             q,
             v,
             max_step: 0.0,
         };
-        model.max_step = model.dynamics.stable_step();
+        model.max_step = model.dynamics.internal_step();
         check_internal_step(model.max_step)?;
         model.relax(condition)?;
         Ok(model)
@@ -146,6 +147,7 @@ impl DynamicModel {
         let mut model = DynamicModel {
             dynamics: Dynamics::prepare(system, options)?,
             scheme: SemiImplicitEuler::default(),
+            implicit: Sdirk2::default(),
             time: 0.0,
             q: Vec::new(),
             v: Vec::new(),
@@ -153,7 +155,7 @@ impl DynamicModel {
         };
         model.set_state_from_slice(state)?;
         // The internal step follows from the system alone: any other is not this model's.
-        let own = model.dynamics.stable_step();
+        let own = model.dynamics.internal_step();
         if (max_internal_step - own).abs() > 1e-12 * own {
             return Err(DynamicError::BadState {
                 reason: format!("internal step {max_internal_step} s is not this system's {own} s"),

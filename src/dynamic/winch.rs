@@ -19,14 +19,22 @@ impl DynamicModel {
     /// [m]: it runs at its speed until it reaches the input, wherever that falls in the
     /// communication step (so the run does not depend on the step).
     pub(super) fn run_winch(&mut self, payed_out: f64, h: f64, t: f64) {
-        let winch = self.dynamics.options.winch_speed;
-        let mut change = (payed_out - self.cable_payed_out()).clamp(-winch * h, winch * h);
-        if change.abs() < WINCH_TOLERANCE {
-            change = 0.0;
-        }
+        let change = self.winch_change(payed_out, h);
         self.dynamics.payout_rate = change / h;
         if change != 0.0 {
             self.pay_out(change, t);
+        }
+    }
+
+    /// The cable the winch pays out (negative: hauls in) over `h` [s] towards `payed_out` [m]
+    /// [m].
+    pub(super) fn winch_change(&self, payed_out: f64, h: f64) -> f64 {
+        let winch = self.dynamics.options.winch_speed;
+        let change = (payed_out - self.cable_payed_out()).clamp(-winch * h, winch * h);
+        if change.abs() < WINCH_TOLERANCE {
+            0.0
+        } else {
+            change
         }
     }
 
@@ -35,7 +43,7 @@ impl DynamicModel {
     /// one below when it falls under the nominal length. Mass per unstretched length is kept,
     /// so the line's mass is always `m` times its unstretched length; cable leaving or
     /// reaching the drum takes the momentum of its node.
-    fn pay_out(&mut self, change: f64, t: f64) {
+    pub(super) fn pay_out(&mut self, change: f64, t: f64) {
         let nominal = self.dynamics.options.cable_segment_length;
         let top = self.dynamics.cable.len() - 1;
         let length = self.dynamics.cable[top].length + change;

@@ -1,0 +1,249 @@
+//! Checks of the implicit scheme on the time-domain model: its Newton matrix against finite
+//! differences of the same right-hand side, and its runs against the explicit reference
+//! (semi-implicit Euler at 0.9 of its stability limit) over the standard maneuvers, in one run.
+
+use super::dynamics::Dynamics;
+use super::scheme::{ImplicitRightHandSide, Sdirk2};
+use super::*;
+use crate::steady::Condition;
+use crate::system::TowedSystem;
+use crate::units::{FOOT, KNOT};
+
+fn condition(knots: f64, deg_per_s: f64, feet: f64) -> Condition {
+    Condition {
+        ship_speed: knots * KNOT,
+        turn_rate: deg_per_s.to_radians(),
+        cable_payed_out: feet * FOOT,
+    }
+}
+
+fn options(scheme: TimeScheme) -> DynamicOptions {
+    DynamicOptions {
+        scheme,
+        ..DynamicOptions::default()
+    }
+}
+
+fn inputs(knots: f64, deg_per_s: f64, feet: f64) -> DynamicInputs {
+    let c = condition(knots, deg_per_s, feet);
+    DynamicInputs {
+        ship_speed: c.ship_speed,
+        steering: Steering::YawRate(c.turn_rate),
+        cable_payed_out: c.cable_payed_out,
+    }
+}
+
+/// A pseudo-random number in [-1, 1) from a counter.
+fn noise(k: &mut u64) -> f64 {
+    *k = k
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    ((*k >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+}
+
+/// `-G(t, q, v)`, the generalised forces, as the residual at zero velocity rate.
+fn minus_force(d: &mut Dynamics, t: f64, q: &[f64], v: &[f64]) -> Vec<f64> {
+    let mut r = vec![0.0; v.len()];
+    d.residual(t, q, v, &vec![0.0; v.len()], &mut r);
+    r
+}
+
+/// Largest of `|x - y|` over the largest `|y|`.
+fn relative_difference(x: &[f64], y: &[f64]) -> f64 {
+    let scale = y.iter().fold(0.0f64, |m, b| m.max(b.abs()));
+    x.iter()
+        .zip(y)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max)
+        / scale
+}
+
+#[test]
+fn newton_matrix_equals_finite_differences_of_the_same_right_hand_side() {
+    // In a turn with a winged body and a tether and array behind it, the state disturbed so that
+    // segments stretch and move relative to each other: the analytic derivatives of the axial,
+    // drag and added-mass loads and the body's coupling at both attachments, assembled and
+    // solved as the scheme's Newton matrix `M - c_v dG/dv - c_q dG/dq`, against central
+    // differences of G along the solution.
+    let c = condition(15.0, 1.0, 520.0);
+    let model = DynamicModel::start(
+        &TowedSystem::default_system(),
+        options(TimeScheme::Sdirk2),
+        &c,
+        0.3,
+    )
+    .unwrap();
+    let mut d = model.dynamics.clone();
+    let (mut q, mut v) = (model.q.clone(), model.v.clone());
+    let mut k = 5;
+    let at = d.layout().attitude();
+    // Small enough that no segment goes slack (the array's strain is some 1e-6).
+    for x in &mut q[..at] {
+        *x += 1e-6 * noise(&mut k);
+    }
+    for x in &mut v {
+        *x += 1e-3 * noise(&mut k);
+    }
+    let t = model.time + 0.05;
+    let gh = Sdirk2::GAMMA * 0.1;
+    for (c_v, c_q) in [(gh, 0.0), (0.0, gh * gh), (gh, gh * gh)] {
+        let b: Vec<f64> = (0..v.len()).map(|_| noise(&mut k)).collect();
+        assert!(d.factorise(t, &q, &v, c_v, c_q));
+        let mut y = b.clone();
+        d.solve(&mut y);
+        // N y = M y - c_v dG/dv y - c_q dG/dq y, M y from the residual's linearity in a.
+        let mut m_y = vec![0.0; v.len()];
+        d.residual(t, &q, &v, &y, &mut m_y);
+        let g0 = minus_force(&mut d, t, &q, &v);
+        let mut n_y: Vec<f64> = m_y.iter().zip(&g0).map(|(a, g)| a - g).collect();
+        // Steps of the differences: positions are hundreds of metres from the origin, so a
+        // longer step keeps their rounding out.
+        let eps = 1e-6;
+        let scaled: Vec<f64> = y.iter().map(|x| eps * x).collect();
+        if c_v > 0.0 {
+            let plus: Vec<f64> = v.iter().zip(&scaled).map(|(a, s)| a + s).collect();
+            let minus: Vec<f64> = v.iter().zip(&scaled).map(|(a, s)| a - s).collect();
+            let gp = minus_force(&mut d, t, &q, &plus);
+            let gm = minus_force(&mut d, t, &q, &minus);
+            for i in 0..n_y.len() {
+                n_y[i] += c_v * (gp[i] - gm[i]) / (2.0 * eps);
+            }
+        }
+        if c_q > 0.0 {
+            let eps = 1e-4;
+            let scaled: Vec<f64> = y.iter().map(|x| eps * x).collect();
+            let (mut plus, mut minus) = (q.clone(), q.clone());
+            let back: Vec<f64> = scaled.iter().map(|s| -s).collect();
+            d.displace(&q, &scaled, &mut plus);
+            d.displace(&q, &back, &mut minus);
+            let gp = minus_force(&mut d, t, &plus, &v);
+            let gm = minus_force(&mut d, t, &minus, &v);
+            for i in 0..n_y.len() {
+                n_y[i] += c_q * (gp[i] - gm[i]) / (2.0 * eps);
+            }
+        }
+        let off = relative_difference(&n_y, &b);
+        assert!(
+            off < 1e-5,
+            "c_v {c_v} c_q {c_q}: N y differs from b by {off}"
+        );
+    }
+}
+
+/// The largest differences between the implicit and the explicit model over a run of
+/// `duration` [s] in 0.2 s communication steps with the inputs `at(t)`, both started in
+/// `start`: DH [deg], body depth [m], tow-point tension [fraction of the explicit one], and the
+/// tension's again outside the first [`SETTLING`] after a change of the inputs or of the
+/// winch's speed (where the explicit reference carries the axial waves that the implicit step
+/// damps by design).
+fn implicit_against_explicit(
+    start: &Condition,
+    duration: f64,
+    at: impl Fn(f64) -> DynamicInputs,
+) -> [f64; 4] {
+    let system = TowedSystem::default_system();
+    let mut explicit =
+        DynamicModel::start(&system, options(TimeScheme::SemiImplicitEuler), start, 0.0).unwrap();
+    let mut implicit =
+        DynamicModel::start(&system, options(TimeScheme::Sdirk2), start, 0.0).unwrap();
+    let dt = 0.2;
+    let mut worst = [0.0f64; 4];
+    let (mut last, mut since_change) = (at(0.0), 0.0);
+    let mut winch = explicit.cable_payed_out();
+    let mut winch_rate = 0.0;
+    for i in 0..(duration / dt).round() as usize {
+        let inputs = at(dt * i as f64);
+        explicit.advance(&inputs, dt).unwrap();
+        implicit.advance(&inputs, dt).unwrap();
+        let (e, m) = (explicit.outputs(), implicit.outputs());
+        let rate = (e.cable_payed_out - winch) / dt;
+        since_change += dt;
+        if inputs != last || (rate - winch_rate).abs() > 1e-6 {
+            since_change = 0.0;
+        }
+        (last, winch, winch_rate) = (inputs, e.cable_payed_out, rate);
+        let diff = [
+            (m.heading_difference - e.heading_difference)
+                .to_degrees()
+                .abs(),
+            (m.body_depth - e.body_depth).abs(),
+            ((m.towpoint_tension - e.towpoint_tension) / e.towpoint_tension).abs(),
+        ];
+        for (w, d) in worst.iter_mut().zip(diff) {
+            *w = w.max(d);
+        }
+        if since_change >= SETTLING {
+            worst[3] = worst[3].max(diff[2]);
+        }
+    }
+    worst
+}
+
+/// Time after a change of the inputs or the winch's speed in which the tow-point tensions are
+/// not compared [s].
+const SETTLING: f64 = 2.0;
+
+/// Asserts the implicit scheme's targets against the explicit reference: DH within 0.1 deg and
+/// depth within 0.1 m at every output; tow-point tension within `settled_bound` [-] outside
+/// [`SETTLING`] after a change and within `peak` [-] at every output (the target, 1 %, is met
+/// in turns outside the settling; docs/dynamic-model.md gives the figures).
+fn within_targets(what: &str, worst: [f64; 4], settled_bound: f64, peak: f64) {
+    let [dh, depth, tension, settled] = worst;
+    assert!(
+        dh < 0.1 && depth < 0.1 && settled < settled_bound && tension < peak,
+        "{what}: DH {dh} deg, depth {depth} m, tension {tension} (settled {settled})"
+    );
+}
+
+#[test]
+fn turn_entries_and_exits_match_the_explicit_reference_at_three_rates() {
+    for rate in [0.25, 0.5, 1.0] {
+        let worst = implicit_against_explicit(&condition(15.0, 0.0, 520.0), 240.0, |t| {
+            inputs(
+                15.0,
+                if (10.0..120.0).contains(&t) {
+                    rate
+                } else {
+                    0.0
+                },
+                520.0,
+            )
+        });
+        within_targets(&format!("{rate} deg/s entry and exit"), worst, 0.01, 0.3);
+    }
+}
+
+#[test]
+fn turns_at_three_speeds_and_three_scopes_match_the_explicit_reference() {
+    for (knots, feet) in [(10.0, 400.0), (20.0, 400.0), (15.0, 200.0), (15.0, 600.0)] {
+        let worst = implicit_against_explicit(&condition(knots, 0.0, feet), 150.0, |t| {
+            inputs(knots, if t >= 5.0 { 1.0 } else { 0.0 }, feet)
+        });
+        within_targets(&format!("{knots} kn {feet} ft"), worst, 0.01, 0.3);
+    }
+}
+
+#[test]
+fn a_speed_change_winch_runs_and_a_full_circle_match_the_explicit_reference() {
+    let worst = implicit_against_explicit(&condition(10.0, 0.0, 400.0), 120.0, |t| {
+        inputs(if t >= 5.0 { 20.0 } else { 10.0 }, 0.0, 400.0)
+    });
+    within_targets("speed change 10 -> 20 kn", worst, 0.02, 0.6);
+    let worst = implicit_against_explicit(&condition(15.0, 0.0, 400.0), 200.0, |t| {
+        let feet = if (5.0..100.0).contains(&t) {
+            500.0
+        } else {
+            400.0
+        };
+        inputs(15.0, 0.0, feet)
+    });
+    within_targets("payout and haul-in of 100 ft", worst, 0.02, 0.5);
+    let worst = implicit_against_explicit(&condition(15.0, 0.0, 520.0), 420.0, |t| {
+        inputs(
+            15.0,
+            if (5.0..365.0).contains(&t) { 1.0 } else { 0.0 },
+            520.0,
+        )
+    });
+    within_targets("360 deg turn", worst, 0.01, 0.3);
+}
