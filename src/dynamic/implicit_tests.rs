@@ -247,3 +247,38 @@ fn a_speed_change_winch_runs_and_a_full_circle_match_the_explicit_reference() {
     });
     within_targets("360 deg turn", worst, 0.01, 0.3);
 }
+
+#[test]
+fn implicit_steady_turn_and_straight_tow_settle_on_the_accurate_solver() {
+    // The steady limit (docs/dynamic-model.md, "Measured"): after ten transit times the
+    // implicit scheme's DH is the accurate solver's on the same EA within 0.02 deg, its depth
+    // within 0.01 %.
+    let system = TowedSystem::default_system();
+    for (from, to) in [
+        (condition(15.0, 0.0, 520.0), condition(15.0, 1.0, 520.0)),
+        (condition(10.0, 0.0, 200.0), condition(10.0, 0.5, 200.0)),
+        (condition(20.0, 0.5, 600.0), condition(20.0, 0.0, 600.0)),
+    ] {
+        let mut model =
+            DynamicModel::start(&system, options(TimeScheme::Sdirk2), &from, 0.0).unwrap();
+        let trailing: f64 = system.trailing.iter().map(|l| l.length()).sum();
+        let transit = (to.cable_payed_out - system.ship.drum_to_water + trailing) / to.ship_speed;
+        let steps = (10.0 * transit).ceil() as usize;
+        let input = DynamicInputs {
+            ship_speed: to.ship_speed,
+            steering: Steering::YawRate(to.turn_rate),
+            cable_payed_out: to.cable_payed_out,
+        };
+        for _ in 0..steps {
+            model.advance(&input, 1.0).unwrap();
+        }
+        let o = model.outputs();
+        let s = crate::steady::SteadySolver::new(model.system().clone())
+            .solve_cold(&to)
+            .unwrap();
+        let dh = (o.heading_difference - s.heading_difference).to_degrees();
+        let depth = (o.body_depth - s.body_depth) / s.body_depth;
+        assert!(dh.abs() < 0.02, "{to:?}: DH off by {dh} deg");
+        assert!(depth.abs() < 1e-4, "{to:?}: depth off by {depth}");
+    }
+}
