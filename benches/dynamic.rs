@@ -63,6 +63,7 @@ fn bench_step(
         ship_speed: c1.ship_speed,
         steering: Steering::YawRate(c1.turn_rate),
         cable_payed_out: c1.cable_payed_out,
+        drift_angle: None,
     };
     let mut g = c.benchmark_group(group);
     for (name, scheme) in schemes {
@@ -98,6 +99,7 @@ fn dynamic(c: &mut Criterion) {
         ship_speed: c1.ship_speed,
         steering: Steering::YawRate(c1.turn_rate),
         cable_payed_out: c1.cable_payed_out,
+        drift_angle: None,
     };
     for factor in [1.0, 10.0] {
         let stiff = stiffened(factor);
