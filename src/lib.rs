@@ -9,6 +9,7 @@
 
 pub mod body;
 pub mod calibration;
+pub mod chart;
 pub mod corrections;
 pub mod digest;
 pub mod dynamic;

@@ -20,7 +20,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Solve one steady condition (straight tow or steady turn) with the accurate solver.
+    /// Solve one steady condition (straight tow or steady turn) with the accurate solver; with
+    /// --depth or --layback, find the cable payed out that gives it first.
     Solve {
         /// Ship speed, e.g. 15kn or 7.7m/s.
         #[arg(long, default_value = "15kn")]
@@ -28,9 +29,16 @@ enum Command {
         /// Yaw rate, positive = starboard, e.g. 1.0deg/s or 0.017rad/s.
         #[arg(long, default_value = "0deg/s", allow_hyphen_values = true)]
         turn_rate: String,
-        /// Cable payed out from the drum, e.g. 520ft or 158m.
-        #[arg(long, default_value = "520ft")]
-        cable_payed_out: String,
+        /// Cable payed out from the drum, e.g. 520ft or 158m [default: 520ft].
+        #[arg(long, conflicts_with_all = ["depth", "layback"])]
+        cable_payed_out: Option<String>,
+        /// The body depth to find the cable payed out for, e.g. 80m or 250ft.
+        #[arg(long, conflicts_with = "layback")]
+        depth: Option<String>,
+        /// The body layback (behind the ship's tow point) to find the cable payed out for,
+        /// e.g. 150m.
+        #[arg(long)]
+        layback: Option<String>,
         /// Towed-system file (TOML); default: the built-in system of the paper.
         #[arg(long)]
         system: Option<PathBuf>,
@@ -38,6 +46,10 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Draw a towing chart: body depth, layback and tow-point tension and the array's depth
+    /// against ship speed, one curve per cable length (CSV and PNG). Lengths and tension are
+    /// shown in the cable range's unit (feet with lbf, metres with kN), speeds in the speeds'.
+    Chart(ChartArgs),
     /// Print the built-in default system as a system file.
     DefaultSystem,
     /// Fit the QUICKTOW metamodel to the accurate solver and write it as JSON.
@@ -131,6 +143,8 @@ fn run(cli: Cli) -> Result<(), String> {
             speed,
             turn_rate,
             cable_payed_out,
+            depth,
+            layback,
             system,
             json,
         } => {
@@ -138,27 +152,62 @@ fn run(cli: Cli) -> Result<(), String> {
                 Some(path) => TowedSystem::from_file(&path).map_err(|e| e.to_string())?,
                 None => TowedSystem::default_system(),
             };
-            let condition = Condition {
-                ship_speed: units::parse_quantity(&speed, Quantity::Speed)
-                    .map_err(|e| format!("--speed: {e}"))?,
-                turn_rate: units::parse_quantity(&turn_rate, Quantity::AngularRate)
-                    .map_err(|e| format!("--turn-rate: {e}"))?,
-                cable_payed_out: units::parse_quantity(&cable_payed_out, Quantity::Length)
-                    .map_err(|e| format!("--cable-payed-out: {e}"))?,
+            let ship_speed = units::parse_quantity(&speed, Quantity::Speed)
+                .map_err(|e| format!("--speed: {e}"))?;
+            let turn_rate = units::parse_quantity(&turn_rate, Quantity::AngularRate)
+                .map_err(|e| format!("--turn-rate: {e}"))?;
+            let target = match (&depth, &layback) {
+                (Some(text), _) => Some(("--depth", text.as_str())),
+                (_, Some(text)) => Some(("--layback", text.as_str())),
+                _ => None,
             };
-            let solver = SteadySolver::new(system);
-            let solution = solver.solve_cold(&condition).map_err(|e| e.to_string())?;
+            let (solution, found) = match target {
+                Some((option, text)) => {
+                    let found = cable_for_target(&system, option, text, ship_speed, turn_rate)?;
+                    (found.solution.clone(), Some(found))
+                }
+                None => {
+                    let condition = Condition {
+                        ship_speed,
+                        turn_rate,
+                        cable_payed_out: units::parse_quantity(
+                            cable_payed_out.as_deref().unwrap_or("520ft"),
+                            Quantity::Length,
+                        )
+                        .map_err(|e| format!("--cable-payed-out: {e}"))?,
+                    };
+                    let solver = SteadySolver::new(system);
+                    (
+                        solver.solve_cold(&condition).map_err(|e| e.to_string())?,
+                        None,
+                    )
+                }
+            };
             if json {
+                let mut value = solution_json(&solution);
+                if let Some(found) = &found {
+                    value["steady_solves"] = found.evaluations.into();
+                }
                 println!(
                     "{}",
-                    serde_json::to_string_pretty(&solution_json(&solution))
-                        .expect("JSON of numbers")
+                    serde_json::to_string_pretty(&value).expect("JSON of numbers")
                 );
             } else {
+                if let Some(found) = &found {
+                    println!(
+                        "cable payed out for {}: {:.2} ft ({:.3} m), found in {} steady solves; \
+                         the forward solution there:",
+                        target.map_or(String::new(), |(option, text)| format!("{option} {text}")),
+                        found.cable_payed_out / FOOT,
+                        found.cable_payed_out,
+                        found.evaluations
+                    );
+                }
                 print!("{}", solution_table(&solution));
             }
             Ok(())
         }
+        Command::Chart(args) => chart(args),
         Command::DefaultSystem => {
             print!("{}", TowedSystem::default_system().to_toml_string());
             Ok(())
@@ -274,6 +323,159 @@ fn load_system(path: Option<PathBuf>) -> Result<TowedSystem, String> {
         Some(path) => TowedSystem::from_file(&path).map_err(|e| e.to_string()),
         None => Ok(TowedSystem::default_system()),
     }
+}
+
+/// The `chart` subcommand's arguments.
+#[derive(clap::Args)]
+struct ChartArgs {
+    /// Towed-system file (TOML); default: the built-in system.
+    #[arg(long)]
+    system: Option<PathBuf>,
+    /// Ship speeds, start:end:step or one value, e.g. 4kn:20kn:1kn.
+    #[arg(long, default_value = "4kn:20kn:1kn")]
+    speeds: String,
+    /// Cable lengths payed out, one curve each, start:end:step or one value, e.g.
+    /// 100ft:600ft:50ft.
+    #[arg(long, default_value = "100ft:600ft:50ft")]
+    cable: String,
+    /// Yaw rate of a steady turn, positive = starboard, e.g. 0.5deg/s; default: straight tow.
+    #[arg(long, default_value = "0deg/s", allow_hyphen_values = true)]
+    turn_rate: String,
+    /// The chart's table (CSV) to write.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// The chart's picture (PNG) to write; default: the output's name with .png.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+}
+
+/// `towsim chart`: the axes checked, the points solved in parallel, the CSV and the PNG written
+/// and the points without a solution listed.
+fn chart(args: ChartArgs) -> Result<(), String> {
+    use towsim::chart::{self, DisplayUnits, limits};
+    let system = load_system(args.system)?;
+    let speeds = chart::parse_sweep(
+        "--speeds",
+        &args.speeds,
+        Quantity::Speed,
+        limits::speed_limits(),
+    )
+    .map_err(|e| e.to_string())?;
+    let cables = chart::parse_sweep(
+        "--cable",
+        &args.cable,
+        Quantity::Length,
+        limits::cable_limits(&system),
+    )
+    .map_err(|e| e.to_string())?;
+    limits::check_size(speeds.values.len(), cables.values.len()).map_err(|e| e.to_string())?;
+    let turn_rate = units::parse_quantity(&args.turn_rate, Quantity::AngularRate)
+        .map_err(|e| format!("--turn-rate: {e}"))?;
+    limits::check_turn_rate(turn_rate, &args.turn_rate).map_err(|e| e.to_string())?;
+    let units = DisplayUnits {
+        speed: speeds.speed_unit(),
+        length: cables.length_unit(),
+    };
+    let start = std::time::Instant::now();
+    let chart = chart::towing_chart(&system, &speeds.values, &cables.values, turn_rate);
+    let solved = start.elapsed().as_secs_f64();
+    std::fs::write(&args.output, chart::csv::chart_csv(&chart, units))
+        .map_err(|e| format!("cannot write {}: {e}", args.output.display()))?;
+    let plot_path = args
+        .plot
+        .unwrap_or_else(|| args.output.with_extension("png"));
+    let has_text = chart::plot::write_chart_png(&chart, units, &plot_path)?;
+    let missing: Vec<_> = chart.missing().collect();
+    eprintln!(
+        "{} points solved in {solved:.2} s, {} without a solution; wrote {}, {}{}",
+        chart.points.len(),
+        missing.len(),
+        args.output.display(),
+        plot_path.display(),
+        if has_text {
+            ""
+        } else {
+            " (without text: no font at /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)"
+        }
+    );
+    const LISTED: usize = 20;
+    for point in missing.iter().take(LISTED) {
+        if let Err(why) = &point.outcome {
+            eprintln!(
+                "  missing: {} {}, {} {}: {why}",
+                chart::sweep::shown_value(point.speed / units.speed.factor()),
+                units.speed.symbol(),
+                chart::sweep::shown_value(point.cable_payed_out / units.length.factor()),
+                units.length.symbol()
+            );
+        }
+    }
+    if missing.len() > LISTED {
+        eprintln!(
+            "  ... and {} more (the CSV's `missing` column lists them all)",
+            missing.len() - LISTED
+        );
+    }
+    Ok(())
+}
+
+/// The cable payed out for the body depth or layback `text` (given to `option`), with an error
+/// in the target's unit naming the reachable range when no cable on the drum gives it.
+fn cable_for_target(
+    system: &TowedSystem,
+    option: &'static str,
+    text: &str,
+    ship_speed: f64,
+    turn_rate: f64,
+) -> Result<towsim::chart::CableForTarget, String> {
+    use towsim::chart::{self, InverseError, SweepLimits, Target, sweep::shown_value};
+    // No depth nor layback can exceed the scope.
+    let limits = SweepLimits {
+        max: system.max_cable_payed_out(),
+        max_count: 1,
+    };
+    let value =
+        chart::parse_sweep(option, text, Quantity::Length, limits).map_err(|e| e.to_string())?;
+    let goal = value.values[0];
+    let target = if option == "--depth" {
+        Target::Depth(goal)
+    } else {
+        Target::Layback(goal)
+    };
+    chart::cable_for(system, target, ship_speed, turn_rate).map_err(|e| match e {
+        InverseError::Unreachable {
+            reachable,
+            cable,
+            whole_drum,
+            ..
+        } => {
+            let (f, u) = (value.unit_factor, value.unit_symbol);
+            let shown = |x: f64| format!("{:.2} {u}", x / f);
+            let condition = if turn_rate == 0.0 {
+                "in straight tow".to_string()
+            } else {
+                format!(
+                    "at {} deg/s",
+                    shown_value(turn_rate.to_degrees())
+                )
+            };
+            format!(
+                "{option} {text} cannot be had at {} kn {condition}: the {} runs from {} to {}                  with {} to {} of cable payed out ({})",
+                shown_value(ship_speed / KNOT),
+                target.name(),
+                shown(reachable.0.min(reachable.1)),
+                shown(reachable.0.max(reachable.1)),
+                shown(cable.0),
+                shown(cable.1),
+                if whole_drum {
+                    "the whole cable on the drum"
+                } else {
+                    "the longest with a steady turn at this rate"
+                }
+            )
+        }
+        other => format!("{option} {text}: {other}"),
+    })
 }
 
 /// The `calibrate` subcommand's arguments.

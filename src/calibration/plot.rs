@@ -11,7 +11,7 @@ use std::path::Path;
 pub const PLOT_FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 /// Registers [`PLOT_FONT`] as "sans-serif"; whether text can be drawn.
-fn font_available() -> bool {
+pub fn font_available() -> bool {
     static REGISTERED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
     *REGISTERED.get_or_init(|| {
         let Ok(bytes) = std::fs::read(PLOT_FONT) else {
