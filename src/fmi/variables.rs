@@ -8,7 +8,7 @@
 use crate::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE};
 use crate::simulation::parameters::HeadingDifferenceModel;
 use crate::simulation::parameters::defaults;
-use crate::simulation::{Mode, OutputStatus, inputs};
+use crate::simulation::{DriftAngleSource, Mode, OutputStatus, inputs};
 use crate::turn_rate::TurnRateSource;
 use crate::units::{FOOT, KNOT};
 
@@ -25,12 +25,14 @@ pub enum VarId {
     ShipLength,
     WaterTemperature,
     FastHeadingDifference,
+    DriftAngleSource,
     ShipSpeed,
     ShipHeading,
     ShipYawRate,
     CablePayedOut,
     CurrentDirection,
     CurrentSpeedDifference,
+    ShipSwayVelocity,
     HeadingDifference,
     HeadingDifferenceSymmetric,
     BodyHeading,
@@ -44,6 +46,13 @@ pub enum VarId {
     BodySpeed,
     CableTowpointTension,
     Status,
+    TowpointForceSurge,
+    TowpointForceSway,
+    TowpointForceHeave,
+    TowpointYawMoment,
+    TowpointPositionX,
+    TowpointPositionY,
+    TowpointPositionZ,
 }
 
 impl VarId {
@@ -58,100 +67,13 @@ impl VarId {
     }
 }
 
-/// The FMI base type a variable is accessed with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ValueType {
-    Real,
-    /// Integers and enumerations (both use fmi2Get/SetInteger).
-    Integer,
-    Boolean,
-    String,
-}
+// The table's mechanics (the row type, kinds, units, choices) are the generic layer's.
+pub use fmi_layer::variables::{
+    Causality, Choice, DisplayUnit, Initial, Start, Unit, ValueType, Variability,
+};
 
-/// FMI 2.0 causality.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-}
-
-/// FMI 2.0 variability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-/// FMI 2.0 `initial`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Calculated,
-}
-
-/// A start value, SI.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Start {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(&'static str),
-}
-
-/// One scalar variable.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Variable {
-    pub id: VarId,
-    /// Structured name, exactly as in the interface contract.
-    pub name: &'static str,
-    pub value_reference: u32,
-    pub value_type: ValueType,
-    /// For the coded choices (`mode`, `turnRateSource`, `fastHeadingDifference`): the codes and
-    /// what each means.
-    pub choice: Option<&'static Choice>,
-    pub causality: Causality,
-    pub variability: Variability,
-    /// `None` where FMI forbids the attribute (inputs).
-    pub initial: Option<Initial>,
-    /// SI unit, one of [`UNITS`].
-    pub unit: Option<&'static str>,
-    pub display_unit: Option<&'static str>,
-    pub start: Option<Start>,
-    /// Smallest and largest value the FMU accepts (SI), declared so that importers can check
-    /// before they set; `None` where there is no fixed bound.
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    pub description: &'static str,
-    /// Outputs: the inputs and exact parameters the value in initialization mode depends on.
-    /// (After initialization an output changes only in fmi2DoStep, from the inputs the step
-    /// started with, so no output depends directly on an input: `ModelStructure/Outputs`
-    /// declares empty dependencies.)
-    pub initial_depends_on: &'static [VarId],
-}
-
-/// A display unit: `display = factor * value + offset`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DisplayUnit {
-    pub name: &'static str,
-    pub factor: f64,
-    pub offset: f64,
-}
-
-/// An SI unit with its base-unit exponents and display units.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Unit {
-    pub name: &'static str,
-    /// Exponents of kg, m, s, K, rad.
-    pub kg: i32,
-    pub m: i32,
-    pub s: i32,
-    pub kelvin: i32,
-    pub rad: i32,
-    pub display: &'static [DisplayUnit],
-}
+/// One scalar variable of the towed system.
+pub type Variable = fmi_layer::variables::Variable<VarId>;
 
 const DEGREES_PER_RADIAN: f64 = 180.0 / std::f64::consts::PI;
 
@@ -223,6 +145,19 @@ pub const UNITS: &[Unit] = &[
         }],
     },
     Unit {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        kelvin: 0,
+        rad: 0,
+        display: &[DisplayUnit {
+            name: "lbf.ft",
+            factor: 1.0 / (crate::units::POUND_FORCE * FOOT),
+            offset: 0.0,
+        }],
+    },
+    Unit {
         name: "K",
         kg: 0,
         m: 0,
@@ -252,52 +187,6 @@ pub const TIME_UNIT: Unit = Unit {
 
 /// Value reference of `time` in the FMI 3.0 FMU (free in [`VARIABLES`], which starts at 1).
 pub const TIME_VALUE_REFERENCE: u32 = 0;
-
-/// A parameter whose Integer values are codes for named choices. FMI 2.0 `Enumeration`
-/// would carry the names, but libcosim and ecos (the Open Simulation Platform) ignore
-/// Enumeration variables, so these are `Integer`s with `min`/`max` and the meaning of each code
-/// in their description, as maritime FMUs declare them.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Choice {
-    /// What is chosen.
-    pub summary: &'static str,
-    /// (code, name, what it means), codes consecutive and increasing.
-    pub items: &'static [(i32, &'static str, &'static str)],
-}
-
-impl Choice {
-    /// The smallest and largest code.
-    pub const fn range(&self) -> (i32, i32) {
-        (self.items[0].0, self.items[self.items.len() - 1].0)
-    }
-
-    /// Whether `code` names one of the choices.
-    pub fn contains(&self, code: i32) -> bool {
-        self.items.iter().any(|item| item.0 == code)
-    }
-
-    /// The codes as a message lists them: `{fast = 1, accurate = 2, dynamic = 3}`.
-    pub fn allowed(&self) -> String {
-        let items: Vec<String> = self
-            .items
-            .iter()
-            .map(|(code, name, _)| format!("{name} = {code}"))
-            .collect();
-        format!("{{{}}}", items.join(", "))
-    }
-
-    /// The variable's description in modelDescription.xml: the summary, then each code as
-    /// `1 = fast (meaning)`, separated by `; ` (the documentation's variable table reads the
-    /// names back from this form).
-    pub fn description(&self) -> String {
-        let items: Vec<String> = self
-            .items
-            .iter()
-            .map(|(code, name, meaning)| format!("{code} = {name} ({meaning})"))
-            .collect();
-        format!("{}: {}", self.summary, items.join("; "))
-    }
-}
 
 /// `mode`.
 pub const TOW_MODE: Choice = Choice {
@@ -349,6 +238,26 @@ pub const FAST_HEADING_DIFFERENCE: Choice = Choice {
     ],
 };
 
+/// `driftAngleSource`.
+pub const DRIFT_ANGLE_SOURCE: Choice = Choice {
+    summary: "where the ship's drift angle (its bow's angle to starboard of its track) comes \
+              from",
+    items: &[
+        (
+            DRIFT_FORMULA,
+            "formula",
+            "the paper's empirical formula of the turn rate, ship.speed the speed through the \
+             water",
+        ),
+        (
+            DRIFT_SWAY_VELOCITY,
+            "swayVelocity",
+            "the ship's own: -atan2(ship.swayVelocity, ship.speed), ship.speed then the surge \
+             velocity and the speed through the water their hypotenuse",
+        ),
+    ],
+};
+
 // The codes are the enumerations' (crate::simulation::codes), named here for the table and
 // the tests.
 /// `mode` values.
@@ -362,6 +271,9 @@ pub const SOURCE_YAW_RATE: i32 = TurnRateSource::YawRate.code();
 pub const FAST_DH_PAPER_DEGREE2: i32 = HeadingDifferenceModel::PaperDegree2.code();
 pub const FAST_DH_PAPER_DEGREE4: i32 = HeadingDifferenceModel::PaperDegree4.code();
 pub const FAST_DH_TABLE: i32 = HeadingDifferenceModel::Table.code();
+/// `driftAngleSource` values.
+pub const DRIFT_FORMULA: i32 = DriftAngleSource::Formula.code();
+pub const DRIFT_SWAY_VELOCITY: i32 = DriftAngleSource::SwayVelocity.code();
 
 /// The log categories, with descriptions.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -388,11 +300,16 @@ const SOLVE_KNOWNS: &[VarId] = &[
     VarId::ShipLength,
     VarId::WaterTemperature,
     VarId::FastHeadingDifference,
+    VarId::DriftAngleSource,
     VarId::ShipSpeed,
     VarId::ShipHeading,
     VarId::ShipYawRate,
     VarId::CablePayedOut,
+    VarId::ShipSwayVelocity,
 ];
+
+/// Knowns of the tow point's position in initialization mode: the system's geometry.
+const GEOMETRY_KNOWNS: &[VarId] = &[VarId::SystemFile, VarId::ShipLength];
 
 /// Knowns of the corrected heading difference in initialization mode.
 const CORRECTED_KNOWNS: &[VarId] = &[
@@ -405,12 +322,14 @@ const CORRECTED_KNOWNS: &[VarId] = &[
     VarId::ShipLength,
     VarId::WaterTemperature,
     VarId::FastHeadingDifference,
+    VarId::DriftAngleSource,
     VarId::ShipSpeed,
     VarId::ShipHeading,
     VarId::ShipYawRate,
     VarId::CablePayedOut,
     VarId::CurrentDirection,
     VarId::CurrentSpeedDifference,
+    VarId::ShipSwayVelocity,
 ];
 
 const fn parameter(
@@ -422,45 +341,29 @@ const fn parameter(
     start: Start,
     description: &'static str,
 ) -> Variable {
-    Variable {
+    Variable::parameter(
         id,
         name,
         value_reference,
         value_type,
-        choice: None,
-        causality: Causality::Parameter,
         variability,
-        initial: Some(Initial::Exact),
-        unit: None,
-        display_unit: None,
-        start: Some(start),
-        min: None,
-        max: None,
+        start,
         description,
-        initial_depends_on: &[],
-    }
+    )
 }
 
-const fn with_unit(mut v: Variable, unit: &'static str, display: &'static str) -> Variable {
-    v.unit = Some(unit);
-    v.display_unit = Some(display);
-    v
+const fn with_unit(v: Variable, unit: &'static str, display: &'static str) -> Variable {
+    v.with_unit(unit, display)
 }
 
 /// `v` as the coded choice `choice`, its codes declared as `min`/`max`.
-const fn coded(mut v: Variable, choice: &'static Choice) -> Variable {
-    let (min, max) = choice.range();
-    v.choice = Some(choice);
-    v.min = Some(min as f64);
-    v.max = Some(max as f64);
-    v
+const fn coded(v: Variable, choice: &'static Choice) -> Variable {
+    v.coded(choice)
 }
 
 /// `v` with the bounds the FMU checks when it is set.
-const fn bounded(mut v: Variable, min: Option<f64>, max: Option<f64>) -> Variable {
-    v.min = min;
-    v.max = max;
-    v
+const fn bounded(v: Variable, min: Option<f64>, max: Option<f64>) -> Variable {
+    v.bounded(min, max)
 }
 
 const fn input(
@@ -472,23 +375,7 @@ const fn input(
     start: f64,
     description: &'static str,
 ) -> Variable {
-    Variable {
-        id,
-        name,
-        value_reference,
-        value_type: ValueType::Real,
-        choice: None,
-        causality: Causality::Input,
-        variability: Variability::Continuous,
-        initial: None,
-        unit: Some(unit),
-        display_unit: Some(display),
-        start: Some(Start::Real(start)),
-        min: None,
-        max: None,
-        description,
-        initial_depends_on: &[],
-    }
+    Variable::input(id, name, value_reference, unit, display, start, description)
 }
 
 const fn output(
@@ -500,23 +387,15 @@ const fn output(
     initial_depends_on: &'static [VarId],
     description: &'static str,
 ) -> Variable {
-    Variable {
+    Variable::output(
         id,
         name,
         value_reference,
-        value_type: ValueType::Real,
-        choice: None,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: Some(Initial::Calculated),
-        unit: Some(unit),
-        display_unit: Some(display),
-        start: None,
-        min: None,
-        max: None,
-        description,
+        unit,
+        display,
         initial_depends_on,
-    }
+        description,
+    )
 }
 
 /// Every variable, in modelDescription order (position = [`VarId`] discriminant).
@@ -642,6 +521,18 @@ pub const VARIABLES: &[Variable] = &[
         ),
         &FAST_HEADING_DIFFERENCE,
     ),
+    coded(
+        parameter(
+            VarId::DriftAngleSource,
+            "driftAngleSource",
+            11,
+            ValueType::Integer,
+            Variability::Fixed,
+            Start::Integer(defaults::DRIFT_ANGLE_SOURCE.code()),
+            DRIFT_ANGLE_SOURCE.summary,
+        ),
+        &DRIFT_ANGLE_SOURCE,
+    ),
     bounded(
         input(
             VarId::ShipSpeed,
@@ -708,6 +599,16 @@ pub const VARIABLES: &[Variable] = &[
         "kn",
         0.0,
         "current speed at the surface minus at the body's depth",
+    ),
+    input(
+        VarId::ShipSwayVelocity,
+        "ship.swayVelocity",
+        106,
+        "m/s",
+        "kn",
+        0.0,
+        "the centre of gravity's velocity to starboard (a coupled ship model's); used when \
+         driftAngleSource = swayVelocity",
     ),
     output(
         VarId::HeadingDifference,
@@ -836,6 +737,74 @@ pub const VARIABLES: &[Variable] = &[
                       2 the steady solve did not converge and the last good values are held",
         initial_depends_on: SOLVE_KNOWNS,
     },
+    output(
+        VarId::TowpointForceSurge,
+        "towpoint.force.surge",
+        213,
+        "N",
+        "lbf",
+        SOLVE_KNOWNS,
+        "force of the cable on the ship at the tow point, ship axes: forward (surge) component; \
+         negative: the tow holds the ship back",
+    ),
+    output(
+        VarId::TowpointForceSway,
+        "towpoint.force.sway",
+        214,
+        "N",
+        "lbf",
+        SOLVE_KNOWNS,
+        "force of the cable on the ship at the tow point, ship axes: starboard (sway) component",
+    ),
+    output(
+        VarId::TowpointForceHeave,
+        "towpoint.force.heave",
+        215,
+        "N",
+        "lbf",
+        SOLVE_KNOWNS,
+        "force of the cable on the ship at the tow point, ship axes: downward (heave) component",
+    ),
+    output(
+        VarId::TowpointYawMoment,
+        "towpoint.moment.yaw",
+        216,
+        "N.m",
+        "lbf.ft",
+        SOLVE_KNOWNS,
+        "yaw moment of the tow point's force about the ship's centre of gravity, bow to \
+         starboard positive",
+    ),
+    output(
+        VarId::TowpointPositionX,
+        "towpoint.position.x",
+        217,
+        "m",
+        "ft",
+        GEOMETRY_KNOWNS,
+        "the tow point relative to the ship's centre of gravity, ship axes: forward (negative: \
+         aft)",
+    ),
+    output(
+        VarId::TowpointPositionY,
+        "towpoint.position.y",
+        218,
+        "m",
+        "ft",
+        GEOMETRY_KNOWNS,
+        "the tow point relative to the ship's centre of gravity, ship axes: to starboard (0, \
+         on the centreline)",
+    ),
+    output(
+        VarId::TowpointPositionZ,
+        "towpoint.position.z",
+        219,
+        "m",
+        "ft",
+        GEOMETRY_KNOWNS,
+        "the tow point relative to the ship's centre of gravity, ship axes: down (0: the model \
+         has no heights)",
+    ),
 ];
 
 /// The lines whose shape the FMI 3.0 FMU gives as array outputs.
@@ -917,14 +886,12 @@ pub const STATUS_NOT_CONVERGED: i32 = OutputStatus::NotConverged.code();
 
 /// The variable with value reference `value_reference`, if any.
 pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {
-    VARIABLES
-        .iter()
-        .find(|v| v.value_reference == value_reference)
+    fmi_layer::variables::by_value_reference(VARIABLES, value_reference)
 }
 
 /// The variable named `name`, if any.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.name == name)
+    fmi_layer::variables::by_name(VARIABLES, name)
 }
 
 #[cfg(test)]
@@ -980,6 +947,15 @@ mod tests {
             ("body.speed", 210),
             ("cable.towpointTension", 211),
             ("status", 212),
+            ("driftAngleSource", 11),
+            ("ship.swayVelocity", 106),
+            ("towpoint.force.surge", 213),
+            ("towpoint.force.sway", 214),
+            ("towpoint.force.heave", 215),
+            ("towpoint.moment.yaw", 216),
+            ("towpoint.position.x", 217),
+            ("towpoint.position.y", 218),
+            ("towpoint.position.z", 219),
         ];
         for (name, vr) in expected {
             assert_eq!(by_name(name).map(|v| v.value_reference), Some(vr), "{name}");
@@ -1009,6 +985,12 @@ mod tests {
                 assert!(u.display.iter().any(|d| d.name == display), "{}", v.name);
             }
         }
+    }
+
+    #[test]
+    fn log_categories_are_the_generic_layers_in_its_order() {
+        let names: Vec<&str> = LOG_CATEGORIES.iter().map(|(name, _)| *name).collect();
+        assert_eq!(names, fmi_layer::LOG_CATEGORY_NAMES);
     }
 
     #[test]
