@@ -68,8 +68,9 @@ impl fmt::Display for Missing {
         match self {
             Missing::TooSlow { minimum } => write!(
                 f,
-                "too slow: below the solver's minimum speed of {minimum:.4} m/s for a towed \
-                 configuration"
+                "too slow: below the solver's minimum speed of {:.3} kn ({minimum:.4} m/s) for \
+                 a towed configuration",
+                minimum / crate::units::KNOT
             ),
             Missing::CableTooShort { drum_to_water } => write!(
                 f,
