@@ -15,13 +15,16 @@ const SIZE: (u32, u32) = (1600, 1200);
 /// Least vertical distance between two curves' labels [px].
 const LABEL_SPACING: i32 = 14;
 
+/// A panel's quantity at a point, in display units (`None` where the point has none).
+type Quantity = Box<dyn Fn(&TowingPoint) -> Option<f64>>;
+
 /// One panel: its title, the quantity's axis label, whether it grows downward, and its value
 /// at a point (in display units; `None` where the point has none).
 struct Panel {
     title: &'static str,
     axis: String,
     downward: bool,
-    value: Box<dyn Fn(&TowingPoint) -> Option<f64>>,
+    value: Quantity,
 }
 
 /// The colour of curve `i` of `n`: hues from blue (shortest cable) to red (longest).

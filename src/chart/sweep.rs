@@ -152,7 +152,7 @@ pub fn parse_sweep(
             shown_value(start)
         )));
     }
-    if !(step > 0.0) {
+    if step.is_nan() || step <= 0.0 {
         return Err(error(format!(
             "step {}{unit_symbol} is outside the allowed range (0, inf) {unit_symbol}",
             shown_value(step)
@@ -160,7 +160,7 @@ pub fn parse_sweep(
     }
     // Counted in floating point first, so that a tiny step cannot overflow or allocate.
     let count = ((end - start) / step * (1.0 + 1e-12) + 1e-6).floor() + 1.0;
-    if !(count <= limits.max_count as f64) {
+    if count.is_nan() || count > limits.max_count as f64 {
         return Err(error(format!(
             "'{text}' gives {} values, more than the {} allowed (a larger step, or a shorter range)",
             shown_value(count),
