@@ -5,6 +5,8 @@
 //! magic "TOWSIMFS" (8 bytes) | format version u32 | body length u64 | body | checksum u64
 //! checksum: FNV-1a 64 of every byte before it (magic, version, length and body)
 //! body: machine state u8
+//!       origin: towsim version (u32 length + UTF-8), guid of the variable table (the FMI 2.0
+//!           guid, u32 length + UTF-8), digest of the system file the simulation ran on u64
 //!       value count u32, then per variable (table order): type tag u8 + value
 //!           (Real f64, Integer i32, Boolean u8, String u32 length + UTF-8)
 //!       start time f64 | initial outputs current u8
@@ -20,7 +22,10 @@
 //! A state from outside is hostile until checked: [`deserialize`] refuses a blob whose checksum
 //! does not match (any changed byte); every part checks what it reads for what needs no
 //! instance (finite numbers, known codes, bounded sizes, a positive internal step); the
-//! instance checks the rest against its system when the state is deserialized or set.
+//! instance checks the rest against its system when the state is deserialized or set. A state
+//! another towsim version or variable table wrote is refused before its values are read, naming
+//! both versions; one whose system file is not the file the instance reads now (a changed or
+//! another file under the same name) is refused by the instance, naming the file.
 
 use super::binding::{self, Value};
 use super::state_machine::MachineState;
@@ -32,13 +37,51 @@ use crate::snapshot::{Reader, SnapshotError, Writer};
 /// First bytes of every serialized state.
 pub const MAGIC: &[u8; 8] = b"TOWSIMFS";
 /// The format version written (4: the checksum was added; 5: the simulation's state written
-/// by its parts, without the unused stop time and has-solution flag).
-pub const FORMAT_VERSION: u32 = 5;
+/// by its parts, without the unused stop time and has-solution flag; 6: the origin).
+pub const FORMAT_VERSION: u32 = 6;
 const HEADER_LEN: usize = 8 + 4 + 8;
 const CHECKSUM_LEN: usize = 8;
 
 /// Longest string variable a state may hold [bytes].
 const MAX_STRING_BYTES: usize = 4096;
+/// Longest version or guid a state may hold [bytes].
+const MAX_ORIGIN_BYTES: usize = 64;
+
+/// Which FMU wrote a state, and on which system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Origin {
+    /// The towsim version (the FMU's `version`).
+    pub version: String,
+    /// The FMI 2.0 guid, the hash of the variable table both FMUs share.
+    pub guid: String,
+    /// FNV-1a digest of the system file the simulation ran on, as parsed (0: the built-in
+    /// system, or none built yet).
+    pub system_digest: u64,
+}
+
+impl Origin {
+    /// This FMU, on the system of `system_digest`.
+    pub fn this_fmu(system_digest: u64) -> Origin {
+        Origin {
+            version: env!("CARGO_PKG_VERSION").into(),
+            guid: super::model_description::guid().into(),
+            system_digest,
+        }
+    }
+
+    /// Refuses an origin of another towsim version or variable table, naming both.
+    fn check_fmu(&self) -> Result<(), String> {
+        let this = Origin::this_fmu(self.system_digest);
+        if self.version == this.version && self.guid == this.guid {
+            return Ok(());
+        }
+        Err(format!(
+            "the FMU state was saved by towsim {} (guid {}), this FMU is towsim {} (guid {}): a \
+             state continues only in the FMU version that saved it",
+            self.version, self.guid, this.version, this.guid
+        ))
+    }
+}
 
 /// Everything that influences later outputs: what an FMU state holds.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,6 +94,8 @@ pub struct ModelState {
     pub(super) initial_outputs_current: bool,
     /// The simulation's variables and state.
     pub(super) simulation: Snapshot,
+    /// Which FMU wrote it, on which system.
+    pub(super) origin: Origin,
 }
 
 impl ModelState {
@@ -61,6 +106,7 @@ impl ModelState {
             start_time: 0.0,
             initial_outputs_current: false,
             simulation: Snapshot::start(),
+            origin: Origin::this_fmu(0),
         }
     }
 
@@ -68,12 +114,20 @@ impl ModelState {
     pub fn simulation(&self) -> &Snapshot {
         &self.simulation
     }
+
+    /// Which FMU wrote it, on which system.
+    pub fn origin(&self) -> &Origin {
+        &self.origin
+    }
 }
 
 /// The state as bytes.
 pub fn serialize(state: &ModelState) -> Vec<u8> {
     let mut w = Writer::new();
     w.u8(state.machine.code());
+    w.str(&state.origin.version);
+    w.str(&state.origin.guid);
+    w.u64(state.origin.system_digest);
     w.u32(VARIABLES.len() as u32);
     let variables = state.simulation.variables();
     for v in VARIABLES {
@@ -165,6 +219,12 @@ fn read(bytes: &[u8]) -> Result<ModelState, String> {
     let code = r.u8().map_err(text)?;
     let machine = MachineState::from_code(code)
         .ok_or_else(|| format!("machine state code {code} is unknown"))?;
+    let origin = Origin {
+        version: r.str("towsim version", MAX_ORIGIN_BYTES).map_err(text)?,
+        guid: r.str("guid", MAX_ORIGIN_BYTES).map_err(text)?,
+        system_digest: r.u64().map_err(text)?,
+    };
+    origin.check_fmu()?;
     let count = r.u32().map_err(text)? as usize;
     if count != VARIABLES.len() {
         return Err(format!(
@@ -200,6 +260,7 @@ fn read(bytes: &[u8]) -> Result<ModelState, String> {
         start_time,
         initial_outputs_current,
         simulation,
+        origin,
     })
 }
 
@@ -297,9 +358,18 @@ mod tests {
             .collect()
     }
 
+    /// Offset of the origin's two strings and its system digest in `bytes`.
+    fn origin_offsets(bytes: &[u8]) -> [usize; 3] {
+        let string_end =
+            |at: usize| at + 4 + u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+        let version = HEADER_LEN + 1;
+        let guid = string_end(version);
+        [version, guid, string_end(guid)]
+    }
+
     /// Offset of each variable's value in `bytes`, then of the state after them.
     fn offsets(bytes: &[u8]) -> (Vec<usize>, usize) {
-        let mut at = HEADER_LEN + 1 + 4;
+        let mut at = origin_offsets(bytes)[2] + 8 + 4;
         let mut out = Vec::new();
         for _ in VARIABLES {
             let tag = bytes[at];
@@ -445,7 +515,7 @@ mod tests {
         );
         // Type tag of the first variable (mode, an Integer) changed to Real.
         let mut bad = bytes.clone();
-        bad[HEADER_LEN + 1 + 4] = 0;
+        bad[origin_offsets(&bytes)[2] + 8 + 4] = 0;
         assert!(deserialize(&resealed(bad)).is_err());
         // A mode code that is no mode.
         let (values, _) = offsets(&bytes);
@@ -454,5 +524,117 @@ mod tests {
         bad[at..at + 4].copy_from_slice(&8i32.to_le_bytes());
         let message = deserialize(&resealed(bad)).unwrap_err();
         assert!(message.contains("mode = 8"), "{message}");
+    }
+
+    /// `bytes` with the origin's string at `at` (its length and text) replaced by `text`.
+    fn with_origin_string(bytes: &[u8], at: usize, text: &str) -> Vec<u8> {
+        let old = u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+        let mut out = bytes[..at].to_vec();
+        out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+        out.extend_from_slice(text.as_bytes());
+        out.extend_from_slice(&bytes[at + 4 + old..]);
+        let body = (out.len() - HEADER_LEN - CHECKSUM_LEN) as u64;
+        out[12..20].copy_from_slice(&body.to_le_bytes());
+        resealed(out)
+    }
+
+    #[test]
+    fn a_state_of_another_towsim_version_or_variable_table_is_refused_naming_both() {
+        let bytes = serialize(&busy_state(MODE_DYNAMIC));
+        let [version, guid, _] = origin_offsets(&bytes);
+        let this = env!("CARGO_PKG_VERSION");
+        let message = deserialize(&with_origin_string(&bytes, version, "0.0.9")).unwrap_err();
+        assert!(
+            message.contains("saved by towsim 0.0.9")
+                && message.contains(&format!("this FMU is towsim {this}")),
+            "{message}"
+        );
+        let other = "{00000000-0000-0000-0000-000000000000}";
+        let message = deserialize(&with_origin_string(&bytes, guid, other)).unwrap_err();
+        assert!(
+            message.contains(other) && message.contains(super::super::model_description::guid()),
+            "{message}"
+        );
+        assert!(deserialize(&bytes).is_ok());
+    }
+
+    /// A dynamic-mode instance on the system file `path`, a few steps into a turn.
+    fn instance_on_system_file(path: &std::path::Path) -> Instance {
+        let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu-build/resources");
+        let mut inst = Instance::new("state", Some(resources), None, false);
+        assert_eq!(inst.set_integer(vr(VarId::Mode), MODE_DYNAMIC), Status::Ok);
+        assert_eq!(
+            inst.set_string(vr(VarId::SystemFile), path.to_str().unwrap()),
+            Status::Ok
+        );
+        inst.enter_initialization_mode();
+        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+        turn(&mut inst, 1.0, 1f64.to_radians());
+        inst
+    }
+
+    #[test]
+    fn a_state_restored_over_another_system_file_of_the_same_name_is_refused_naming_it() {
+        let dir = std::env::temp_dir().join(format!("towsim-state-system-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("system.toml");
+        let mut system = crate::TowedSystem::default_system();
+        std::fs::write(&path, system.to_toml_string()).unwrap();
+        let saved = instance_on_system_file(&path).get_state();
+        assert_ne!(saved.origin().system_digest, 0);
+        let bytes = serialize(&saved);
+        // The same file restores; the file changed (denser water) is refused, at
+        // fmi2DeSerializeFMUstate's check and at fmi2SetFMUstate.
+        let mut other = instance(MODE_FAST);
+        let state = deserialize(&bytes).unwrap();
+        assert_eq!(other.check_state(&state), Ok(()));
+        system.water.density *= 1.01;
+        std::fs::write(&path, system.to_toml_string()).unwrap();
+        let mut fresh = instance(MODE_FAST);
+        let message = fresh.check_state(&state).unwrap_err();
+        assert!(
+            message.contains(&format!("systemFile '{}'", path.display()))
+                && message.contains("not the system this FMU state was saved with"),
+            "{message}"
+        );
+        assert_eq!(fresh.set_state(&state), Status::Error);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_fast_state_restored_over_another_metamodel_file_is_refused_at_the_next_step() {
+        let dir =
+            std::env::temp_dir().join(format!("towsim-state-metamodel-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("metamodel.json");
+        let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu-build/resources");
+        let shipped = std::fs::read_to_string(resources.join("default-metamodel.json")).unwrap();
+        std::fs::write(&path, &shipped).unwrap();
+        let messages: std::sync::Arc<std::sync::Mutex<Vec<String>>> = Default::default();
+        let sink = messages.clone();
+        let logger: crate::fmi::instance::LogSink = Box::new(move |_, _, message| {
+            sink.lock().unwrap().push(message.to_string());
+        });
+        let mut inst = Instance::new("state", Some(resources), Some(logger), false);
+        assert_eq!(
+            inst.set_string(vr(VarId::MetamodelFile), path.to_str().unwrap()),
+            Status::Ok
+        );
+        inst.enter_initialization_mode();
+        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+        turn(&mut inst, 1.0, 1f64.to_radians());
+        let state = deserialize(&serialize(&inst.get_state())).unwrap();
+        // Another file under the same name: the same fit, written out again with a space.
+        std::fs::write(&path, format!("{shipped} ")).unwrap();
+        inst.reset();
+        assert_eq!(inst.set_state(&state), Status::Ok);
+        assert_eq!(inst.do_step(inst.time(), 0.2), Status::Error);
+        let last = messages.lock().unwrap().last().cloned().unwrap_or_default();
+        assert!(
+            last.contains(&path.display().to_string())
+                && last.contains("is not the metamodel this FMU state was saved with"),
+            "{last}"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -9,6 +9,7 @@
 
 use super::binding::{self, Value};
 pub use super::fmu_state::ModelState;
+use super::fmu_state::Origin;
 use super::state_machine::{Call, MachineState, is_allowed, may_set};
 use super::variables::{self, Causality, ValueType, VarId, Variable};
 use super::{LogCategory, Status};
@@ -523,6 +524,9 @@ impl Instance {
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
         let t = current_communication_point;
         let h = step_size;
+        if crate::fault_injection::injected(crate::fault_injection::Fault::PanicInDoStep) {
+            panic!("the test-only fault panic-in-do-step");
+        }
         if !(h.is_finite() && h > 0.0) {
             return self.error(&format!(
                 "fmi2DoStep: communicationStepSize = {h} s is outside the allowed range (0, inf) s"
@@ -546,17 +550,21 @@ impl Instance {
             start_time: self.start_time,
             initial_outputs_current: self.initial_outputs_current,
             simulation: self.simulation.snapshot(),
+            origin: Origin::this_fmu(self.simulation.system_file_digest().unwrap_or(0)),
         }
     }
 
     /// Restores a state (fmi2SetFMUstate) after the checks of [`Instance::check_state`]; a
     /// state that is refused leaves the instance as it was.
     pub fn set_state(&mut self, state: &ModelState) -> Status {
-        let checked = self.check_variables(state).and_then(|()| {
-            self.simulation
-                .restore(&state.simulation)
-                .map_err(|e| e.to_string())
-        });
+        let checked = self
+            .check_variables(state)
+            .and_then(|()| self.check_system_file(state))
+            .and_then(|()| {
+                self.simulation
+                    .restore(&state.simulation)
+                    .map_err(|e| e.to_string())
+            });
         match checked {
             Ok(()) => {
                 self.machine = state.machine;
@@ -576,9 +584,32 @@ impl Instance {
     /// against the system it is for.
     pub fn check_state(&mut self, state: &ModelState) -> Result<(), String> {
         self.check_variables(state)?;
+        self.check_system_file(state)?;
         self.simulation
             .check_snapshot(&state.simulation)
             .map_err(|e| e.to_string())
+    }
+
+    /// The system file `state` names is the one it ran on (its digest as parsed).
+    fn check_system_file(&mut self, state: &ModelState) -> Result<(), String> {
+        let saved = state.origin().system_digest;
+        if saved == 0 {
+            return Ok(());
+        }
+        let parameters = &state.simulation().variables().parameters;
+        let now = self
+            .simulation
+            .system_file_digest_for(parameters)
+            .map_err(|e| e.to_string())?;
+        if now == saved {
+            return Ok(());
+        }
+        Err(format!(
+            "systemFile '{}' is not the system this FMU state was saved with (digest {now:016x} \
+             of the file as read now, the state's {saved:016x}): the state's lines and body are \
+             that system's",
+            parameters.system_file
+        ))
     }
 
     /// Every value of `state` in its variable's range.

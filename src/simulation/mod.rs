@@ -301,6 +301,26 @@ impl Simulation {
         self.models.check_cable_payed_out(parameters, value)
     }
 
+    /// FNV-1a digest of the built system's file as parsed (0 for the built-in system); `None`
+    /// while no system is built.
+    pub fn system_file_digest(&self) -> Option<u64> {
+        self.models.system_file_digest()
+    }
+
+    /// The same for the system `parameters` give, built now if it is not (the check of a
+    /// restored state against the file it ran on).
+    pub fn system_file_digest_for(
+        &mut self,
+        parameters: &Parameters,
+    ) -> Result<u64, SimulationError> {
+        if self.models.ensure_system(parameters, &mut Vec::new())? {
+            self.state.engine.get().system_rebuilt();
+        }
+        self.models
+            .system_file_digest()
+            .ok_or(SimulationError::Internal("the system is not built"))
+    }
+
     fn ensure_system(&mut self, events: &mut Vec<Event>) -> Result<(), SimulationError> {
         if self
             .models

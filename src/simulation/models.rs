@@ -66,6 +66,9 @@ pub struct Models {
     default_system: TowedSystem,
     /// The solver for the system built from `SystemKey`.
     solver: Option<(SystemKey, SteadySolver)>,
+    /// FNV-1a digest of the solver's system file as parsed (0: the built-in system), so that a
+    /// restored state can be refused over another file than the one it ran on.
+    system_file_digest: u64,
     /// Fast mode's metamodel, checked against the solver's system (dropped when that is
     /// rebuilt).
     metamodel: Option<LoadedMetamodel>,
@@ -78,6 +81,7 @@ impl Models {
             base_dir,
             default_system: TowedSystem::default_system(),
             solver: None,
+            system_file_digest: 0,
             metamodel: None,
         }
     }
@@ -156,6 +160,10 @@ impl Models {
                 .map_err(|e| SimulationError::SystemFile(Box::new(e)))?;
             (system, Some(path.display().to_string()))
         };
+        let file_digest = match file {
+            Some(_) => crate::digest::fnv1a(system.to_toml_string().as_bytes()),
+            None => 0,
+        };
         let system = system_with_parameters(system, p.ship_length, p.water_temperature);
         system
             .validate()
@@ -175,7 +183,14 @@ impl Models {
             water_temperature: p.water_temperature.to_bits(),
         };
         self.solver = Some((key, SteadySolver::new(system)));
+        self.system_file_digest = file_digest;
         Ok(true)
+    }
+
+    /// FNV-1a digest of the built system's file as parsed (0 for the built-in system); `None`
+    /// while no system is built.
+    pub fn system_file_digest(&self) -> Option<u64> {
+        self.solver.as_ref().map(|_| self.system_file_digest)
     }
 
     /// The steady solver of the built system.

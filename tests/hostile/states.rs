@@ -7,7 +7,7 @@ use towsim::fmi::Status;
 use towsim::fmi::fmu_state::{deserialize, serialize};
 use towsim::fmi::variables::{MODE_DYNAMIC, SOURCE_YAW_RATE, VarId};
 
-use crate::support::{CALL_LIMIT, MODES, Probe, bounded, cases};
+use crate::support::{MODES, Probe, bounded, call_limit, cases};
 use crate::system_files::hostile_value;
 
 /// The bytes of a state of `mode` after a few steps of a turn entry with the yaw-rate source.
@@ -44,10 +44,13 @@ fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
 }
 
 /// `bytes` with the value of variable `id` replaced by `value` (its little-endian bytes) and
-/// the checksum recomputed: the values follow the 20-byte header, the machine state and the
-/// count, each behind a type tag (0 Real, 1 Integer, 2 Boolean, 3 String with its length).
+/// the checksum recomputed: the values follow the 20-byte header, the machine state, the
+/// origin (two strings with their lengths and a digest) and the count, each behind a type tag
+/// (0 Real, 1 Integer, 2 Boolean, 3 String with its length).
 fn with_value(bytes: &[u8], id: VarId, value: &[u8]) -> Vec<u8> {
-    let mut at = 20 + 1 + 4;
+    let string_end =
+        |at: usize| at + 4 + u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+    let mut at = string_end(string_end(20 + 1)) + 8 + 4;
     for index in 0..=id.index() {
         let size = match bytes[at] {
             0 => 8,
@@ -70,7 +73,7 @@ fn with_value(bytes: &[u8], id: VarId, value: &[u8]) -> Vec<u8> {
 /// What a restored state does: refused at fmi2DeSerializeFMUstate or fmi2SetFMUstate with a
 /// message, or run for a few steps within the rules.
 fn restore_and_run(bytes: Vec<u8>, what: String) -> Result<(), String> {
-    bounded(&what.clone(), CALL_LIMIT, move || {
+    bounded(&what.clone(), call_limit(), move || {
         let mut probe = Probe::new("restored");
         assert_eq!(
             probe.initialize(towsim::fmi::variables::MODE_FAST, |_| {}),
