@@ -13,6 +13,7 @@ pub mod corrections;
 pub mod digest;
 pub mod dynamic;
 pub mod error;
+pub mod fault_injection;
 pub mod fmi;
 pub mod input_file;
 pub mod line;

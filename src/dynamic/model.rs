@@ -7,6 +7,7 @@ use super::dynamics::Dynamics;
 use super::options::MAX_NODE_STEPS_PER_CALL;
 use super::scheme::SemiImplicitEuler;
 use super::{DynamicError, DynamicInputs};
+use crate::fault_injection::Fault;
 use crate::system::TowedSystem;
 use nalgebra::Vector3;
 
@@ -66,7 +67,11 @@ impl DynamicModel {
     /// Advances by `dt` [s] with `inputs` held over it, in equal internal steps no longer than
     /// the stable step (independent of `dt`).
     pub fn advance(&mut self, inputs: &DynamicInputs, dt: f64) -> Result<(), DynamicError> {
-        let longest = self.max_advance();
+        let longest = if crate::fault_injection::injected(Fault::NoNodeStepLimit) {
+            f64::INFINITY
+        } else {
+            self.max_advance()
+        };
         if !(dt.is_finite() && dt > 0.0 && dt <= longest) {
             return Err(DynamicError::InvalidInput {
                 name: "communication step [s]",

@@ -2,8 +2,9 @@
 //! with the feature `fmi2-abi` (the default; the FMI 3.0 binary is built without it). This is
 //! the only module of the FMI 2.0 shell with `unsafe`: it checks every pointer, turns C data
 //! into Rust data, and calls the safe [`Instance`]. Every call goes through [`guarded`]: null
-//! check, calling-sequence check, `catch_unwind` (a panic becomes `fmi2Fatal` with a message),
-//! and the move to the error state after `fmi2Error`.
+//! check, calling-sequence check, [`quiet_panic::catch`] (a panic becomes `fmi2Fatal` with its
+//! message and place, on the importer's logger only), and the move to the error state after
+//! `fmi2Error`.
 //!
 //! The C types are written here (FMI 2.0.4 `fmi2TypesPlatform.h`, `fmi2FunctionTypes.h`) so
 //! that the crate needs no bindgen or libclang.
@@ -14,12 +15,13 @@
 use super::fmu_state::{deserialize, serialize};
 use super::instance::{Instance, LogSink};
 use super::model_description::guid;
+use super::quiet_panic;
 use super::resource::resource_directory;
 use super::saved_states::SavedStates;
 use super::state_machine::Call;
 use super::{LogCategory, Status};
+use crate::fault_injection::{self, Fault};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
@@ -124,15 +126,6 @@ pub(super) fn read_string<'a>(text: *const c_char) -> Option<&'a str> {
     unsafe { CStr::from_ptr(text) }.to_str().ok()
 }
 
-/// The message of a caught panic payload.
-pub(super) fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "a panic without a message".into())
-}
-
 /// Runs `body` for the component `c`: null check, calling-sequence check for `call`, panic
 /// catching, and the move to the error or fatal state after the call.
 fn guarded(
@@ -148,18 +141,15 @@ fn guarded(
     // SAFETY: a non-null fmi2Component is, by the FMI contract, a pointer fmi2Instantiate
     // returned (a leaked Box<Component>) and not yet freed, used by one thread at a time.
     let component = unsafe { &mut *(c as *mut Component) };
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        match component.instance.check_call(call, function) {
-            Ok(()) => body(component),
-            Err(status) => status,
-        }
-    }));
+    let result = quiet_panic::catch(|| match component.instance.check_call(call, function) {
+        Ok(()) => body(component),
+        Err(status) => status,
+    });
     let status = match result {
         Ok(status) => status,
-        Err(payload) => {
+        Err(panic) => {
             let message = format!(
-                "{function}: internal error (panic): {}; the instance cannot continue",
-                panic_message(payload.as_ref())
+                "{function}: internal error (panic: {panic}); the instance cannot continue"
             );
             component
                 .instance
@@ -279,7 +269,7 @@ pub extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    let result = catch_unwind(|| {
+    let result = quiet_panic::catch(|| {
         // SAFETY: a non-null `functions` points to the importer's fmi2CallbackFunctions,
         // valid for this call (the fields are copied out before it returns).
         let functions = unsafe { functions.as_ref() };
@@ -365,10 +355,13 @@ pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     }
     // SAFETY: a non-null component is a Box<Component> from fmi2Instantiate that the importer
     // hands back once, here, and never uses again. Dropping it frees the FMU states it still
-    // holds.
-    let component = unsafe { Box::from_raw(c as *mut Component) };
+    // holds (unless the test-only fault `keep-states` forgets them, for the leak check).
+    let mut component = unsafe { Box::from_raw(c as *mut Component) };
+    if fault_injection::injected(Fault::KeepStatesAtFreeInstance) {
+        std::mem::forget(std::mem::take(&mut component.states));
+    }
     // A panic in a destructor must not cross the C boundary.
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
+    let _ = quiet_panic::catch(move || drop(component));
 }
 
 // ---------------------------------------------------------------------------------------

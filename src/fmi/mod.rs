@@ -22,6 +22,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod model_description;
 pub mod osp_model_description;
+pub mod quiet_panic;
 pub mod resource;
 pub mod saved_states;
 pub mod state_machine;

@@ -10,7 +10,10 @@ use proptest::prelude::*;
 use towsim::fmi::ffi::*;
 use towsim::fmi::variables::{Causality, VARIABLES, ValueType};
 
-use crate::support::{CALL_LIMIT, bounded, cases, resources, scratch};
+use crate::support::{
+    bounded, call_limit, cases, inject_fault_from_environment, resources, scratch,
+    this_suite_in_a_child,
+};
 
 const OK: fmi2Status = 0;
 const WARNING: fmi2Status = 1;
@@ -129,6 +132,7 @@ struct Driver {
 
 impl Driver {
     fn new() -> Driver {
+        inject_fault_from_environment();
         let name = CString::new("hostile").unwrap();
         let guid = CString::new(towsim::fmi::model_description::guid()).unwrap();
         let location = CString::new(format!("file://{}/", resources().display())).unwrap();
@@ -293,7 +297,17 @@ fn sequence(length: usize) -> impl Strategy<Value = (i32, Vec<Call>)> {
 }
 
 fn run(mode: i32, calls: Vec<Call>) {
-    bounded("call sequence", CALL_LIMIT, move || {
+    bounded("call sequence", call_limit(), move || {
+        let mut driver = Driver::started(mode);
+        for call in &calls {
+            driver.call(call);
+        }
+    });
+}
+
+impl Driver {
+    /// An instance set up and initialized in `mode`.
+    fn started(mode: i32) -> Driver {
         let mut driver = Driver::new();
         let mode_reference = VARIABLES
             .iter()
@@ -304,10 +318,50 @@ fn run(mode: i32, calls: Vec<Call>) {
         driver.call(&Call::SetInteger(mode_reference, mode));
         driver.call(&Call::Enter);
         driver.call(&Call::Exit);
-        for call in &calls {
-            driver.call(call);
-        }
+        driver
+    }
+}
+
+/// The node-step bound (docs/interface.md Sec. 6): a dynamic-mode step of 1e6 s, which the
+/// time-domain model would take some 5e8 internal steps for, is refused at once naming the
+/// step and the longest one call computes; a 1e308 s step once ran without end.
+#[test]
+fn a_dynamic_step_beyond_the_node_step_bound_is_refused_in_bounded_time() {
+    let messages = bounded("a 1e6 s step", call_limit(), || {
+        let mut driver = Driver::started(towsim::fmi::variables::MODE_DYNAMIC);
+        let status = driver.call(&Call::DoStep(1e6));
+        let after = driver.call(&Call::DoStep(0.2));
+        (status, after)
     });
+    assert_eq!(
+        messages,
+        (ERROR, ERROR),
+        "refused, and the instance in the error state"
+    );
+}
+
+/// The guard shown able to fail: with the node-step bound taken out (the test-only fault
+/// `no-node-step-limit`), the test above no longer answers and the suite's watchdog says so.
+#[test]
+fn without_the_node_step_bound_the_watchdog_reports_a_hang() {
+    let (passed, stdout, _) = this_suite_in_a_child(
+        &[
+            "--exact",
+            "calls::a_dynamic_step_beyond_the_node_step_bound_is_refused_in_bounded_time",
+        ],
+        &[
+            ("TOWSIM_FAULT_INJECTION", "no-node-step-limit"),
+            ("TOWSIM_HOSTILE_CALL_LIMIT", "3"),
+        ],
+    );
+    assert!(
+        !passed,
+        "the bound's test passed without the bound:\n{stdout}"
+    );
+    assert!(
+        stdout.contains("a 1e6 s step: no answer after 3 s: a hang"),
+        "{stdout}"
+    );
 }
 
 proptest! {
@@ -347,6 +401,23 @@ fn valgrind_random_sequence() {
     }
 }
 
+/// FMU states, taken and read back, left to fmi2FreeInstance: valgrind (`cargo xtask test`)
+/// checks that it frees them, and that with the test-only fault `keep-states` it reports the
+/// leak.
+#[test]
+#[ignore = "run under valgrind by cargo xtask test"]
+fn valgrind_states_left_to_free_instance() {
+    run(
+        towsim::fmi::variables::MODE_FAST,
+        vec![
+            Call::DoStep(0.2),
+            Call::GetState,
+            Call::GetState,
+            Call::Serialize(0, None),
+        ],
+    );
+}
+
 /// A soak of fast-mode steps and a shorter one of accurate and dynamic steps, for valgrind.
 #[test]
 #[ignore = "run under valgrind by cargo xtask test"]
@@ -368,5 +439,136 @@ fn valgrind_soak() {
             }
         }
         run(mode, calls);
+    }
+}
+
+/// What the logger below received: (status, message).
+static LOGGED: std::sync::Mutex<Vec<(fmi2Status, String)>> = std::sync::Mutex::new(Vec::new());
+
+/// Keeps the FMU's messages. FMI's logger is variadic; the FMU calls it with the format "%s"
+/// and the text as the one argument after it, which the x86-64 calling conventions pass where a
+/// sixth parameter would be (stable Rust cannot define a variadic function).
+unsafe extern "C" fn keep_message(
+    _environment: fmi2ComponentEnvironment,
+    _instance: fmi2String,
+    status: fmi2Status,
+    _category: fmi2String,
+    _format: fmi2String,
+    text: fmi2String,
+) {
+    // SAFETY: the FMU passes a NUL-terminated string valid during the call.
+    let text = unsafe { std::ffi::CStr::from_ptr(text) };
+    LOGGED
+        .lock()
+        .unwrap()
+        .push((status, text.to_string_lossy().into_owned()));
+}
+
+/// A panic inside a call (the test-only fault `panic-in-do-step`) becomes fmi2Fatal with its
+/// message, and where it happened, through the logger only: the process's standard error stays
+/// empty ([`nothing_reaches_standard_error_on_any_error_path`] runs this in a child and checks).
+#[test]
+#[ignore = "run in a child process with the fault panic-in-do-step"]
+fn a_panic_inside_a_call_reaches_the_logger_only() {
+    inject_fault_from_environment();
+    assert!(
+        towsim::fault_injection::injected(towsim::fault_injection::Fault::PanicInDoStep),
+        "run with TOWSIM_FAULT_INJECTION=panic-in-do-step"
+    );
+    let logger = keep_message
+        as unsafe extern "C" fn(
+            fmi2ComponentEnvironment,
+            fmi2String,
+            fmi2Status,
+            fmi2String,
+            fmi2String,
+            fmi2String,
+        );
+    // SAFETY: one function pointer for another of the same calling convention, called as
+    // the comment of `keep_message` says.
+    let logger: fmi2CallbackLogger = unsafe { std::mem::transmute(logger) };
+    let name = CString::new("panicking").unwrap();
+    let guid = CString::new(towsim::fmi::model_description::guid()).unwrap();
+    let location = CString::new(format!("file://{}/", resources().display())).unwrap();
+    let callbacks = fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
+    let c = fmi2Instantiate(
+        name.as_ptr(),
+        1,
+        guid.as_ptr(),
+        location.as_ptr(),
+        &callbacks,
+        0,
+        0,
+    );
+    assert!(!c.is_null());
+    assert_eq!(fmi2EnterInitializationMode(c), OK);
+    assert_eq!(fmi2ExitInitializationMode(c), OK);
+    assert_eq!(fmi2DoStep(c, 0.0, 0.2, 0), FATAL);
+    assert_eq!(fmi2DoStep(c, 0.0, 0.2, 0), FATAL, "fmi2Fatal for good");
+    fmi2FreeInstance(c);
+    let logged = LOGGED.lock().unwrap();
+    assert!(
+        logged.iter().any(|(status, message)| *status == FATAL
+            && message.contains("fmi2DoStep: internal error (panic: ")
+            && message.contains(" at src/")),
+        "{logged:?}"
+    );
+}
+
+/// The library writes nothing to the host's standard error on any path the suite knows: every
+/// regression case, property and random sequence of the suite run in a child process with its
+/// output uncaptured, then a panic inside a call; the child's standard error stays empty.
+#[test]
+fn nothing_reaches_standard_error_on_any_error_path() {
+    const ERROR_PATHS: [&str; 14] = [
+        "calls::any_call_sequence_is_answered_within_the_rules",
+        "calls::valgrind_random_sequence",
+        "calls::valgrind_states_left_to_free_instance",
+        "calls::a_dynamic_step_beyond_the_node_step_bound_is_refused_in_bounded_time",
+        "system_files::values_that_once_aborted_or_hung_are_refused_naming_key_value_and_range",
+        "system_files::a_device_a_directory_and_an_oversized_file_are_refused_before_they_are_read",
+        "system_files::deep_nesting_and_too_many_lines_are_refused_with_a_message",
+        "system_files::any_mutated_system_value_is_answered_in_bounded_time",
+        "metamodel_files::values_that_once_gave_non_finite_outputs_are_refused_naming_key_and_range",
+        "metamodel_files::an_oversized_metamodel_file_is_refused_before_it_is_read",
+        "metamodel_files::any_mutated_metamodel_value_is_answered_in_bounded_time",
+        "states::a_changed_last_byte_of_a_dynamic_state_is_refused_and_never_run",
+        "states::a_forged_state_with_a_value_set_real_would_refuse_is_refused",
+        "states::any_mutated_state_is_refused_or_runs_within_the_rules",
+    ];
+    let uncaptured = ["--include-ignored", "--exact", "--nocapture"];
+    let runs: [(Vec<&str>, &[(&str, &str)], usize); 2] = [
+        (
+            uncaptured.iter().chain(&ERROR_PATHS).copied().collect(),
+            &[],
+            ERROR_PATHS.len(),
+        ),
+        (
+            [
+                &uncaptured[..],
+                &["calls::a_panic_inside_a_call_reaches_the_logger_only"],
+            ]
+            .concat(),
+            &[("TOWSIM_FAULT_INJECTION", "panic-in-do-step")],
+            1,
+        ),
+    ];
+    for (args, environment, tests) in runs {
+        let (passed, stdout, stderr) = this_suite_in_a_child(&args, environment);
+        assert!(passed, "{environment:?}:\n{stdout}\n{stderr}");
+        assert!(
+            stdout.contains(&format!("test result: ok. {tests} passed")),
+            "{stdout}"
+        );
+        assert_eq!(
+            stderr, "",
+            "the library wrote to standard error ({environment:?})"
+        );
     }
 }

@@ -9,6 +9,7 @@
 
 mod calls;
 mod metamodel_files;
+mod soak;
 mod states;
 mod support;
 mod system_files;

@@ -4,7 +4,7 @@ use proptest::prelude::*;
 use towsim::fmi::Status;
 use towsim::fmi::variables::{MODE_FAST, VarId};
 
-use crate::support::{CALL_LIMIT, Probe, bounded, cases, resources, scratch};
+use crate::support::{Probe, bounded, call_limit, cases, resources, scratch};
 use crate::system_files::hostile_value;
 
 fn shipped() -> String {
@@ -32,7 +32,7 @@ fn json_number(x: f64) -> String {
 fn fly_on(text: String, name: &str) -> (Status, String) {
     let path = scratch().join(format!("{name}.json"));
     std::fs::write(&path, text).unwrap();
-    bounded(name, CALL_LIMIT, move || {
+    bounded(name, call_limit(), move || {
         let mut probe = Probe::new("metamodel-file");
         let status = probe.initialize(MODE_FAST, |p| {
             assert_eq!(

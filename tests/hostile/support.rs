@@ -16,7 +16,44 @@ pub const MODES: [i32; 3] = [MODE_FAST, MODE_ACCURATE, MODE_DYNAMIC];
 
 /// Longest any one FMI call may take here [s]: far above a correct call's cost (the slowest,
 /// a dynamic-mode start at low speed, takes about 2 s in an optimised build), far below a hang.
-pub const CALL_LIMIT: Duration = Duration::from_secs(60);
+/// `TOWSIM_HOSTILE_CALL_LIMIT` [s] shortens it for the test that shows the watchdog fail.
+pub fn call_limit() -> Duration {
+    std::env::var("TOWSIM_HOSTILE_CALL_LIMIT")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .map_or(Duration::from_secs(60), Duration::from_secs_f64)
+}
+
+/// Switches on the fault `TOWSIM_FAULT_INJECTION` names, if any (`src/fault_injection.rs`):
+/// the tests that show a guard fail run this suite in a child process with it set.
+pub fn inject_fault_from_environment() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if let Ok(name) = std::env::var("TOWSIM_FAULT_INJECTION") {
+            let fault = towsim::fault_injection::Fault::from_name(&name)
+                .unwrap_or_else(|| panic!("TOWSIM_FAULT_INJECTION={name}: no such fault"));
+            towsim::fault_injection::inject(Some(fault));
+        }
+    });
+}
+
+/// This test binary run again in a child process, with `args` and `environment`; whether it
+/// succeeded, and its standard output and error.
+pub fn this_suite_in_a_child(
+    args: &[&str],
+    environment: &[(&str, &str)],
+) -> (bool, String, String) {
+    let output = std::process::Command::new(std::env::current_exe().expect("this test binary"))
+        .args(args)
+        .envs(environment.iter().copied())
+        .output()
+        .expect("run the suite in a child process");
+    (
+        output.status.success(),
+        String::from_utf8_lossy(&output.stdout).into_owned(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
 
 /// How many cases a property test runs: `TOWSIM_HOSTILE_CASES` (the long campaign of
 /// `cargo xtask hostile --long` sets it), else `default`.
@@ -77,6 +114,7 @@ pub struct Probe {
 
 impl Probe {
     pub fn new(name: &str) -> Probe {
+        inject_fault_from_environment();
         let messages: Arc<Mutex<Vec<(Status, String)>>> = Arc::default();
         let sink = messages.clone();
         let logger: LogSink = Box::new(move |status, _category, message| {

@@ -5,7 +5,7 @@ use towsim::TowedSystem;
 use towsim::fmi::Status;
 use towsim::fmi::variables::{MODE_ACCURATE, MODE_DYNAMIC, VarId};
 
-use crate::support::{CALL_LIMIT, MODES, Probe, bounded, cases, scratch};
+use crate::support::{MODES, Probe, bounded, call_limit, cases, scratch};
 
 /// The default system's file with the first `key = ...` line inside `[table]` (or a
 /// `[[trailing]]` entry, counted from 0) given `value`.
@@ -60,7 +60,7 @@ fn initialize_on(text: String, mode: i32, name: &str) -> (Status, String) {
     let path = scratch().join(format!("{name}.toml"));
     std::fs::write(&path, text).unwrap();
     let what = format!("{name} in mode {mode}");
-    bounded(&what, CALL_LIMIT, move || {
+    bounded(&what, call_limit(), move || {
         let mut probe = Probe::new("system-file");
         let status = probe.initialize(mode, |p| {
             assert_eq!(
@@ -162,7 +162,7 @@ fn a_device_a_directory_and_an_oversized_file_are_refused_before_they_are_read()
             "outside the allowed range [0, 1048576] bytes",
         ),
     ] {
-        let (status, message) = bounded("device", CALL_LIMIT, move || {
+        let (status, message) = bounded("device", call_limit(), move || {
             let mut probe = Probe::new("device");
             let status = probe.initialize(MODE_ACCURATE, |p| {
                 assert_eq!(p.set_string(VarId::SystemFile, &path), Status::Ok);

@@ -2,8 +2,9 @@
 //! crate is built with the feature `fmi3-abi` (the FMI 3.0 FMU's binary). This is the only
 //! module of the FMI 3.0 shell with `unsafe`: it checks every pointer, turns C data into Rust
 //! data, and calls the safe [`Fmi3Instance`]. Every call with an instance goes through
-//! [`guarded`]: null check, calling-sequence check, `catch_unwind` (a panic becomes `fmi3Fatal`
-//! with a message), and the move to the error state after `fmi3Error`.
+//! [`guarded`]: null check, calling-sequence check, [`quiet_panic::catch`] (a panic becomes
+//! `fmi3Fatal` with its message and place, on the importer's logger only), and the move to
+//! the error state after `fmi3Error`.
 //!
 //! The FMU is Co-Simulation only, without event mode, clocks, intermediate update or
 //! derivatives: the functions of those capabilities answer `fmi3Error` with a message naming
@@ -17,17 +18,18 @@
 #![allow(non_snake_case, non_camel_case_types)]
 #![allow(clippy::not_unsafe_ptr_arg_deref, clippy::too_many_arguments)]
 
-use super::super::ffi::{c_string, input_slice, output_slice, panic_message, read_string};
+use super::super::ffi::{c_string, input_slice, output_slice, read_string};
 use super::super::fmu_state::{deserialize, serialize};
 use super::super::instance::LogSink;
+use super::super::quiet_panic;
 use super::super::resource::resource_directory;
 use super::super::saved_states::SavedStates;
 use super::super::{LogCategory, Status};
 use super::instance::Fmi3Instance;
 use super::model_description::instantiation_token;
 use super::state_machine::Call;
+use crate::fault_injection::{self, Fault};
 use std::ffi::{CString, c_char, c_int, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 pub type fmi3Instance = *mut c_void;
@@ -124,18 +126,15 @@ fn guarded(
     // fmi3InstantiateCoSimulation returned (a leaked Box<Component>) and not yet freed, used by
     // one thread at a time.
     let component = unsafe { &mut *(c as *mut Component) };
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        match component.fmu.check_call(call, function) {
-            Ok(()) => body(component),
-            Err(status) => status,
-        }
-    }));
+    let result = quiet_panic::catch(|| match component.fmu.check_call(call, function) {
+        Ok(()) => body(component),
+        Err(status) => status,
+    });
     let status = match result {
         Ok(status) => status,
-        Err(payload) => {
+        Err(panic) => {
             let message = format!(
-                "{function}: internal error (panic): {}; the instance cannot continue",
-                panic_message(payload.as_ref())
+                "{function}: internal error (panic: {panic}); the instance cannot continue"
             );
             component
                 .fmu
@@ -226,7 +225,7 @@ pub extern "C" fn fmi3InstantiateModelExchange(
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: Option<fmi3LogMessageCallback>,
 ) -> fmi3Instance {
-    let _ = catch_unwind(|| {
+    let _ = quiet_panic::catch(|| {
         log_without_instance(
             logMessage,
             instanceEnvironment,
@@ -251,7 +250,7 @@ pub extern "C" fn fmi3InstantiateScheduledExecution(
     _lockPreemption: fmi3CallbackNeverCalled,
     _unlockPreemption: fmi3CallbackNeverCalled,
 ) -> fmi3Instance {
-    let _ = catch_unwind(|| {
+    let _ = quiet_panic::catch(|| {
         log_without_instance(
             logMessage,
             instanceEnvironment,
@@ -291,7 +290,7 @@ pub extern "C" fn fmi3InstantiateCoSimulation(
     logMessage: Option<fmi3LogMessageCallback>,
     _intermediateUpdate: fmi3CallbackNeverCalled,
 ) -> fmi3Instance {
-    let result = catch_unwind(|| {
+    let result = quiet_panic::catch(|| {
         let fail = |message: &str| {
             log_without_instance(logMessage, instanceEnvironment, Status::Error, message);
             std::ptr::null_mut()
@@ -368,10 +367,14 @@ pub extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
     }
     // SAFETY: a non-null instance is a Box<Component> from fmi3InstantiateCoSimulation that
     // the importer hands back once, here, and never uses again. Dropping it frees the FMU
-    // states it still holds.
-    let component = unsafe { Box::from_raw(instance as *mut Component) };
+    // states it still holds (unless the test-only fault `keep-states` forgets them, for the
+    // leak check).
+    let mut component = unsafe { Box::from_raw(instance as *mut Component) };
+    if fault_injection::injected(Fault::KeepStatesAtFreeInstance) {
+        std::mem::forget(std::mem::take(&mut component.states));
+    }
     // A panic in a destructor must not cross the C boundary.
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
+    let _ = quiet_panic::catch(move || drop(component));
 }
 
 // ---------------------------------------------------------------------------------------
