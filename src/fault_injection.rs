@@ -12,8 +12,9 @@
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[repr(u8)]
 pub enum Fault {
-    /// fmi2FreeInstance forgets the FMU states left to it instead of freeing them (a leak).
-    KeepStatesAtFreeInstance = 1,
+    /// fmi2FreeInstance and fmi3FreeInstance forget the FMU states left to them instead of
+    /// freeing them (a leak): the generic layer's fault.
+    KeepStatesAtFreeInstance = fmi_layer::fault_injection::KEEP_STATES_AT_FREE_INSTANCE,
     /// The time-domain model takes a communication step of any length: no node-step bound.
     NoNodeStepLimit = 2,
     /// fmi2DoStep and fmi3DoStep panic (a defect inside the model).
@@ -41,30 +42,17 @@ impl Fault {
     }
 }
 
-#[cfg(feature = "fault-injection")]
-static INJECTED: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
-
-/// Switches `fault` on (`None`: every fault off), for the whole process.
+/// Switches `fault` on (`None`: every fault off), for the whole process (the generic layer's
+/// one switch, which it reads for its own fault).
 #[cfg(feature = "fault-injection")]
 pub fn inject(fault: Option<Fault>) {
-    INJECTED.store(
-        fault.map_or(0, |f| f as u8),
-        std::sync::atomic::Ordering::SeqCst,
-    );
+    fmi_layer::fault_injection::inject(fault.map_or(0, |f| f as u8));
 }
 
 /// Whether `fault` is switched on.
 #[inline]
 pub fn injected(fault: Fault) -> bool {
-    #[cfg(feature = "fault-injection")]
-    {
-        INJECTED.load(std::sync::atomic::Ordering::Relaxed) == fault as u8
-    }
-    #[cfg(not(feature = "fault-injection"))]
-    {
-        let _ = fault;
-        false
-    }
+    fmi_layer::fault_injection::injected(fault as u8)
 }
 
 /// [`inject`] for a process that loads the library as a shared library: the fault's code

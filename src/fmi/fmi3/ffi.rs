@@ -2,9 +2,9 @@
 //! crate is built with the feature `fmi3-abi` (the FMI 3.0 FMU's binary). This is the only
 //! module of the FMI 3.0 shell with `unsafe`: it checks every pointer, turns C data into Rust
 //! data, and calls the safe [`Fmi3Instance`]. Every call with an instance goes through
-//! [`guarded`]: null check, calling-sequence check, [`quiet_panic::catch`] (a panic becomes
-//! `fmi3Fatal` with its message and place, on the importer's logger only), and the move to
-//! the error state after `fmi3Error`.
+//! [`guarded3`], the layer's `guarded`: null check, calling-sequence check, the layer's
+//! `quiet_panic::catch` (a panic becomes `fmi3Fatal` with its message and place, on the
+//! importer's logger only), and the move to the error state after `fmi3Error`.
 //!
 //! The FMU is Co-Simulation only, without event mode, clocks, intermediate update or
 //! derivatives: the functions of those capabilities answer `fmi3Error` with a message naming
@@ -18,18 +18,17 @@
 #![allow(non_snake_case, non_camel_case_types)]
 #![allow(clippy::not_unsafe_ptr_arg_deref, clippy::too_many_arguments)]
 
-use super::super::ffi::{c_string, input_slice, output_slice, read_string};
 use super::super::fmu_state::{deserialize, serialize};
 use super::super::instance::LogSink;
-use super::super::quiet_panic;
 use super::super::resource::resource_directory;
 use super::super::saved_states::SavedStates;
 use super::super::{LogCategory, Status};
 use super::instance::Fmi3Instance;
 use super::model_description::instantiation_token;
 use super::state_machine::Call;
-use crate::fault_injection::{self, Fault};
+use fmi_layer::ffi::{Guard, c_string, guarded, input_slice, output_slice, read_string};
 use std::ffi::{CString, c_char, c_int, c_void};
+use fmi_layer::{fault_injection, quiet_panic};
 use std::path::PathBuf;
 
 pub type fmi3Instance = *mut c_void;
@@ -110,48 +109,38 @@ fn call_logger(
     };
 }
 
-/// Runs `body` for the instance `c`: null check, calling-sequence check for `call`, panic
-/// catching, and the move to the error or fatal state after the call.
-fn guarded(
+impl Guard for Component {
+    type Call = Call;
+
+    fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
+        self.fmu.check_call(call, function)
+    }
+
+    fn log_fatal(&self, message: &str) {
+        self.fmu
+            .instance()
+            .log(Status::Fatal, LogCategory::StatusFatal, message);
+    }
+
+    fn after_call(&mut self, status: Status) {
+        self.fmu.after_call(status);
+    }
+}
+
+/// Runs `body` for the instance `c` through the layer's [`guarded`] (null check,
+/// calling-sequence check, panic catching, the move to the error or fatal state).
+fn guarded3(
     c: fmi3Instance,
     call: Call,
     function: &str,
     body: impl FnOnce(&mut Component) -> Status,
 ) -> fmi3Status {
-    if c.is_null() {
-        // No instance, so no logger to tell.
-        return Status::Error as fmi3Status;
-    }
-    // SAFETY: a non-null fmi3Instance is, by the FMI contract, a pointer
-    // fmi3InstantiateCoSimulation returned (a leaked Box<Component>) and not yet freed, used by
-    // one thread at a time.
-    let component = unsafe { &mut *(c as *mut Component) };
-    let result = quiet_panic::catch(|| match component.fmu.check_call(call, function) {
-        Ok(()) => body(component),
-        Err(status) => status,
-    });
-    let status = match result {
-        Ok(status) => status,
-        Err(panic) => {
-            let message = format!(
-                "{function}: internal error (panic: {panic}); the instance cannot continue"
-            );
-            component
-                .fmu
-                .instance()
-                .log(Status::Fatal, LogCategory::StatusFatal, &message);
-            Status::Fatal
-        }
-    };
-    component.fmu.after_call(status);
     // FMI 3.0 has no fmi3Pending.
-    status.min(Status::Fatal) as fmi3Status
+    guarded(c, call, function, body).min(Status::Fatal) as fmi3Status
 }
 
 fn null_argument(fmu: &Fmi3Instance, function: &str, argument: &str) -> Status {
-    fmu.error(&format!(
-        "{function}: argument {argument} is a null pointer (allowed: a valid pointer)"
-    ))
+    fmu.error(&fmi_layer::ffi::null_argument_message(function, argument))
 }
 
 // ---------------------------------------------------------------------------------------
@@ -169,7 +158,7 @@ pub extern "C" fn fmi3SetDebugLogging(
     nCategories: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::SetDebugLogging,
         "fmi3SetDebugLogging",
@@ -367,10 +356,9 @@ pub extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
     }
     // SAFETY: a non-null instance is a Box<Component> from fmi3InstantiateCoSimulation that
     // the importer hands back once, here, and never uses again. Dropping it frees the FMU
-    // states it still holds (unless the test-only fault `keep-states` forgets them, for the
-    // leak check).
+    // states it still holds.
     let mut component = unsafe { Box::from_raw(instance as *mut Component) };
-    if fault_injection::injected(Fault::KeepStatesAtFreeInstance) {
+    if fault_injection::injected(fault_injection::KEEP_STATES_AT_FREE_INSTANCE) {
         std::mem::forget(std::mem::take(&mut component.states));
     }
     // A panic in a destructor must not cross the C boundary.
@@ -382,7 +370,7 @@ pub extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::EnterConfigurationMode,
         "fmi3EnterConfigurationMode",
@@ -392,7 +380,7 @@ pub extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Stat
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::ExitConfigurationMode,
         "fmi3ExitConfigurationMode",
@@ -409,7 +397,7 @@ pub extern "C" fn fmi3EnterInitializationMode(
     stopTimeDefined: fmi3Boolean,
     stopTime: fmi3Float64,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::EnterInitializationMode,
         "fmi3EnterInitializationMode",
@@ -422,7 +410,7 @@ pub extern "C" fn fmi3EnterInitializationMode(
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::ExitInitializationMode,
         "fmi3ExitInitializationMode",
@@ -432,14 +420,14 @@ pub extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Stat
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-    guarded(instance, Call::Terminate, "fmi3Terminate", |c| {
+    guarded3(instance, Call::Terminate, "fmi3Terminate", |c| {
         c.fmu.terminate()
     })
 }
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-    guarded(instance, Call::Reset, "fmi3Reset", |c| c.fmu.reset())
+    guarded3(instance, Call::Reset, "fmi3Reset", |c| c.fmu.reset())
 }
 
 // ---------------------------------------------------------------------------------------
@@ -489,7 +477,7 @@ pub extern "C" fn fmi3GetFloat64(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetFloat64", |c| match get_arrays(
+    guarded3(instance, Call::Get, "fmi3GetFloat64", |c| match get_arrays(
         c,
         "fmi3GetFloat64",
         valueReferences,
@@ -510,7 +498,7 @@ pub extern "C" fn fmi3GetInt32(
     values: *mut fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetInt32", |c| {
+    guarded3(instance, Call::Get, "fmi3GetInt32", |c| {
         match get_arrays(
             c,
             "fmi3GetInt32",
@@ -533,7 +521,7 @@ pub extern "C" fn fmi3GetBoolean(
     values: *mut fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetBoolean", |c| match get_arrays(
+    guarded3(instance, Call::Get, "fmi3GetBoolean", |c| match get_arrays(
         c,
         "fmi3GetBoolean",
         valueReferences,
@@ -563,7 +551,7 @@ pub extern "C" fn fmi3GetString(
     values: *mut fmi3String,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetString", |c| {
+    guarded3(instance, Call::Get, "fmi3GetString", |c| {
         match get_arrays(
             c,
             "fmi3GetString",
@@ -597,7 +585,7 @@ pub extern "C" fn fmi3SetFloat64(
     values: *const fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetFloat64", |c| match set_arrays(
+    guarded3(instance, Call::Set, "fmi3SetFloat64", |c| match set_arrays(
         c,
         "fmi3SetFloat64",
         valueReferences,
@@ -618,7 +606,7 @@ pub extern "C" fn fmi3SetInt32(
     values: *const fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetInt32", |c| {
+    guarded3(instance, Call::Set, "fmi3SetInt32", |c| {
         match set_arrays(
             c,
             "fmi3SetInt32",
@@ -641,7 +629,7 @@ pub extern "C" fn fmi3SetBoolean(
     values: *const fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetBoolean", |c| match set_arrays(
+    guarded3(instance, Call::Set, "fmi3SetBoolean", |c| match set_arrays(
         c,
         "fmi3SetBoolean",
         valueReferences,
@@ -665,7 +653,7 @@ pub extern "C" fn fmi3SetString(
     values: *const fmi3String,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetString", |c| {
+    guarded3(instance, Call::Set, "fmi3SetString", |c| {
         match set_arrays(
             c,
             "fmi3SetString",
@@ -702,7 +690,7 @@ pub extern "C" fn fmi3GetUInt64(
     values: *mut fmi3UInt64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetUInt64", |c| {
+    guarded3(instance, Call::Get, "fmi3GetUInt64", |c| {
         match get_arrays(
             c,
             "fmi3GetUInt64",
@@ -725,7 +713,7 @@ pub extern "C" fn fmi3SetUInt64(
     values: *const fmi3UInt64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetUInt64", |c| {
+    guarded3(instance, Call::Set, "fmi3SetUInt64", |c| {
         match set_arrays(
             c,
             "fmi3SetUInt64",
@@ -751,7 +739,7 @@ macro_rules! no_variables_of_type {
             _values: *mut $ty,
             _nValues: usize,
         ) -> fmi3Status {
-            guarded(
+            guarded3(
                 instance,
                 Call::Get,
                 stringify!($get),
@@ -773,7 +761,7 @@ macro_rules! no_variables_of_type {
             _values: *const $ty,
             _nValues: usize,
         ) -> fmi3Status {
-            guarded(
+            guarded3(
                 instance,
                 Call::Set,
                 stringify!($set),
@@ -806,7 +794,7 @@ pub extern "C" fn fmi3GetBinary(
     _values: *mut fmi3Binary,
     _nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Get, "fmi3GetBinary", |c| match input_slice(
+    guarded3(instance, Call::Get, "fmi3GetBinary", |c| match input_slice(
         valueReferences,
         nValueReferences,
     ) {
@@ -826,7 +814,7 @@ pub extern "C" fn fmi3SetBinary(
     _values: *const fmi3Binary,
     _nValues: usize,
 ) -> fmi3Status {
-    guarded(instance, Call::Set, "fmi3SetBinary", |c| match input_slice(
+    guarded3(instance, Call::Set, "fmi3SetBinary", |c| match input_slice(
         valueReferences,
         nValueReferences,
     ) {
@@ -852,7 +840,7 @@ pub extern "C" fn fmi3GetFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    guarded(instance, Call::GetFmuState, "fmi3GetFMUState", |c| {
+    guarded3(instance, Call::GetFmuState, "fmi3GetFMUState", |c| {
         let Some(slot) = state_slot(FMUState) else {
             return null_argument(&c.fmu, "fmi3GetFMUState", "FMUState");
         };
@@ -864,7 +852,7 @@ pub extern "C" fn fmi3GetFMUState(
 
 #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
 pub extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::SetFmuState,
         "fmi3SetFMUState",
@@ -883,7 +871,7 @@ pub extern "C" fn fmi3FreeFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    guarded(instance, Call::FreeFmuState, "fmi3FreeFMUState", |c| {
+    guarded3(instance, Call::FreeFmuState, "fmi3FreeFMUState", |c| {
         let Some(slot) = state_slot(FMUState) else {
             return Status::Ok;
         };
@@ -907,7 +895,7 @@ pub extern "C" fn fmi3SerializedFMUStateSize(
     FMUState: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::SerializedFmuStateSize,
         "fmi3SerializedFMUStateSize",
@@ -933,7 +921,7 @@ pub extern "C" fn fmi3SerializeFMUState(
     serializedState: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::SerializeFmuState,
         "fmi3SerializeFMUState",
@@ -967,7 +955,7 @@ pub extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    guarded(
+    guarded3(
         instance,
         Call::DeserializeFmuState,
         "fmi3DeserializeFMUState",
@@ -1006,7 +994,7 @@ pub extern "C" fn fmi3DoStep(
     earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
-    guarded(instance, Call::DoStep, "fmi3DoStep", |c| {
+    guarded3(instance, Call::DoStep, "fmi3DoStep", |c| {
         let status = c
             .fmu
             .do_step(currentCommunicationPoint, communicationStepSize);
@@ -1034,7 +1022,7 @@ macro_rules! not_provided {
         #[cfg_attr(feature = "fmi3-abi", unsafe(no_mangle))]
         pub extern "C" fn $name(instance: fmi3Instance, $($argument: $type),*) -> fmi3Status {
             $(let _ = $argument;)*
-            guarded(instance, Call::NotProvided, stringify!($name), |c| {
+            guarded3(instance, Call::NotProvided, stringify!($name), |c| {
                 c.fmu.not_provided(stringify!($name), $why)
             })
         }

@@ -64,7 +64,7 @@ mod tests {
     fn a_caught_panic_gives_its_message_and_place() {
         let message = catch(|| -> u8 { panic!("the defect") }).unwrap_err();
         assert!(
-            message.starts_with("the defect at src/fmi/quiet_panic.rs:"),
+            message.starts_with("the defect at fmi-layer/src/quiet_panic.rs:"),
             "{message}"
         );
         assert_eq!(catch(|| 7), Ok(7));
