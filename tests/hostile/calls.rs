@@ -543,7 +543,9 @@ fn nothing_reaches_standard_error_on_any_error_path() {
         "states::any_mutated_state_is_refused_or_runs_within_the_rules",
     ];
     let uncaptured = ["--include-ignored", "--exact", "--nocapture"];
-    let runs: [(Vec<&str>, &[(&str, &str)], usize); 2] = [
+    /// (arguments, environment, tests that must pass) of each child run.
+    type Run<'a> = (Vec<&'a str>, &'a [(&'a str, &'a str)], usize);
+    let runs: [Run; 2] = [
         (
             uncaptured.iter().chain(&ERROR_PATHS).copied().collect(),
             &[],

@@ -19,8 +19,8 @@ use crate::logger::LogSink;
 use crate::resource::resource_directory;
 use crate::saved_states::SavedStates;
 use crate::{LogCategory, Status};
-use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use crate::{fault_injection, quiet_panic};
+use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;

@@ -27,8 +27,8 @@ use super::instance::Fmi3Instance;
 use super::model_description::instantiation_token;
 use super::state_machine::Call;
 use fmi_layer::ffi::{Guard, c_string, guarded, input_slice, output_slice, read_string};
-use std::ffi::{CString, c_char, c_int, c_void};
 use fmi_layer::{fault_injection, quiet_panic};
+use std::ffi::{CString, c_char, c_int, c_void};
 use std::path::PathBuf;
 
 pub type fmi3Instance = *mut c_void;
