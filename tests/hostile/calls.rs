@@ -11,7 +11,7 @@ use towsim::fmi::ffi::*;
 use towsim::fmi::variables::{Causality, VARIABLES, ValueType};
 
 use crate::support::{
-    bounded, call_limit, cases, inject_fault_from_environment, resources, scratch,
+    bounded, call_limit, cases, inject_fault_from_environment, instantiate, scratch,
     this_suite_in_a_child,
 };
 
@@ -133,26 +133,7 @@ struct Driver {
 impl Driver {
     fn new() -> Driver {
         inject_fault_from_environment();
-        let name = CString::new("hostile").unwrap();
-        let guid = CString::new(towsim::fmi::model_description::guid()).unwrap();
-        let location = CString::new(format!("file://{}/", resources().display())).unwrap();
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: null_mut(),
-        };
-        let component = fmi2Instantiate(
-            name.as_ptr(),
-            1,
-            guid.as_ptr(),
-            location.as_ptr(),
-            &callbacks,
-            0,
-            0,
-        );
-        assert!(!component.is_null(), "fmi2Instantiate");
+        let component = instantiate("hostile", None);
         Driver {
             component,
             states: Vec::new(),
@@ -487,26 +468,7 @@ fn a_panic_inside_a_call_reaches_the_logger_only() {
     // SAFETY: one function pointer for another of the same calling convention, called as
     // the comment of `keep_message` says.
     let logger: fmi2CallbackLogger = unsafe { std::mem::transmute(logger) };
-    let name = CString::new("panicking").unwrap();
-    let guid = CString::new(towsim::fmi::model_description::guid()).unwrap();
-    let location = CString::new(format!("file://{}/", resources().display())).unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    };
-    let c = fmi2Instantiate(
-        name.as_ptr(),
-        1,
-        guid.as_ptr(),
-        location.as_ptr(),
-        &callbacks,
-        0,
-        0,
-    );
-    assert!(!c.is_null());
+    let c = instantiate("panicking", Some(logger));
     assert_eq!(fmi2EnterInitializationMode(c), OK);
     assert_eq!(fmi2ExitInitializationMode(c), OK);
     assert_eq!(fmi2DoStep(c, 0.0, 0.2, 0), FATAL);

@@ -8,7 +8,7 @@
 //! tolerance a loaded machine keeps); `cargo xtask hostile --long` runs 1e7 fast-mode, 1e6
 //! accurate-mode and 1e5 dynamic-mode steps with the 10 % tolerance.
 
-use std::ffi::{CString, c_char};
+use std::ffi::c_char;
 use std::ptr::null_mut;
 use std::time::Instant;
 
@@ -16,7 +16,7 @@ use towsim::TowedSystem;
 use towsim::fmi::ffi::*;
 use towsim::fmi::variables::{MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST, VarId};
 
-use crate::support::resources;
+use crate::support::instantiate;
 
 /// Steps per mode of the short soak (fast, accurate, dynamic).
 const SHORT_STEPS: [usize; 3] = [500_000, 5_000, 3_000];
@@ -91,26 +91,7 @@ fn inputs(time: f64, cable_low: f64, cable_high: f64) -> [f64; 3] {
 
 /// `steps` steps of `mode` in one instance through the C ABI.
 fn soak(mode: i32, steps: usize) -> Figures {
-    let name = CString::new("soak").unwrap();
-    let guid = CString::new(towsim::fmi::model_description::guid()).unwrap();
-    let location = CString::new(format!("file://{}/", resources().display())).unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    };
-    let c = fmi2Instantiate(
-        name.as_ptr(),
-        1,
-        guid.as_ptr(),
-        location.as_ptr(),
-        &callbacks,
-        0,
-        0,
-    );
-    assert!(!c.is_null());
+    let c = instantiate("soak", None);
     let max = TowedSystem::default_system().max_cable_payed_out();
     let (cable_low, cable_high) = (0.8 * max, 0.95 * max);
     let input_references = [

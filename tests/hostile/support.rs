@@ -94,6 +94,36 @@ pub fn bounded<T: Send + 'static>(
     }
 }
 
+/// A Co-Simulation instance through the C ABI, named `name`, on the source tree's resources,
+/// with `logger` (the callbacks are copied out by fmi2Instantiate).
+pub fn instantiate(
+    name: &str,
+    logger: Option<towsim::fmi::ffi::fmi2CallbackLogger>,
+) -> towsim::fmi::ffi::fmi2Component {
+    use std::ffi::CString;
+    let name = CString::new(name).unwrap();
+    let guid = CString::new(towsim::fmi::model_description::guid()).unwrap();
+    let location = CString::new(format!("file://{}/", resources().display())).unwrap();
+    let callbacks = towsim::fmi::ffi::fmi2CallbackFunctions {
+        logger,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let component = towsim::fmi::ffi::fmi2Instantiate(
+        name.as_ptr(),
+        1,
+        guid.as_ptr(),
+        location.as_ptr(),
+        &callbacks,
+        0,
+        0,
+    );
+    assert!(!component.is_null(), "fmi2Instantiate");
+    component
+}
+
 /// The FMU's resources in the source tree (the shipped metamodel).
 pub fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu-build/resources")
