@@ -1,6 +1,7 @@
 //! What every FMI shell's C functions share: the pointer helpers that turn C data into Rust
 //! data, and [`guarded`], which every call on an instance goes through (null check,
-//! calling-sequence check, `catch_unwind`: a panic becomes fatal with a message, and the move
+//! calling-sequence check, [`crate::quiet_panic::catch`]: a panic becomes fatal with its
+//! message and place, on the importer's logger only, and the move
 //! to the error or fatal state after the call). With [`crate::fmi2::ffi`] the layer's only
 //! places with `unsafe`.
 
@@ -10,7 +11,6 @@
 
 use crate::Status;
 use std::ffi::{CStr, CString, c_char, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 
 /// A C string for `text`, with any NUL replaced (messages come from Rust strings).
 pub fn c_string(text: &str) -> CString {
@@ -25,15 +25,6 @@ pub fn read_string<'a>(text: *const c_char) -> Option<&'a str> {
     // SAFETY: FMI requires string arguments to be NUL-terminated and valid for the call; the
     // borrow does not outlive it.
     unsafe { CStr::from_ptr(text) }.to_str().ok()
-}
-
-/// The message of a caught panic payload.
-pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "a panic without a message".into())
 }
 
 /// A slice from a C array of `n` elements; empty for `n = 0` whatever the pointer.
@@ -96,18 +87,15 @@ pub fn guarded<C: Guard>(
     // instantiate function returned (a leaked Box<C>) and not yet freed, used by one thread at
     // a time.
     let component = unsafe { &mut *(c as *mut C) };
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        match component.check_call(call, function) {
-            Ok(()) => body(component),
-            Err(status) => status,
-        }
-    }));
+    let result = crate::quiet_panic::catch(|| match component.check_call(call, function) {
+        Ok(()) => body(component),
+        Err(status) => status,
+    });
     let status = match result {
         Ok(status) => status,
-        Err(payload) => {
+        Err(panic) => {
             component.log_fatal(&format!(
-                "{function}: internal error (panic): {}; the instance cannot continue",
-                panic_message(payload.as_ref())
+                "{function}: internal error (panic: {panic}); the instance cannot continue"
             ));
             Status::Fatal
         }

@@ -7,6 +7,7 @@ use super::dynamics::{Dynamics, WinchInStep};
 use super::options::{MAX_NODE_STEPS_PER_CALL, TimeScheme};
 use super::scheme::{Sdirk2, SemiImplicitEuler};
 use super::{DynamicError, DynamicInputs};
+use crate::fault_injection::Fault;
 use crate::system::TowedSystem;
 use nalgebra::Vector3;
 
@@ -69,7 +70,11 @@ impl DynamicModel {
     /// the internal step (independent of `dt`); the implicit scheme halves a step where Newton
     /// does not converge, down to [`MAX_STEP_CUTS`] halvings.
     pub fn advance(&mut self, inputs: &DynamicInputs, dt: f64) -> Result<(), DynamicError> {
-        let longest = self.max_advance();
+        let longest = if crate::fault_injection::injected(Fault::NoNodeStepLimit) {
+            f64::INFINITY
+        } else {
+            self.max_advance()
+        };
         if !(dt.is_finite() && dt > 0.0 && dt <= longest) {
             return Err(DynamicError::InvalidInput {
                 name: "communication step [s]",

@@ -3,7 +3,8 @@
 //! built with the feature `fmi2-abi` (the default; the FMI 3.0 binary is built without it).
 //! The layer checks every pointer, turns C data into Rust data, and calls the safe
 //! [`Instance`]; every call goes through its `guarded`: null check, calling-sequence check,
-//! `catch_unwind` (a panic becomes `fmi2Fatal` with a message), and the move to the error
+//! the layer's `quiet_panic::catch` (a panic becomes `fmi2Fatal` with its message and place,
+//! on the importer's logger only), and the move to the error
 //! state after `fmi2Error`. This module has no `unsafe` of its own.
 
 use super::instance::Instance;
