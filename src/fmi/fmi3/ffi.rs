@@ -2,8 +2,9 @@
 //! crate is built with the feature `fmi3-abi` (the FMI 3.0 FMU's binary). This is the only
 //! module of the FMI 3.0 shell with `unsafe`: it checks every pointer, turns C data into Rust
 //! data, and calls the safe [`Fmi3Instance`]. Every call with an instance goes through
-//! [`guarded3`], the layer's `guarded`: null check, calling-sequence check, `catch_unwind` (a panic becomes `fmi3Fatal`
-//! with a message), and the move to the error state after `fmi3Error`.
+//! [`guarded3`], the layer's `guarded`: null check, calling-sequence check, the layer's
+//! `quiet_panic::catch` (a panic becomes `fmi3Fatal` with its message and place, on the
+//! importer's logger only), and the move to the error state after `fmi3Error`.
 //!
 //! The FMU is Co-Simulation only, without event mode, clocks, intermediate update or
 //! derivatives: the functions of those capabilities answer `fmi3Error` with a message naming
@@ -26,8 +27,8 @@ use super::instance::Fmi3Instance;
 use super::model_description::instantiation_token;
 use super::state_machine::Call;
 use fmi_layer::ffi::{Guard, c_string, guarded, input_slice, output_slice, read_string};
+use fmi_layer::{fault_injection, quiet_panic};
 use std::ffi::{CString, c_char, c_int, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 pub type fmi3Instance = *mut c_void;
@@ -213,7 +214,7 @@ pub extern "C" fn fmi3InstantiateModelExchange(
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: Option<fmi3LogMessageCallback>,
 ) -> fmi3Instance {
-    let _ = catch_unwind(|| {
+    let _ = quiet_panic::catch(|| {
         log_without_instance(
             logMessage,
             instanceEnvironment,
@@ -238,7 +239,7 @@ pub extern "C" fn fmi3InstantiateScheduledExecution(
     _lockPreemption: fmi3CallbackNeverCalled,
     _unlockPreemption: fmi3CallbackNeverCalled,
 ) -> fmi3Instance {
-    let _ = catch_unwind(|| {
+    let _ = quiet_panic::catch(|| {
         log_without_instance(
             logMessage,
             instanceEnvironment,
@@ -278,7 +279,7 @@ pub extern "C" fn fmi3InstantiateCoSimulation(
     logMessage: Option<fmi3LogMessageCallback>,
     _intermediateUpdate: fmi3CallbackNeverCalled,
 ) -> fmi3Instance {
-    let result = catch_unwind(|| {
+    let result = quiet_panic::catch(|| {
         let fail = |message: &str| {
             log_without_instance(logMessage, instanceEnvironment, Status::Error, message);
             std::ptr::null_mut()
@@ -356,9 +357,12 @@ pub extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
     // SAFETY: a non-null instance is a Box<Component> from fmi3InstantiateCoSimulation that
     // the importer hands back once, here, and never uses again. Dropping it frees the FMU
     // states it still holds.
-    let component = unsafe { Box::from_raw(instance as *mut Component) };
+    let mut component = unsafe { Box::from_raw(instance as *mut Component) };
+    if fault_injection::injected(fault_injection::KEEP_STATES_AT_FREE_INSTANCE) {
+        std::mem::forget(std::mem::take(&mut component.states));
+    }
     // A panic in a destructor must not cross the C boundary.
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
+    let _ = quiet_panic::catch(move || drop(component));
 }
 
 // ---------------------------------------------------------------------------------------
