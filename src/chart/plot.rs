@@ -155,13 +155,27 @@ pub fn write_chart_png(chart: &Chart, units: DisplayUnits, path: &Path) -> Resul
         let curves: Vec<Vec<Vec<(f64, f64)>>> = (0..n)
             .map(|i| pieces(chart.curve(i), units.speed.factor(), &*panel.value))
             .collect();
-        let top = curves
+        // From zero (or below it: a body ahead of the tow point in a tight turn) to the largest.
+        let (bottom, top) = curves
             .iter()
             .flatten()
             .flatten()
-            .fold(0.0f64, |m, &(_, v)| m.max(v));
-        let top = if top > 0.0 { top * 1.05 } else { 1.0 };
-        let y_range = if panel.downward { top..0.0 } else { 0.0..top };
+            .fold((0.0f64, 0.0f64), |(lo, hi), &(_, v)| (lo.min(v), hi.max(v)));
+        let top = if top > bottom {
+            top + 0.05 * (top - bottom)
+        } else {
+            1.0
+        };
+        let bottom = if bottom < 0.0 {
+            bottom - 0.05 * (top - bottom)
+        } else {
+            0.0
+        };
+        let y_range = if panel.downward {
+            top..bottom
+        } else {
+            bottom..top
+        };
         let mut builder = ChartBuilder::on(&area);
         builder.margin(15);
         if text {
