@@ -21,11 +21,13 @@
 //! can depend on it.
 
 pub mod digest;
+pub mod fault_injection;
 pub mod ffi;
 pub mod fmi2;
 pub mod fmi3;
 pub mod logger;
 pub mod osp;
+pub mod quiet_panic;
 pub mod resource;
 pub mod saved_states;
 pub mod state_format;

@@ -19,8 +19,8 @@ use crate::logger::LogSink;
 use crate::resource::resource_directory;
 use crate::saved_states::SavedStates;
 use crate::{LogCategory, Status};
+use crate::{fault_injection, quiet_panic};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
@@ -218,7 +218,7 @@ pub fn instantiate<M: Fmi2Model>(
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    let result = catch_unwind(|| {
+    let result = quiet_panic::catch(|| {
         // SAFETY: a non-null `functions` points to the importer's fmi2CallbackFunctions,
         // valid for this call (the fields are copied out before it returns).
         let functions = unsafe { functions.as_ref() };
@@ -303,10 +303,13 @@ pub fn free_instance<M: Fmi2Model>(c: fmi2Component) {
     }
     // SAFETY: a non-null component is a Box<Component<M>> from fmi2Instantiate that the
     // importer hands back once, here, and never uses again. Dropping it frees the FMU states
-    // it still holds.
-    let component = unsafe { Box::from_raw(c as *mut Component<M>) };
+    // it still holds (unless the test-only fault forgets them, for the leak check).
+    let mut component = unsafe { Box::from_raw(c as *mut Component<M>) };
+    if fault_injection::injected(fault_injection::KEEP_STATES_AT_FREE_INSTANCE) {
+        std::mem::forget(std::mem::take(&mut component.states));
+    }
     // A panic in a destructor must not cross the C boundary.
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
+    let _ = quiet_panic::catch(move || drop(component));
 }
 
 // ---------------------------------------------------------------------------------------
