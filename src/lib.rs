@@ -8,11 +8,15 @@
 //! is the thin shell that exports it.
 
 pub mod body;
+#[cfg(feature = "tools")]
 pub mod calibration;
+#[cfg(feature = "tools")]
+pub mod chart;
 pub mod corrections;
 pub mod digest;
 pub mod dynamic;
 pub mod error;
+pub mod fault_injection;
 pub mod fmi;
 pub mod input_file;
 pub mod line;
