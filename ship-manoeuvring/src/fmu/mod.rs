@@ -15,4 +15,4 @@ pub mod variables;
 /// The `modelIdentifier`: the shared library's name inside the FMU.
 pub const MODEL_IDENTIFIER: &str = "ShipManoeuvring";
 
-fmi_layer::export_fmi2!(instance::ShipInstance);
+fmi_layer::export_fmi2!(instance::ShipInstance, feature = "fmi2-abi");

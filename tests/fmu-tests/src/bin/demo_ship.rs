@@ -174,9 +174,18 @@ fn exchange(towed: &mut Slave, vessel: &mut Slave) {
         ("towpoint.force.surge", "additionalBodyForce.force.surge"),
         ("towpoint.force.sway", "additionalBodyForce.force.sway"),
         ("towpoint.force.heave", "additionalBodyForce.force.heave"),
-        ("towpoint.position.x", "additionalBodyForce.pointOfAttackRelCG.xpos"),
-        ("towpoint.position.y", "additionalBodyForce.pointOfAttackRelCG.ypos"),
-        ("towpoint.position.z", "additionalBodyForce.pointOfAttackRelCG.zpos"),
+        (
+            "towpoint.position.x",
+            "additionalBodyForce.pointOfAttackRelCG.xpos",
+        ),
+        (
+            "towpoint.position.y",
+            "additionalBodyForce.pointOfAttackRelCG.ypos",
+        ),
+        (
+            "towpoint.position.z",
+            "additionalBodyForce.pointOfAttackRelCG.zpos",
+        ),
     ];
     let to_tow: Vec<(&str, f64)> = ship_outputs
         .iter()
@@ -226,6 +235,11 @@ fn fly(tow: &Fmu, ship: &Fmu, run: &Run, demand: f64) -> Vec<Sample> {
     samples
 }
 
+/// One panel's quantity of a sample.
+type Curve = fn(&Sample) -> f64;
+/// One panel: its title, its unit and its curves by name.
+type Chart = (&'static str, &'static str, Vec<(&'static str, Curve)>);
+
 fn plot(runs: &[(&Run, f64, Vec<Sample>)], path: &Path) -> Result<()> {
     fmu_tests::register_plot_font()?;
     let root = BitMapBackend::new(path, (1600, 1000)).into_drawing_area();
@@ -234,8 +248,7 @@ fn plot(runs: &[(&Run, f64, Vec<Sample>)], path: &Path) -> Result<()> {
     let font = ("sans-serif", 16);
     let time_end = STRAIGHT + TURN;
     let colors = [BLUE, RED];
-    type Curve = fn(&Sample) -> f64;
-    let charts: [(&str, &str, Vec<(&str, Curve)>); 4] = [
+    let charts: [Chart; 4] = [
         ("Rudder", "[deg]", vec![("rudder", |s| deg(s.rudder))]),
         (
             "Headings (continuous)",
