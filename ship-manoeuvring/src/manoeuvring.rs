@@ -41,14 +41,32 @@ pub struct Parameters {
 }
 
 impl Parameters {
-    /// The Knox-class frigate. The rudder's force derivative and bias are calibrated so that
-    /// 15 deg of rudder at 12.8 kn with the default towed system coupled gives the turn rates
-    /// of the paper's Table 8 (USS Brown, file 21: -15 deg, 12.825 kn, -0.81 deg/s; file 23:
-    /// +15 deg, 12.798 kn, +1.022 deg/s; checked by `tests/python/test_coupling.py`). The
-    /// bias carries the ship's port/starboard difference: a single-screw ship's propeller
-    /// (its transverse force and the asymmetric flow it gives the rudder) turns it one way at
-    /// zero rudder, so it steers straight with a standing rudder of `-delta_0`; Brown's
-    /// trials show a starboard turn 26 % faster than the port one at the same rudder.
+    /// The Knox-class frigate: its hull ([`crate::hull::KNOX`], where each main dimension
+    /// comes from) and these coefficients:
+    ///
+    /// - `C_T = 0.0030`: the ITTC 1957 friction line `C_F = 0.075 / (log10 Re - 2)^2` gives
+    ///   0.00157 at 15 kn (`Re = U L / nu = 8.2e8`, `nu = 1.19e-6 m^2/s`); a form factor of
+    ///   about 1.1, the residuary resistance of a slender hull at a Froude number of 0.22 and
+    ///   the usual correlation allowance of 0.0004 bring it to about 0.003 (the test
+    ///   `an_aft_force_settles_the_speed_where_resistance_plus_force_equals_thrust` checks the
+    ///   effective power it gives at 15 kn is a frigate's, 1 to 3 MW);
+    /// - the rudder's force derivative `Y'_delta` and bias `delta_0`: calibrated (the rudder's
+    ///   area and inflow are not published) so that 15 deg of rudder at about 12.8 kn with the
+    ///   default towed system coupled through the packaged FMUs (fast mode, 520 ft payed out)
+    ///   gives the turn rates of the paper's Table 8 (USS Brown, file 21: -15 deg, 12.825 kn,
+    ///   -0.81 deg/s; file 23: +15 deg, 12.798 kn, +1.022 deg/s), checked to 5 % by
+    ///   `tests/fmu-tests/tests/towed_ship.rs`. `Y'_delta = -0.000942` is a third in magnitude
+    ///   of the Mariner's 0.00278 (Chislett and Strom-Tejsen 1965, planar-motion tests), as a
+    ///   frigate's single rudder is small for its length. The bias `delta_0 = +1.76 deg`
+    ///   carries the port/starboard difference: Brown turned 26 % faster to starboard than to
+    ///   port at the same rudder, as a single-screw ship does whose propeller (its transverse
+    ///   force and the asymmetric flow it gives the rudder) turns it to one side at zero
+    ///   rudder; the model's hull and propeller behave as if the rudder stood at
+    ///   `delta + delta_0`, so the ship steers straight with a standing rudder of `-delta_0`;
+    /// - the rudder's limit, 35 deg either side, and its rate, 65 deg in 28 s: SOLAS II-1/29
+    ///   (35 deg one side to 30 deg the other in 28 s);
+    /// - the yaw radius of gyration, a quarter of the length: the usual estimate for a ship's
+    ///   yaw inertia (no published value for the class).
     pub fn knox() -> Parameters {
         Parameters {
             hull: crate::hull::KNOX,
@@ -56,9 +74,7 @@ impl Parameters {
             rudder_force_derivative: RUDDER_FORCE_DERIVATIVE,
             rudder_bias: RUDDER_BIAS_DEG.to_radians(),
             rudder_limit: 35f64.to_radians(),
-            // SOLAS II-1/29: 35 deg one side to 30 deg the other in 28 s.
             rudder_rate: (65.0 / 28.0f64).to_radians(),
-            // A quarter of the length, the usual estimate for a ship's yaw inertia.
             yaw_radius_of_gyration: 0.25 * crate::hull::KNOX.length,
         }
     }
@@ -92,9 +108,9 @@ impl Parameters {
 }
 
 /// `Y'_delta` of [`Parameters::knox`] (calibrated, see there).
-pub const RUDDER_FORCE_DERIVATIVE: f64 = -0.000_90;
+pub const RUDDER_FORCE_DERIVATIVE: f64 = -0.000_942;
 /// `delta_0` of [`Parameters::knox`] [deg] (calibrated, see there).
-pub const RUDDER_BIAS_DEG: f64 = 1.73;
+pub const RUDDER_BIAS_DEG: f64 = 1.76;
 
 /// What the ship is given over a step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -10,6 +10,8 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use fmi::traits::{FmiImport, FmiInstance, FmiStatus};
 
+pub mod towed_ship;
+
 /// The README's Rust snippet ("Using the FMU"), compiled and run as a doctest of this crate,
 /// which has the `fmi` crate (`TOWSIM_FMU` names the packaged FMU: `.cargo/config.toml`).
 #[doc = include_str!("../../../README.md")]

@@ -12,57 +12,10 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use fmu_tests::{Fmu, STEP, Slave, TRIAL_CABLE_PAYED_OUT, TURN_RATE_FROM_YAW_RATE, deg};
+use fmu_tests::towed_ship::{Run, STRAIGHT, Sample, TABLE_8_RUNS, TURN, fly_at_the_runs_speed};
+use fmu_tests::{Fmu, deg};
 use plotters::prelude::*;
 use towsim::units::KNOT;
-
-/// One of the paper's Table 8 runs by rudder.
-struct Run {
-    file: u32,
-    /// Rudder [deg] and the measured speed [kn] and turn rate [deg/s].
-    rudder: f64,
-    speed: f64,
-    turn_rate: f64,
-    /// The paper's heading difference (Version A) [deg].
-    heading_difference: f64,
-}
-
-const RUNS: [Run; 2] = [
-    Run {
-        file: 21,
-        rudder: -15.0,
-        speed: 12.825,
-        turn_rate: -0.81,
-        heading_difference: -25.10,
-    },
-    Run {
-        file: 23,
-        rudder: 15.0,
-        speed: 12.798,
-        turn_rate: 1.022,
-        heading_difference: 31.21,
-    },
-];
-
-/// Straight ahead before the rudder goes over, then the turn [s].
-const STRAIGHT: f64 = 60.0;
-const TURN: f64 = 540.0;
-
-/// The tow's mode: fast (its metamodel), as a ship simulator runs it.
-const TOW_MODE: i32 = 1;
-/// The tow's `driftAngleSource`: the ship's own sway velocity.
-const DRIFT_FROM_SWAY_VELOCITY: i32 = 2;
-
-/// One communication point.
-struct Sample {
-    time: f64,
-    rudder: f64,
-    ship_heading: f64,
-    body_heading: f64,
-    speed: f64,
-    heading_difference: f64,
-    yaw_rate: f64,
-}
 
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -74,17 +27,8 @@ fn main() -> Result<()> {
     let tow = Fmu::load(PathBuf::from(tow_path));
     let ship = Fmu::load(PathBuf::from(ship_path));
     let mut runs = Vec::new();
-    for run in &RUNS {
-        // The propulsion demand that makes the run's speed in the turn: from 15 kn, once
-        // corrected by the speed it gave (the thrust is quadratic in the demand, the speed
-        // about proportional to it).
-        let mut demand = 15.0 * KNOT;
-        let mut samples = fly(&tow, &ship, run, demand);
-        for _ in 0..2 {
-            let reached = samples.last().expect("samples").speed;
-            demand *= run.speed * KNOT / reached;
-            samples = fly(&tow, &ship, run, demand);
-        }
+    for run in &TABLE_8_RUNS {
+        let (demand, samples) = fly_at_the_runs_speed(&tow, &ship, run);
         runs.push((run, demand, samples));
     }
     let mut csv = String::from(
@@ -133,106 +77,6 @@ fn main() -> Result<()> {
         png_path.display()
     );
     Ok(())
-}
-
-/// Both instances initialized at the propulsion `demand` [m/s].
-fn start<'a>(tow: &'a Fmu, ship: &'a Fmu, demand: f64) -> (Slave<'a>, Slave<'a>) {
-    let mut towed = tow.instantiate("towedSystem");
-    let mut vessel = ship.instantiate("ship");
-    towed.set_integer("mode", TOW_MODE).expect("mode");
-    towed
-        .set_integer("turnRateSource", TURN_RATE_FROM_YAW_RATE)
-        .expect("turnRateSource");
-    towed
-        .set_integer("driftAngleSource", DRIFT_FROM_SWAY_VELOCITY)
-        .expect("driftAngleSource");
-    towed
-        .set_real("cablePayedOut", TRIAL_CABLE_PAYED_OUT)
-        .expect("cablePayedOut");
-    towed.set_real("ship.speed", demand).expect("ship.speed");
-    vessel
-        .set_real("initial.speed", demand)
-        .expect("initial.speed");
-    vessel
-        .set_real("propulsion.speedDemand", demand)
-        .expect("propulsion.speedDemand");
-    towed.initialize();
-    vessel.initialize();
-    (towed, vessel)
-}
-
-/// The coupling of one communication point (Jacobi: each model gets the other's outputs of
-/// the same time, as libcosim's fixed-step algorithm and fmpy's SSP master pass them).
-fn exchange(towed: &mut Slave, vessel: &mut Slave) {
-    let ship_outputs = [
-        ("cgShipMotion.linearVelocity.surge", "ship.speed"),
-        ("cgShipMotion.angularDisplacement.yaw", "ship.heading"),
-        ("cgShipMotion.angularVelocity.yaw", "ship.yawRate"),
-        ("cgShipMotion.linearVelocity.sway", "ship.swayVelocity"),
-    ];
-    let tow_outputs = [
-        ("towpoint.force.surge", "additionalBodyForce.force.surge"),
-        ("towpoint.force.sway", "additionalBodyForce.force.sway"),
-        ("towpoint.force.heave", "additionalBodyForce.force.heave"),
-        (
-            "towpoint.position.x",
-            "additionalBodyForce.pointOfAttackRelCG.xpos",
-        ),
-        (
-            "towpoint.position.y",
-            "additionalBodyForce.pointOfAttackRelCG.ypos",
-        ),
-        (
-            "towpoint.position.z",
-            "additionalBodyForce.pointOfAttackRelCG.zpos",
-        ),
-    ];
-    let to_tow: Vec<(&str, f64)> = ship_outputs
-        .iter()
-        .map(|(from, to)| (*to, vessel.real(from)))
-        .collect();
-    let to_ship: Vec<(&str, f64)> = tow_outputs
-        .iter()
-        .map(|(from, to)| (*to, towed.real(from)))
-        .collect();
-    for (name, value) in to_tow {
-        towed.set_real(name, value).expect(name);
-    }
-    for (name, value) in to_ship {
-        vessel.set_real(name, value).expect(name);
-    }
-}
-
-fn fly(tow: &Fmu, ship: &Fmu, run: &Run, demand: f64) -> Vec<Sample> {
-    let (mut towed, mut vessel) = start(tow, ship, demand);
-    let bias = vessel.real("rudder.bias");
-    let steps = ((STRAIGHT + TURN) / STEP).round() as usize;
-    let mut samples = Vec::with_capacity(steps);
-    for k in 0..steps {
-        let time = k as f64 * STEP;
-        // Straight at the standing rudder that cancels the bias, then the run's rudder.
-        let rudder = if time < STRAIGHT {
-            -bias
-        } else {
-            run.rudder.to_radians()
-        };
-        vessel
-            .set_real("rudder.angleCommand", rudder)
-            .expect("rudder.angleCommand");
-        exchange(&mut towed, &mut vessel);
-        towed.step(STEP);
-        vessel.step(STEP);
-        samples.push(Sample {
-            time: time + STEP,
-            rudder: vessel.real("rudder.angle"),
-            ship_heading: vessel.real("cgShipMotion.angularDisplacement.yaw"),
-            body_heading: towed.real("body.heading"),
-            speed: vessel.real("cgShipMotion.speed"),
-            heading_difference: towed.real("headingDifference"),
-            yaw_rate: vessel.real("cgShipMotion.angularVelocity.yaw"),
-        });
-    }
-    samples
 }
 
 /// One panel's quantity of a sample.
