@@ -9,7 +9,7 @@
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::path::Path;
 
-use libloading::{Library, Symbol};
+use libloading::Library;
 
 /// `mode` codes (docs/interface.md Sec. 2.2).
 pub const MODES: [(i32, &str); 3] = [(1, "fast"), (2, "accurate"), (3, "dynamic")];
@@ -40,20 +40,61 @@ pub const STEP: f64 = 0.2;
 const SPEED: f64 = 15.0 * 1852.0 / 3600.0;
 const CABLE: f64 = 520.0 * 0.3048;
 
-/// The maneuver: (duration [s], turn rate [deg/s]) legs from heading 0, steered by
-/// `ship.heading` (the default turn-rate source): straight, a starboard turn, a reversal to
-/// port, straight again.
-const LEGS: [(f64, f64); 4] = [(20.0, 0.0), (60.0, 1.0), (40.0, -0.5), (30.0, 0.0)];
+/// What the ship does: (duration [s], turn rate [deg/s]) legs from heading 0, steered by
+/// `ship.heading` (the default turn-rate source), at one speed with one cable payed out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Maneuver {
+    pub legs: Vec<(f64, f64)>,
+    /// Ship speed [m/s].
+    pub speed: f64,
+    /// Cable payed out [m].
+    pub cable: f64,
+}
 
-/// Heading [rad] `time` [s] into the maneuver.
-fn heading(time: f64) -> f64 {
-    let (mut start, mut heading) = (0.0, 0.0);
-    for (duration, rate) in LEGS {
-        let in_leg = (time - start).clamp(0.0, duration);
-        heading += rate.to_radians() * in_leg;
-        start += duration;
+impl Maneuver {
+    /// The paper's trial condition: straight, a starboard turn, a reversal to port, straight
+    /// again (150 s).
+    pub fn trial() -> Maneuver {
+        Maneuver {
+            legs: vec![(20.0, 0.0), (60.0, 1.0), (40.0, -0.5), (30.0, 0.0)],
+            speed: SPEED,
+            cable: CABLE,
+        }
     }
-    heading
+
+    /// The `k`-th of a family of maneuvers that differ in speed (10 to 17 kn), cable (400 to
+    /// 540 ft), turn rates and leg lengths, so that parallel instances each fly their own.
+    pub fn numbered(k: usize) -> Maneuver {
+        let x = k as f64;
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        Maneuver {
+            legs: vec![
+                (10.0 + 2.0 * x, 0.0),
+                (30.0 + 3.0 * x, sign * (0.3 + 0.1 * x)),
+                (20.0, -sign * 0.25),
+                (20.0 - x, 0.0),
+            ],
+            speed: (10.0 + x) * 1852.0 / 3600.0,
+            cable: (400.0 + 20.0 * x) * 0.3048,
+        }
+    }
+
+    /// Heading [rad] `time` [s] into the maneuver.
+    pub fn heading(&self, time: f64) -> f64 {
+        let (mut start, mut heading) = (0.0, 0.0);
+        for &(duration, rate) in &self.legs {
+            let in_leg = (time - start).clamp(0.0, duration);
+            heading += rate.to_radians() * in_leg;
+            start += duration;
+        }
+        heading
+    }
+
+    /// Communication steps of the whole maneuver.
+    pub fn steps(&self) -> usize {
+        let duration: f64 = self.legs.iter().map(|leg| leg.0).sum();
+        (duration / STEP).round() as usize
+    }
 }
 
 type Component = *mut c_void;
@@ -77,9 +118,11 @@ struct Callbacks {
     component_environment: *mut c_void,
 }
 
-/// Prints the FMU's messages to standard error. FMI's logger is variadic (printf-style); the
-/// FMU always logs with the format "%s" and the text as the one argument after it, which both
-/// x86-64 calling conventions (System V and Windows) pass where a sixth parameter would be.
+/// Writes the FMU's messages to standard output as lines starting with `log ` (standard error
+/// is kept for what the FMU itself might write there, which nothing should). FMI's logger is
+/// variadic (printf-style); the FMU always logs with the format "%s" and the text as the one
+/// argument after it, which both x86-64 calling conventions (System V and Windows) pass where a
+/// sixth parameter would be.
 unsafe extern "C" fn logger(
     _environment: *mut c_void,
     instance: *const c_char,
@@ -96,17 +139,81 @@ unsafe extern "C" fn logger(
             unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
         }
     };
-    eprintln!(
-        "[{}] status {status} {}: {}",
+    let line = format!(
+        "{LOG_PREFIX}[{}] status {status} {}: {}",
         show(instance),
         show(category),
         show(text)
-    );
+    )
+    .replace('\n', " ");
+    println!("{line}");
+}
+
+/// How the loader's lines of the FMU's log messages start.
+pub const LOG_PREFIX: &str = "log ";
+
+type Instantiate = unsafe extern "C" fn(
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const Callbacks,
+    c_int,
+    c_int,
+) -> Component;
+type Setup = unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status;
+type Call = unsafe extern "C" fn(Component) -> Status;
+type SetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> Status;
+type SetInteger = unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> Status;
+type SetString =
+    unsafe extern "C" fn(Component, *const c_uint, usize, *const *const c_char) -> Status;
+type GetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> Status;
+type DoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
+type Free = unsafe extern "C" fn(Component);
+type GetState = unsafe extern "C" fn(Component, *mut *mut c_void) -> Status;
+type SetState = unsafe extern "C" fn(Component, *mut c_void) -> Status;
+type FreeState = unsafe extern "C" fn(Component, *mut *mut c_void) -> Status;
+type StateSize = unsafe extern "C" fn(Component, *mut c_void, *mut usize) -> Status;
+type Serialize = unsafe extern "C" fn(Component, *mut c_void, *mut c_char, usize) -> Status;
+type Deserialize =
+    unsafe extern "C" fn(Component, *const c_char, usize, *mut *mut c_void) -> Status;
+
+/// The FMI 2.0 functions the loader calls, looked up once.
+#[derive(Clone, Copy)]
+struct Functions {
+    instantiate: Instantiate,
+    setup: Setup,
+    enter: Call,
+    exit: Call,
+    terminate: Call,
+    set_real: SetReal,
+    set_integer: SetInteger,
+    set_string: SetString,
+    get_real: GetReal,
+    do_step: DoStep,
+    free: Free,
+    get_state: GetState,
+    set_state: SetState,
+    free_state: FreeState,
+    state_size: StateSize,
+    serialize: Serialize,
+    deserialize: Deserialize,
 }
 
 /// The FMU's library, loaded.
 pub struct Binary {
-    library: Library,
+    /// Kept loaded while the function pointers are used.
+    _library: Library,
+    functions: Functions,
+}
+
+/// Looks up `name` in `library` as a `T`.
+fn function<T: Copy>(library: &Library, name: &str) -> Result<T, String> {
+    // SAFETY: each `T` of [`Functions`] is the FMI 2.0 signature of the function named; the
+    // pointer is only used while the library stays loaded (it lives in the same `Binary`).
+    unsafe { library.get::<T>(name.as_bytes()) }
+        .map(|symbol| *symbol)
+        .map_err(|e| format!("{name}: {e}"))
 }
 
 impl Binary {
@@ -115,123 +222,277 @@ impl Binary {
         // SAFETY: loading runs the library's initialisers; the FMU's are Rust's own.
         let library = unsafe { Library::new(path) }
             .map_err(|e| format!("cannot load {}: {e}", path.display()))?;
-        Ok(Binary { library })
+        let functions = Functions {
+            instantiate: function(&library, "fmi2Instantiate")?,
+            setup: function(&library, "fmi2SetupExperiment")?,
+            enter: function(&library, "fmi2EnterInitializationMode")?,
+            exit: function(&library, "fmi2ExitInitializationMode")?,
+            terminate: function(&library, "fmi2Terminate")?,
+            set_real: function(&library, "fmi2SetReal")?,
+            set_integer: function(&library, "fmi2SetInteger")?,
+            set_string: function(&library, "fmi2SetString")?,
+            get_real: function(&library, "fmi2GetReal")?,
+            do_step: function(&library, "fmi2DoStep")?,
+            free: function(&library, "fmi2FreeInstance")?,
+            get_state: function(&library, "fmi2GetFMUstate")?,
+            set_state: function(&library, "fmi2SetFMUstate")?,
+            free_state: function(&library, "fmi2FreeFMUstate")?,
+            state_size: function(&library, "fmi2SerializedFMUstateSize")?,
+            serialize: function(&library, "fmi2SerializeFMUstate")?,
+            deserialize: function(&library, "fmi2DeSerializeFMUstate")?,
+        };
+        Ok(Binary {
+            _library: library,
+            functions,
+        })
     }
 
-    fn function<T>(&self, name: &str) -> Result<Symbol<'_, T>, String> {
-        // SAFETY: each `T` below is the FMI 2.0 signature of the function named.
-        unsafe { self.library.get(name.as_bytes()) }.map_err(|e| format!("{name}: {e}"))
-    }
-
-    /// Flies the maneuver in `mode`; returns the Real outputs after every step.
-    pub fn fly(
-        &self,
-        resource_location: &str,
-        guid: &str,
-        mode: i32,
-    ) -> Result<Vec<[f64; 12]>, String> {
-        type Instantiate = unsafe extern "C" fn(
-            *const c_char,
-            c_int,
-            *const c_char,
-            *const c_char,
-            *const Callbacks,
-            c_int,
-            c_int,
-        ) -> Component;
-        type Setup = unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status;
-        type Call = unsafe extern "C" fn(Component) -> Status;
-        type SetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> Status;
-        type SetInteger =
-            unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> Status;
-        type GetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> Status;
-        type DoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
-        type Free = unsafe extern "C" fn(Component);
-
-        let instantiate: Symbol<Instantiate> = self.function("fmi2Instantiate")?;
-        let setup: Symbol<Setup> = self.function("fmi2SetupExperiment")?;
-        let enter: Symbol<Call> = self.function("fmi2EnterInitializationMode")?;
-        let exit: Symbol<Call> = self.function("fmi2ExitInitializationMode")?;
-        let terminate: Symbol<Call> = self.function("fmi2Terminate")?;
-        let set_real: Symbol<SetReal> = self.function("fmi2SetReal")?;
-        let set_integer: Symbol<SetInteger> = self.function("fmi2SetInteger")?;
-        let get_real: Symbol<GetReal> = self.function("fmi2GetReal")?;
-        let do_step: Symbol<DoStep> = self.function("fmi2DoStep")?;
-        let free: Symbol<Free> = self.function("fmi2FreeInstance")?;
-
+    /// A new instance (fmi2Instantiate, Co-Simulation, the loader's logger).
+    pub fn instantiate(&self, resource_location: &str, guid: &str) -> Result<Instance<'_>, String> {
         let name = CString::new("abi-loader").expect("no NUL");
         let guid = CString::new(guid).map_err(|e| e.to_string())?;
         let resources = CString::new(resource_location).map_err(|e| e.to_string())?;
-        let callbacks = Callbacks {
+        let callbacks = Box::new(Callbacks {
             logger: Some(logger),
             allocate_memory: std::ptr::null(),
             free_memory: std::ptr::null(),
             step_finished: std::ptr::null(),
             component_environment: std::ptr::null_mut(),
-        };
-        let check = |what: &str, status: Status| {
-            if status == 0 {
-                Ok(())
-            } else {
-                Err(format!("{what} returned status {status} in mode {mode}"))
-            }
-        };
-        // SAFETY: the FMI 2.0 calling sequence with valid pointers; the strings and callbacks
-        // outlive the instance, which is freed before they are.
-        unsafe {
-            let c = instantiate(
+        });
+        // SAFETY: valid NUL-terminated strings and callbacks; the callbacks are kept (boxed,
+        // so at a fixed address) as long as the instance.
+        let component = unsafe {
+            (self.functions.instantiate)(
                 name.as_ptr(),
                 1,
                 guid.as_ptr(),
                 resources.as_ptr(),
-                &callbacks,
+                &*callbacks,
                 0,
                 0,
-            );
-            if c.is_null() {
-                return Err(format!("fmi2Instantiate failed in mode {mode}"));
-            }
-            let result = (|| {
-                check("fmi2SetupExperiment", setup(c, 0, 0.0, 0.0, 0, 0.0))?;
-                check("fmi2SetInteger(mode)", set_integer(c, &MODE, 1, &mode))?;
-                let set =
-                    |vr: c_uint, value: f64, what: &str| check(what, set_real(c, &vr, 1, &value));
-                set(SHIP_SPEED, SPEED, "fmi2SetReal(ship.speed)")?;
-                set(CABLE_PAYED_OUT, CABLE, "fmi2SetReal(cablePayedOut)")?;
-                set(SHIP_HEADING, heading(0.0), "fmi2SetReal(ship.heading)")?;
-                check("fmi2EnterInitializationMode", enter(c))?;
-                check("fmi2ExitInitializationMode", exit(c))?;
-                let duration: f64 = LEGS.iter().map(|leg| leg.0).sum();
-                let steps = (duration / STEP).round() as usize;
-                let references: Vec<c_uint> = OUTPUTS.iter().map(|output| output.0).collect();
-                let mut samples = Vec::with_capacity(steps);
-                for step in 0..steps {
-                    let time = step as f64 * STEP;
-                    set(
-                        SHIP_HEADING,
-                        heading(time + STEP),
-                        "fmi2SetReal(ship.heading)",
-                    )?;
-                    check("fmi2DoStep", do_step(c, time, STEP, 1))?;
-                    let mut values = [0.0; 12];
-                    check(
-                        "fmi2GetReal",
-                        get_real(
-                            c,
-                            references.as_ptr(),
-                            references.len(),
-                            values.as_mut_ptr(),
-                        ),
-                    )?;
-                    samples.push(values);
-                }
-                check("fmi2Terminate", terminate(c))?;
-                Ok(samples)
-            })();
-            free(c);
+            )
+        };
+        if component.is_null() {
+            return Err("fmi2Instantiate failed".into());
+        }
+        Ok(Instance {
+            f: self.functions,
+            component,
+            _callbacks: callbacks,
+            _binary: std::marker::PhantomData,
+        })
+    }
+
+    /// Flies `maneuver` in `mode`; returns the Real outputs after every step.
+    pub fn fly(
+        &self,
+        resource_location: &str,
+        guid: &str,
+        mode: i32,
+        maneuver: &Maneuver,
+    ) -> Result<Vec<[f64; 12]>, String> {
+        let mut instance = self.instantiate(resource_location, guid)?;
+        instance.start(mode, maneuver)?;
+        let samples = (0..maneuver.steps())
+            .map(|step| instance.step(maneuver, step))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| format!("{e} in mode {mode}"))?;
+        instance.terminate()?;
+        Ok(samples)
+    }
+}
+
+/// One instance of the FMU, freed when dropped.
+pub struct Instance<'binary> {
+    f: Functions,
+    component: Component,
+    _callbacks: Box<Callbacks>,
+    _binary: std::marker::PhantomData<&'binary Binary>,
+}
+
+/// `status` as a result naming `what`.
+fn check(what: &str, status: Status) -> Result<(), String> {
+    if status == 0 {
+        Ok(())
+    } else {
+        Err(format!("{what} returned status {status}"))
+    }
+}
+
+impl Instance<'_> {
+    /// The raw component and functions, for calls the loader has no method for.
+    fn c(&self) -> Component {
+        self.component
+    }
+
+    /// fmi2SetReal of one value.
+    pub fn set_real(&mut self, vr: c_uint, value: f64) -> Status {
+        // SAFETY: one value reference and one value, valid for the call.
+        unsafe { (self.f.set_real)(self.c(), &vr, 1, &value) }
+    }
+
+    /// fmi2SetInteger of one value.
+    pub fn set_integer(&mut self, vr: c_uint, value: i32) -> Status {
+        // SAFETY: as for `set_real`.
+        unsafe { (self.f.set_integer)(self.c(), &vr, 1, &value) }
+    }
+
+    /// fmi2SetString of one value.
+    pub fn set_string(&mut self, vr: c_uint, value: &str) -> Status {
+        let text = CString::new(value).expect("no NUL");
+        let pointer = text.as_ptr();
+        // SAFETY: as for `set_real`; the string outlives the call.
+        unsafe { (self.f.set_string)(self.c(), &vr, 1, &pointer) }
+    }
+
+    /// fmi2DoStep from `time` over `h`.
+    pub fn do_step(&mut self, time: f64, h: f64) -> Status {
+        // SAFETY: the instance is live.
+        unsafe { (self.f.do_step)(self.c(), time, h, 1) }
+    }
+
+    /// fmi2SetupExperiment at 0, the parameters and start inputs of `maneuver` in `mode`,
+    /// initialization.
+    pub fn start(&mut self, mode: i32, maneuver: &Maneuver) -> Result<(), String> {
+        // SAFETY: the FMI 2.0 calling sequence on a live instance.
+        check("fmi2SetupExperiment", unsafe {
+            (self.f.setup)(self.c(), 0, 0.0, 0.0, 0, 0.0)
+        })?;
+        check("fmi2SetInteger(mode)", self.set_integer(MODE, mode))?;
+        check(
+            "fmi2SetReal(ship.speed)",
+            self.set_real(SHIP_SPEED, maneuver.speed),
+        )?;
+        check(
+            "fmi2SetReal(cablePayedOut)",
+            self.set_real(CABLE_PAYED_OUT, maneuver.cable),
+        )?;
+        check(
+            "fmi2SetReal(ship.heading)",
+            self.set_real(SHIP_HEADING, maneuver.heading(0.0)),
+        )?;
+        // SAFETY: as above.
+        check("fmi2EnterInitializationMode", unsafe {
+            (self.f.enter)(self.c())
+        })?;
+        // SAFETY: as above.
+        check("fmi2ExitInitializationMode", unsafe {
+            (self.f.exit)(self.c())
+        })
+    }
+
+    /// Step `step` of `maneuver` (its heading at the step's end, then fmi2DoStep); the Real
+    /// outputs after it.
+    pub fn step(&mut self, maneuver: &Maneuver, step: usize) -> Result<[f64; 12], String> {
+        let time = step as f64 * STEP;
+        check(
+            "fmi2SetReal(ship.heading)",
+            self.set_real(SHIP_HEADING, maneuver.heading(time + STEP)),
+        )?;
+        check("fmi2DoStep", self.do_step(time, STEP))?;
+        self.outputs()
+    }
+
+    /// The Real outputs.
+    pub fn outputs(&mut self) -> Result<[f64; 12], String> {
+        let references: Vec<c_uint> = OUTPUTS.iter().map(|output| output.0).collect();
+        let mut values = [0.0; 12];
+        // SAFETY: arrays of `references.len()` elements, valid for the call.
+        check("fmi2GetReal", unsafe {
+            (self.f.get_real)(
+                self.c(),
+                references.as_ptr(),
+                references.len(),
+                values.as_mut_ptr(),
+            )
+        })?;
+        Ok(values)
+    }
+
+    /// The instance's state, serialized (fmi2GetFMUstate, fmi2SerializeFMUstate,
+    /// fmi2FreeFMUstate).
+    pub fn serialized_state(&mut self) -> Result<Vec<u8>, String> {
+        let mut state: *mut c_void = std::ptr::null_mut();
+        // SAFETY: out-parameters valid for each call; the state is freed before returning.
+        unsafe {
+            check("fmi2GetFMUstate", (self.f.get_state)(self.c(), &mut state))?;
+            let mut size = 0usize;
+            let result = check(
+                "fmi2SerializedFMUstateSize",
+                (self.f.state_size)(self.c(), state, &mut size),
+            )
+            .and_then(|()| {
+                let mut bytes = vec![0u8; size];
+                check(
+                    "fmi2SerializeFMUstate",
+                    (self.f.serialize)(self.c(), state, bytes.as_mut_ptr().cast(), size),
+                )
+                .map(|()| bytes)
+            });
+            check(
+                "fmi2FreeFMUstate",
+                (self.f.free_state)(self.c(), &mut state),
+            )?;
             result
         }
     }
+
+    /// Continues from `bytes` (fmi2DeSerializeFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate);
+    /// the status of the first call that fails, as an error with the call's name.
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let mut state: *mut c_void = std::ptr::null_mut();
+        // SAFETY: `bytes` is valid for the call; the state is freed before returning.
+        unsafe {
+            check(
+                "fmi2DeSerializeFMUstate",
+                (self.f.deserialize)(self.c(), bytes.as_ptr().cast(), bytes.len(), &mut state),
+            )?;
+            let result = check("fmi2SetFMUstate", (self.f.set_state)(self.c(), state));
+            check(
+                "fmi2FreeFMUstate",
+                (self.f.free_state)(self.c(), &mut state),
+            )?;
+            result
+        }
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> Result<(), String> {
+        // SAFETY: the instance is live.
+        check("fmi2Terminate", unsafe { (self.f.terminate)(self.c()) })
+    }
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        // SAFETY: the instance was returned by fmi2Instantiate and is freed once, here.
+        unsafe { (self.f.free)(self.component) }
+    }
+}
+
+/// Each of `runs` (mode, maneuver) flown in its own instance on its own thread, all at once.
+pub fn fly_in_parallel(
+    binary: &Binary,
+    resource_location: &str,
+    guid: &str,
+    runs: &[(i32, Maneuver)],
+) -> Vec<Result<Vec<[f64; 12]>, String>> {
+    std::thread::scope(|scope| {
+        let threads: Vec<_> = runs
+            .iter()
+            .map(|(mode, maneuver)| {
+                scope.spawn(move || binary.fly(resource_location, guid, *mode, maneuver))
+            })
+            .collect();
+        threads
+            .into_iter()
+            .map(|thread| {
+                thread
+                    .join()
+                    .unwrap_or_else(|_| Err("the thread panicked".into()))
+            })
+            .collect()
+    })
 }
 
 /// One line of the loader's output: mode, step and the outputs, each number in Rust's
@@ -239,6 +500,31 @@ impl Binary {
 pub fn format_sample(mode: i32, step: usize, values: &[f64; 12]) -> String {
     let numbers: Vec<String> = values.iter().map(|value| format!("{value:?}")).collect();
     format!("{mode} {step} {}", numbers.join(" "))
+}
+
+/// Every sample of a loader's output, by mode in the order of [`MODES`], each mode's steps
+/// consecutive from whichever it starts at (the FMU's log lines skipped).
+pub fn parse_samples(output: &str) -> Result<Vec<(i32, Vec<[f64; 12]>)>, String> {
+    let mut by_mode: Vec<(i32, Option<usize>, Vec<[f64; 12]>)> = MODES
+        .iter()
+        .map(|&(mode, _)| (mode, None, Vec::new()))
+        .collect();
+    for line in output.lines().filter(|line| !line.starts_with(LOG_PREFIX)) {
+        let (mode, step, values) = parse_sample(line)?;
+        let (_, last, samples) = by_mode
+            .iter_mut()
+            .find(|(m, _, _)| *m == mode)
+            .ok_or_else(|| format!("unknown mode in {line:?}"))?;
+        if last.is_some_and(|last| step != last + 1) {
+            return Err(format!("step {step} out of order in {line:?}"));
+        }
+        *last = Some(step);
+        samples.push(values);
+    }
+    Ok(by_mode
+        .into_iter()
+        .map(|(mode, _, samples)| (mode, samples))
+        .collect())
 }
 
 /// Reads a line written by [`format_sample`].
@@ -289,8 +575,10 @@ mod tests {
     #[test]
     fn maneuver_heading_is_continuous_and_ends_at_the_sum_of_the_legs() {
         // 60 s at 1 deg/s, then 40 s at -0.5 deg/s: 40 deg to starboard.
-        assert!((heading(1000.0).to_degrees() - 40.0).abs() < 1e-12);
-        assert_eq!(heading(20.0), 0.0);
-        assert!((heading(80.0).to_degrees() - 60.0).abs() < 1e-12);
+        let trial = Maneuver::trial();
+        assert!((trial.heading(1000.0).to_degrees() - 40.0).abs() < 1e-12);
+        assert_eq!(trial.heading(20.0), 0.0);
+        assert!((trial.heading(80.0).to_degrees() - 60.0).abs() < 1e-12);
+        assert_eq!(trial.steps(), 750);
     }
 }

@@ -6,15 +6,18 @@
 //! Needs the packaged FMUs (`cargo xtask fmu`) and, for the Wine test, the Windows target,
 //! MinGW-w64 and Wine (`cargo xtask test` installs them).
 
+mod support;
+
 use std::collections::BTreeSet;
 use std::io::Read;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use abi_loader::{Binary, MODES, OUTPUTS, parse_sample};
+use abi_loader::{Binary, MODES, Maneuver, OUTPUTS, parse_samples};
 use object::Object;
 use object::read::elf::ElfFile64;
+use support::{
+    FMI2_FMU, Unpacked, largest_differences, output_within, target_dir, windows_path, wine_loader,
+};
 
 /// The 34 functions of an FMI 2.0 Co-Simulation FMU (FMI 2.0 Secs. 2.1 and 4.2).
 const FMI2_FUNCTIONS: [&str; 34] = [
@@ -134,8 +137,7 @@ const FMI3_FUNCTIONS: [&str; 75] = [
     "fmi3ActivateModelPartition",
 ];
 
-/// The FMI 2.0 FMU and its binaries.
-const FMI2_FMU: &str = "fmu/TowedSystem.fmu";
+/// The FMI 2.0 FMU's binaries.
 const FMI2_BINARIES: [&str; 2] = [
     "binaries/linux64/TowedSystem.so",
     "binaries/win64/TowedSystem.dll",
@@ -149,16 +151,6 @@ const FMI3_BINARIES: [&str; 2] = [
 
 /// The oldest glibc the linux64 binary must load on (RHEL 7; the build targets it).
 const OLDEST_GLIBC: (u32, u32) = (2, 17);
-
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join("target"))
-}
 
 /// The entry `name` of the packaged FMU `fmu` (relative to the target directory).
 fn fmu_entry(fmu: &str, name: &str) -> Vec<u8> {
@@ -176,23 +168,6 @@ fn fmu_entry(fmu: &str, name: &str) -> Vec<u8> {
     let mut bytes = Vec::new();
     entry.read_to_end(&mut bytes).expect("readable entry");
     bytes
-}
-
-/// The packaged FMU unpacked into a directory of its own (named for `purpose`).
-fn unpacked_fmu(purpose: &str) -> PathBuf {
-    let dir = target_dir()
-        .join("abi-loader-tests")
-        .join(format!("{purpose}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("create the unpack directory");
-    let path = target_dir().join(FMI2_FMU);
-    let file = std::fs::File::open(&path)
-        .unwrap_or_else(|e| panic!("{}: {e}; run `cargo xtask fmu` first", path.display()));
-    zip::ZipArchive::new(file)
-        .expect("the FMU is a zip archive")
-        .extract(&dir)
-        .expect("unpack the FMU");
-    dir
 }
 
 /// The names `bytes` (a shared library) exports; asserts that it keeps no symbol table.
@@ -311,158 +286,37 @@ fn assert_imports_only_windows_system_dlls(entry: &str, bytes: &[u8]) {
     }
 }
 
-/// Runs `command` to its end within `limit`, killing it past that; its standard output.
-fn output_within(command: &mut Command, limit: Duration) -> String {
-    let shown = format!("{command:?}");
-    let mut child = command
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap_or_else(|e| panic!("cannot start {shown}: {e}"));
-    let started = Instant::now();
-    let mut stdout = child.stdout.take().expect("piped");
-    let reader = std::thread::spawn(move || {
-        let mut text = String::new();
-        stdout.read_to_string(&mut text).map(|_| text)
-    });
-    let mut stderr = child.stderr.take().expect("piped");
-    let error_reader = std::thread::spawn(move || {
-        let mut text = String::new();
-        let _ = stderr.read_to_string(&mut text);
-        text
-    });
-    let status = loop {
-        if let Some(status) = child.try_wait().expect("wait") {
-            break status;
-        }
-        if started.elapsed() > limit {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("{shown} took more than {} s", limit.as_secs());
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    };
-    let text = reader.join().expect("reader").expect("UTF-8 output");
-    let errors = error_reader.join().expect("reader");
-    assert!(status.success(), "{shown} failed ({status}):\n{errors}");
-    text
-}
-
-/// The Windows build of the loader (built here, in a target directory of its own, so that the
-/// outer `cargo test` holding this one's lock does not block it).
-fn windows_loader() -> PathBuf {
-    let target = "x86_64-pc-windows-gnu";
-    let target_dir = target_dir().join("abi-loader-win64");
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    output_within(
-        Command::new(cargo)
-            .current_dir(workspace())
-            .args([
-                "build",
-                "--quiet",
-                "--package",
-                "abi-loader",
-                "--bin",
-                "abi-loader",
-            ])
-            .arg(format!("--target={target}"))
-            .arg("--target-dir")
-            .arg(&target_dir),
-        Duration::from_secs(600),
-    );
-    target_dir.join(target).join("debug/abi-loader.exe")
-}
-
-/// Wine's loader: `wine64` on the path, or where Debian's wine64 package puts it.
-fn wine() -> PathBuf {
-    let on_path = std::env::var_os("PATH").and_then(|paths| {
-        std::env::split_paths(&paths)
-            .map(|dir| dir.join("wine64"))
-            .find(|path| path.exists())
-    });
-    on_path
-        .or_else(|| Some(PathBuf::from("/usr/lib/wine/wine64")).filter(|path| path.exists()))
-        .expect("wine64 is missing: install Debian's wine64 (`cargo xtask test` does)")
-}
-
-/// `path` as Wine's drive Z: (the Unix root) names it.
-fn windows_path(path: &Path) -> String {
-    let absolute = std::fs::canonicalize(path).expect("existing path");
-    format!("Z:{}", absolute.display()).replace('/', "\\")
-}
-
 #[test]
 fn win64_binary_under_wine_gives_the_linux64_outputs_in_every_mode() {
-    let fmu = unpacked_fmu("wine");
+    let fmu = Unpacked::new("wine");
     let guid = towsim::fmi::model_description::guid();
-    let resources = std::fs::canonicalize(fmu.join("resources")).expect("resources");
+    let maneuver = Maneuver::trial();
 
     // linux64, natively, in this process.
-    let linux = Binary::load(&fmu.join("binaries/linux64/TowedSystem.so")).expect("load linux64");
-    let location = format!("file://{}", resources.display());
+    let linux = Binary::load(&fmu.linux64()).expect("load linux64");
     let native: Vec<(i32, Vec<[f64; 12]>)> = MODES
         .iter()
         .map(|&(mode, _)| {
-            (
-                mode,
-                linux.fly(&location, guid, mode).expect("linux64 flies"),
-            )
+            let samples = linux.fly(&fmu.location(), guid, mode, &maneuver);
+            (mode, samples.expect("linux64 flies"))
         })
         .collect();
 
-    // win64, under Wine, with the stand-in for bcryptprimitives.dll next to the loader.
-    let run_dir = fmu.join("wine-run");
-    std::fs::create_dir_all(&run_dir).expect("run directory");
-    std::fs::copy(windows_loader(), run_dir.join("abi-loader.exe")).expect("copy the loader");
-    output_within(
-        Command::new("x86_64-w64-mingw32-gcc")
-            .args(["-shared", "-O2", "-o"])
-            .arg(run_dir.join("bcryptprimitives.dll"))
-            .arg(workspace().join("tests/abi-loader/wine/bcryptprimitives.c"))
-            .arg("-ladvapi32"),
-        Duration::from_secs(120),
-    );
+    // win64, under Wine.
     let started = Instant::now();
     let output = output_within(
-        Command::new(wine())
-            .env("WINEPREFIX", target_dir().join("wine-prefix"))
-            .env("WINEDEBUG", "-all")
-            // No Mono or Gecko for a console program: the prefix is made without asking.
-            .env("WINEDLLOVERRIDES", "mscoree,mshtml=")
-            .env_remove("DISPLAY")
-            .arg(run_dir.join("abi-loader.exe"))
-            .arg(windows_path(&fmu.join("binaries/win64/TowedSystem.dll")))
-            .arg(format!(
-                "file:///{}",
-                windows_path(&resources).replace('\\', "/")
-            ))
+        wine_loader(&fmu.dir.join("wine-run"))
+            .arg(windows_path(&fmu.win64()))
+            .arg(fmu.windows_location())
             .arg(guid),
         Duration::from_secs(600),
     );
     println!("win64 under Wine: {:.1} s", started.elapsed().as_secs_f64());
-    let mut wine: Vec<(i32, Vec<[f64; 12]>)> =
-        MODES.iter().map(|&(m, _)| (m, Vec::new())).collect();
-    for line in output.lines() {
-        let (mode, step, values) = parse_sample(line).expect("a sample line");
-        let samples = &mut wine
-            .iter_mut()
-            .find(|(m, _)| *m == mode)
-            .expect("a known mode")
-            .1;
-        assert_eq!(step, samples.len(), "steps in order");
-        samples.push(values);
-    }
+    let wine = parse_samples(&output).expect("the loader's samples");
 
     for ((mode, linux), (_, windows)) in native.iter().zip(&wine) {
         let name = MODES.iter().find(|(m, _)| m == mode).expect("mode").1;
-        assert_eq!(windows.len(), linux.len(), "{name}: steps");
-        let mut worst = vec![0.0_f64; OUTPUTS.len()];
-        for (l, w) in linux.iter().zip(windows) {
-            for (index, (a, b)) in l.iter().zip(w).enumerate() {
-                let scale = a.abs().max(1.0);
-                worst[index] = worst[index].max((a - b).abs() / scale);
-            }
-        }
+        let worst = largest_differences(linux, windows);
         // The two builds call different libm implementations (glibc's, MinGW's msvcrt), whose
         // last-bit differences the dynamic model's integration carries along: measured at
         // 8e-15 deg (fast), 2e-13 deg (accurate) and 7e-12 deg (dynamic) over this maneuver.
@@ -479,6 +333,5 @@ fn win64_binary_under_wine_gives_the_linux64_outputs_in_every_mode() {
             );
         }
     }
-    // Kept only when the test fails, for a look at what ran.
-    let _ = std::fs::remove_dir_all(&fmu);
+    fmu.remove();
 }
