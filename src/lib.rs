@@ -8,7 +8,9 @@
 //! is the thin shell that exports it.
 
 pub mod body;
+#[cfg(feature = "tools")]
 pub mod calibration;
+#[cfg(feature = "tools")]
 pub mod chart;
 pub mod corrections;
 pub mod digest;

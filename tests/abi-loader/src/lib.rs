@@ -165,6 +165,7 @@ type Setup = unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Sta
 type Call = unsafe extern "C" fn(Component) -> Status;
 type SetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> Status;
 type SetInteger = unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> Status;
+type SetBoolean = SetInteger;
 type SetString =
     unsafe extern "C" fn(Component, *const c_uint, usize, *const *const c_char) -> Status;
 type GetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> Status;
@@ -188,6 +189,7 @@ struct Functions {
     terminate: Call,
     set_real: SetReal,
     set_integer: SetInteger,
+    set_boolean: SetBoolean,
     set_string: SetString,
     get_real: GetReal,
     do_step: DoStep,
@@ -230,6 +232,7 @@ impl Binary {
             terminate: function(&library, "fmi2Terminate")?,
             set_real: function(&library, "fmi2SetReal")?,
             set_integer: function(&library, "fmi2SetInteger")?,
+            set_boolean: function(&library, "fmi2SetBoolean")?,
             set_string: function(&library, "fmi2SetString")?,
             get_real: function(&library, "fmi2GetReal")?,
             do_step: function(&library, "fmi2DoStep")?,
@@ -247,9 +250,15 @@ impl Binary {
         })
     }
 
-    /// A new instance (fmi2Instantiate, Co-Simulation, the loader's logger).
-    pub fn instantiate(&self, resource_location: &str, guid: &str) -> Result<Instance<'_>, String> {
-        let name = CString::new("abi-loader").expect("no NUL");
+    /// Instantiates the FMU as a Co-Simulation slave named `name` (debug logging off), set up to
+    /// start at time 0 with no stop time.
+    pub fn instantiate(
+        &self,
+        name: &str,
+        resource_location: &str,
+        guid: &str,
+    ) -> Result<Instance<'_>, String> {
+        let name = CString::new(name).map_err(|e| e.to_string())?;
         let guid = CString::new(guid).map_err(|e| e.to_string())?;
         let resources = CString::new(resource_location).map_err(|e| e.to_string())?;
         let callbacks = Box::new(Callbacks {
@@ -259,8 +268,8 @@ impl Binary {
             step_finished: std::ptr::null(),
             component_environment: std::ptr::null_mut(),
         });
-        // SAFETY: valid NUL-terminated strings and callbacks; the callbacks are kept (boxed,
-        // so at a fixed address) as long as the instance.
+        // SAFETY: valid NUL-terminated strings; the callbacks are boxed and kept by the
+        // instance, so they outlive the component.
         let component = unsafe {
             (self.functions.instantiate)(
                 name.as_ptr(),
@@ -273,14 +282,19 @@ impl Binary {
             )
         };
         if component.is_null() {
-            return Err("fmi2Instantiate failed".into());
+            return Err(format!("fmi2Instantiate({name:?}) failed"));
         }
-        Ok(Instance {
-            f: self.functions,
+        let instance = Instance {
+            functions: self.functions,
             component,
             _callbacks: callbacks,
             _binary: std::marker::PhantomData,
-        })
+        };
+        // SAFETY: a live component.
+        check("fmi2SetupExperiment", unsafe {
+            (instance.functions.setup)(component, 0, 0.0, 0.0, 0, 0.0)
+        })?;
+        Ok(instance)
     }
 
     /// Flies `maneuver` in `mode`; returns the Real outputs after every step.
@@ -291,20 +305,26 @@ impl Binary {
         mode: i32,
         maneuver: &Maneuver,
     ) -> Result<Vec<[f64; 12]>, String> {
-        let mut instance = self.instantiate(resource_location, guid)?;
-        instance.start(mode, maneuver)?;
-        let samples = (0..maneuver.steps())
-            .map(|step| instance.step(maneuver, step))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| format!("{e} in mode {mode}"))?;
-        instance.terminate()?;
-        Ok(samples)
+        let in_mode = |error: String| format!("{error} in mode {mode}");
+        let instance = self
+            .instantiate("abi-loader", resource_location, guid)
+            .map_err(in_mode)?;
+        let flight = || -> Result<Vec<[f64; 12]>, String> {
+            instance.start(mode, maneuver)?;
+            let samples = (0..maneuver.steps())
+                .map(|step| instance.step(maneuver, step))
+                .collect::<Result<Vec<_>, _>>()?;
+            instance.terminate()?;
+            Ok(samples)
+        };
+        flight().map_err(in_mode)
     }
 }
 
-/// One instance of the FMU, freed when dropped.
+/// One Co-Simulation instance of the FMU, freed when dropped. Every call returns an error
+/// naming the function and status unless the FMU answers fmi2OK.
 pub struct Instance<'binary> {
-    f: Functions,
+    functions: Functions,
     component: Component,
     _callbacks: Box<Callbacks>,
     _binary: std::marker::PhantomData<&'binary Binary>,
@@ -320,118 +340,134 @@ fn check(what: &str, status: Status) -> Result<(), String> {
 }
 
 impl Instance<'_> {
-    /// The raw component and functions, for calls the loader has no method for.
-    fn c(&self) -> Component {
-        self.component
+    /// `fmi2SetReal` of one variable.
+    pub fn set_real(&self, reference: c_uint, value: f64) -> Result<(), String> {
+        // SAFETY: a live component, one reference and one value.
+        let status = unsafe { (self.functions.set_real)(self.component, &reference, 1, &value) };
+        check(&format!("fmi2SetReal({reference})"), status)
     }
 
-    /// fmi2SetReal of one value.
-    pub fn set_real(&mut self, vr: c_uint, value: f64) -> Status {
-        // SAFETY: one value reference and one value, valid for the call.
-        unsafe { (self.f.set_real)(self.c(), &vr, 1, &value) }
+    /// `fmi2SetInteger` of one variable.
+    pub fn set_integer(&self, reference: c_uint, value: i32) -> Result<(), String> {
+        // SAFETY: a live component, one reference and one value.
+        let status = unsafe { (self.functions.set_integer)(self.component, &reference, 1, &value) };
+        check(&format!("fmi2SetInteger({reference})"), status)
     }
 
-    /// fmi2SetInteger of one value.
-    pub fn set_integer(&mut self, vr: c_uint, value: i32) -> Status {
-        // SAFETY: as for `set_real`.
-        unsafe { (self.f.set_integer)(self.c(), &vr, 1, &value) }
+    /// `fmi2SetBoolean` of one variable.
+    pub fn set_boolean(&self, reference: c_uint, value: bool) -> Result<(), String> {
+        let value = c_int::from(value);
+        // SAFETY: a live component, one reference and one value.
+        let status = unsafe { (self.functions.set_boolean)(self.component, &reference, 1, &value) };
+        check(&format!("fmi2SetBoolean({reference})"), status)
     }
 
-    /// fmi2SetString of one value.
-    pub fn set_string(&mut self, vr: c_uint, value: &str) -> Status {
-        let text = CString::new(value).expect("no NUL");
-        let pointer = text.as_ptr();
-        // SAFETY: as for `set_real`; the string outlives the call.
-        unsafe { (self.f.set_string)(self.c(), &vr, 1, &pointer) }
-    }
-
-    /// fmi2DoStep from `time` over `h`.
-    pub fn do_step(&mut self, time: f64, h: f64) -> Status {
-        // SAFETY: the instance is live.
-        unsafe { (self.f.do_step)(self.c(), time, h, 1) }
-    }
-
-    /// fmi2SetupExperiment at 0, the parameters and start inputs of `maneuver` in `mode`,
-    /// initialization.
-    pub fn start(&mut self, mode: i32, maneuver: &Maneuver) -> Result<(), String> {
-        // SAFETY: the FMI 2.0 calling sequence on a live instance.
-        check("fmi2SetupExperiment", unsafe {
-            (self.f.setup)(self.c(), 0, 0.0, 0.0, 0, 0.0)
-        })?;
-        check("fmi2SetInteger(mode)", self.set_integer(MODE, mode))?;
-        check(
-            "fmi2SetReal(ship.speed)",
-            self.set_real(SHIP_SPEED, maneuver.speed),
-        )?;
-        check(
-            "fmi2SetReal(cablePayedOut)",
-            self.set_real(CABLE_PAYED_OUT, maneuver.cable),
-        )?;
-        check(
-            "fmi2SetReal(ship.heading)",
-            self.set_real(SHIP_HEADING, maneuver.heading(0.0)),
-        )?;
-        // SAFETY: as above.
-        check("fmi2EnterInitializationMode", unsafe {
-            (self.f.enter)(self.c())
-        })?;
-        // SAFETY: as above.
-        check("fmi2ExitInitializationMode", unsafe {
-            (self.f.exit)(self.c())
-        })
-    }
-
-    /// Step `step` of `maneuver` (its heading at the step's end, then fmi2DoStep); the Real
-    /// outputs after it.
-    pub fn step(&mut self, maneuver: &Maneuver, step: usize) -> Result<[f64; 12], String> {
-        let time = step as f64 * STEP;
-        check(
-            "fmi2SetReal(ship.heading)",
-            self.set_real(SHIP_HEADING, maneuver.heading(time + STEP)),
-        )?;
-        check("fmi2DoStep", self.do_step(time, STEP))?;
-        self.outputs()
-    }
-
-    /// The Real outputs.
-    pub fn outputs(&mut self) -> Result<[f64; 12], String> {
-        let references: Vec<c_uint> = OUTPUTS.iter().map(|output| output.0).collect();
-        let mut values = [0.0; 12];
-        // SAFETY: arrays of `references.len()` elements, valid for the call.
-        check("fmi2GetReal", unsafe {
-            (self.f.get_real)(
-                self.c(),
+    /// `fmi2GetReal` of `references` into `values` (of the same length).
+    pub fn get_reals(&self, references: &[c_uint], values: &mut [f64]) -> Result<(), String> {
+        assert_eq!(references.len(), values.len(), "one value per reference");
+        // SAFETY: a live component; both arrays hold `references.len()` elements.
+        let status = unsafe {
+            (self.functions.get_real)(
+                self.component,
                 references.as_ptr(),
                 references.len(),
                 values.as_mut_ptr(),
             )
-        })?;
+        };
+        check("fmi2GetReal", status)
+    }
+
+    /// `fmi2EnterInitializationMode` then `fmi2ExitInitializationMode`.
+    pub fn initialize(&self) -> Result<(), String> {
+        // SAFETY: a live component.
+        let status = unsafe { (self.functions.enter_initialization)(self.component) };
+        check("fmi2EnterInitializationMode", status)?;
+        // SAFETY: a live component.
+        let status = unsafe { (self.functions.exit_initialization)(self.component) };
+        check("fmi2ExitInitializationMode", status)
+    }
+
+    /// `fmi2DoStep` from `time` [s] over `step` [s].
+    pub fn do_step(&self, time: f64, step: f64) -> Result<(), String> {
+        // SAFETY: a live component.
+        let status = unsafe { (self.functions.do_step)(self.component, time, step, 1) };
+        check("fmi2DoStep", status)
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&self) -> Result<(), String> {
+        // SAFETY: a live component.
+        let status = unsafe { (self.functions.terminate)(self.component) };
+        check("fmi2Terminate", status)
+    }
+
+    /// `fmi2SetString` of one variable.
+    pub fn set_string(&self, reference: c_uint, value: &str) -> Result<(), String> {
+        let text = CString::new(value).map_err(|e| e.to_string())?;
+        let pointer = text.as_ptr();
+        // SAFETY: a live component, one reference and one string that outlives the call.
+        let status =
+            unsafe { (self.functions.set_string)(self.component, &reference, 1, &pointer) };
+        check(&format!("fmi2SetString({reference})"), status)
+    }
+
+    /// The mode, the start inputs of `maneuver`, then initialization.
+    pub fn start(&self, mode: i32, maneuver: &Maneuver) -> Result<(), String> {
+        self.set_integer(MODE, mode)?;
+        self.set_real(SHIP_SPEED, maneuver.speed)?;
+        self.set_real(CABLE_PAYED_OUT, maneuver.cable)?;
+        self.set_real(SHIP_HEADING, maneuver.heading(0.0))?;
+        self.initialize()
+    }
+
+    /// Step `step` of `maneuver` (its heading at the step's end, then fmi2DoStep); the Real
+    /// outputs after it.
+    pub fn step(&self, maneuver: &Maneuver, step: usize) -> Result<[f64; 12], String> {
+        let time = step as f64 * STEP;
+        self.set_real(SHIP_HEADING, maneuver.heading(time + STEP))?;
+        self.do_step(time, STEP)?;
+        self.outputs()
+    }
+
+    /// The Real outputs of [`OUTPUTS`].
+    pub fn outputs(&self) -> Result<[f64; 12], String> {
+        let references = OUTPUTS.map(|output| output.0);
+        let mut values = [0.0; 12];
+        self.get_reals(&references, &mut values)?;
         Ok(values)
     }
 
     /// The instance's state, serialized (fmi2GetFMUstate, fmi2SerializeFMUstate,
     /// fmi2FreeFMUstate).
-    pub fn serialized_state(&mut self) -> Result<Vec<u8>, String> {
+    pub fn serialized_state(&self) -> Result<Vec<u8>, String> {
         let mut state: *mut c_void = std::ptr::null_mut();
         // SAFETY: out-parameters valid for each call; the state is freed before returning.
         unsafe {
-            check("fmi2GetFMUstate", (self.f.get_state)(self.c(), &mut state))?;
+            check(
+                "fmi2GetFMUstate",
+                (self.functions.get_state)(self.component, &mut state),
+            )?;
             let mut size = 0usize;
             let result = check(
                 "fmi2SerializedFMUstateSize",
-                (self.f.state_size)(self.c(), state, &mut size),
+                (self.functions.state_size)(self.component, state, &mut size),
             )
             .and_then(|()| {
                 let mut bytes = vec![0u8; size];
                 check(
                     "fmi2SerializeFMUstate",
-                    (self.f.serialize)(self.c(), state, bytes.as_mut_ptr().cast(), size),
+                    (self.functions.serialize)(
+                        self.component,
+                        state,
+                        bytes.as_mut_ptr().cast(),
+                        size,
+                    ),
                 )
                 .map(|()| bytes)
             });
             check(
                 "fmi2FreeFMUstate",
-                (self.f.free_state)(self.c(), &mut state),
+                (self.functions.free_state)(self.component, &mut state),
             )?;
             result
         }
@@ -439,34 +475,36 @@ impl Instance<'_> {
 
     /// Continues from `bytes` (fmi2DeSerializeFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate);
     /// the status of the first call that fails, as an error with the call's name.
-    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
+    pub fn restore(&self, bytes: &[u8]) -> Result<(), String> {
         let mut state: *mut c_void = std::ptr::null_mut();
         // SAFETY: `bytes` is valid for the call; the state is freed before returning.
         unsafe {
             check(
                 "fmi2DeSerializeFMUstate",
-                (self.f.deserialize)(self.c(), bytes.as_ptr().cast(), bytes.len(), &mut state),
+                (self.functions.deserialize)(
+                    self.component,
+                    bytes.as_ptr().cast(),
+                    bytes.len(),
+                    &mut state,
+                ),
             )?;
-            let result = check("fmi2SetFMUstate", (self.f.set_state)(self.c(), state));
+            let result = check(
+                "fmi2SetFMUstate",
+                (self.functions.set_state)(self.component, state),
+            );
             check(
                 "fmi2FreeFMUstate",
-                (self.f.free_state)(self.c(), &mut state),
+                (self.functions.free_state)(self.component, &mut state),
             )?;
             result
         }
-    }
-
-    /// fmi2Terminate.
-    pub fn terminate(&mut self) -> Result<(), String> {
-        // SAFETY: the instance is live.
-        check("fmi2Terminate", unsafe { (self.f.terminate)(self.c()) })
     }
 }
 
 impl Drop for Instance<'_> {
     fn drop(&mut self) {
-        // SAFETY: the instance was returned by fmi2Instantiate and is freed once, here.
-        unsafe { (self.f.free)(self.component) }
+        // SAFETY: the component is live and freed once, here.
+        unsafe { (self.functions.free)(self.component) }
     }
 }
 

@@ -48,7 +48,7 @@ fn run(binary: &Binary, task: &Task, location: &str, guid: &str) -> Result<(), S
     let mut out = std::io::stdout().lock();
     let state_file = |dir: &Path, mode: i32| dir.join(format!("state-{mode}.bin"));
     for (mode, _) in MODES {
-        let mut instance = binary.instantiate(location, guid)?;
+        let instance = binary.instantiate("abi-loader", location, guid)?;
         let first = match task {
             Task::Fly => {
                 instance.start(mode, &maneuver)?;
