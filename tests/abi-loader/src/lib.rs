@@ -66,7 +66,7 @@ impl Maneuver {
     /// 540 ft), turn rates and leg lengths, so that parallel instances each fly their own.
     pub fn numbered(k: usize) -> Maneuver {
         let x = k as f64;
-        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = if k.is_multiple_of(2) { 1.0 } else { -1.0 };
         Maneuver {
             legs: vec![
                 (10.0 + 2.0 * x, 0.0),
@@ -380,10 +380,10 @@ impl Instance<'_> {
     /// `fmi2EnterInitializationMode` then `fmi2ExitInitializationMode`.
     pub fn initialize(&self) -> Result<(), String> {
         // SAFETY: a live component.
-        let status = unsafe { (self.functions.enter_initialization)(self.component) };
+        let status = unsafe { (self.functions.enter)(self.component) };
         check("fmi2EnterInitializationMode", status)?;
         // SAFETY: a live component.
-        let status = unsafe { (self.functions.exit_initialization)(self.component) };
+        let status = unsafe { (self.functions.exit)(self.component) };
         check("fmi2ExitInitializationMode", status)
     }
 
@@ -540,9 +540,12 @@ pub fn format_sample(mode: i32, step: usize, values: &[f64; 12]) -> String {
     format!("{mode} {step} {}", numbers.join(" "))
 }
 
+/// Each mode's samples, in the order of [`MODES`].
+pub type SamplesByMode = Vec<(i32, Vec<[f64; 12]>)>;
+
 /// Every sample of a loader's output, by mode in the order of [`MODES`], each mode's steps
 /// consecutive from whichever it starts at (the FMU's log lines skipped).
-pub fn parse_samples(output: &str) -> Result<Vec<(i32, Vec<[f64; 12]>)>, String> {
+pub fn parse_samples(output: &str) -> Result<SamplesByMode, String> {
     let mut by_mode: Vec<(i32, Option<usize>, Vec<[f64; 12]>)> = MODES
         .iter()
         .map(|&(mode, _)| (mode, None, Vec::new()))

@@ -99,7 +99,7 @@ pub fn draw(runs: &[Run], path: &Path) -> Result<()> {
             .map(|(a, b)| (a.time, degrees(a.heading_difference - b.heading_difference)))
             .collect()
     };
-    let (low, high) = bounds(others.iter().flat_map(|run| errors(run)).map(|(_, e)| e));
+    let (low, high) = bounds(others.iter().flat_map(&errors).map(|(_, e)| e));
     let mut error = ChartBuilder::on(&bottom)
         .caption("Error against the dynamic model", caption)
         .margin(12)
