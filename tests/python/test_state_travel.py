@@ -12,25 +12,14 @@ from pathlib import Path
 
 import pytest
 
-from conftest import MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST
+from conftest import MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST, OUTPUTS, STEP
 
 # A turn entry steered by ship.heading: 20 s straight, then 0.8 deg/s; the state is saved 40 s
 # in and the continuation flown for 30 s.
-SAVE_STEPS, CONTINUE_STEPS, STEP = 200, 150, 0.2
+SAVE_STEPS, CONTINUE_STEPS = 200, 150
 RATE = math.radians(0.8)
-OUTPUTS = [
-    "headingDifference",
-    "body.heading",
-    "turnRate",
-    "body.depth",
-    "body.trail",
-    "body.crossTrail",
-    "body.roll",
-    "body.pitch",
-    "body.yaw",
-    "body.speed",
-    "cable.towpointTension",
-]
+# Every Real output (the recorded outputs but `status`).
+REALS = [name for name in OUTPUTS if name != "status"]
 
 
 def heading(time):
@@ -65,7 +54,7 @@ def fly(slave, references, first, steps):
         time = step * STEP
         slave.setReal([references["ship.heading"]], [heading(time + STEP)])
         slave.doStep(currentCommunicationPoint=time, communicationStepSize=STEP)
-        values = slave.getReal([references[name] for name in OUTPUTS])
+        values = slave.getReal([references[name] for name in REALS])
         rows.append([value.hex() for value in values])
     return rows
 
