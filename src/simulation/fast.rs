@@ -32,6 +32,11 @@ pub struct FastModel<'a> {
     cable_payed_out: (f64, f64),
 }
 
+/// How far past an edge of the envelope, relative to the edge, an input is still taken as on
+/// it (clamped without a warning): rounding, not a user's choice, puts an input there (a turn
+/// rate differenced from headings at the edge's rate, a speed converted from knots).
+const EDGE_TOLERANCE: f64 = 1e-9;
+
 /// The inputs of one evaluation, clamped into the envelope.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Clamped {
@@ -90,7 +95,7 @@ impl<'a> FastModel<'a> {
         {
             let (low, high) = self.envelope(input);
             out[k] = inputs[k].clamp(low, high);
-            outside[k] = out[k] != inputs[k];
+            outside[k] = (inputs[k] - out[k]).abs() > EDGE_TOLERANCE * low.abs().max(high.abs());
         }
         Clamped {
             speed: out[0],
@@ -373,5 +378,33 @@ mod tests {
         let inside = fast.clamp(15.0 * KNOT, 0.0, 520.0 * FOOT);
         assert!(!inside.any());
         assert_eq!(inside.speed, 15.0 * KNOT);
+    }
+
+    #[test]
+    fn a_turn_rate_differenced_from_headings_at_the_envelopes_edge_is_on_the_edge_not_outside() {
+        // The ship turning at the envelope's turn rate, its rate differenced from the headings
+        // of 0.2 s steps as the heading source does: rounding puts some of those rates a few
+        // ulps past the edge, which is no excursion to warn of.
+        let metamodel = shipped();
+        let fast = FastModel::new(&metamodel, HeadingDifferenceModel::Table);
+        let edge = metamodel.envelope().turn_rate_deg_per_s.to_radians();
+        let heading = |time: f64| edge * time;
+        let rates: Vec<f64> = (0..900)
+            .map(|step| {
+                let time = step as f64 * 0.2;
+                crate::turn_rate::rate_from_headings(heading(time), heading(time + 0.2), 0.2)
+            })
+            .collect();
+        assert!(
+            rates.iter().any(|rate| *rate > edge),
+            "no rate past the edge"
+        );
+        for rate in rates {
+            let c = fast.clamp(15.0 * KNOT, rate, 520.0 * FOOT);
+            assert!(!c.any(), "{rate} rad/s flagged, edge {edge}");
+            assert!(c.turn_rate <= edge);
+        }
+        // A real excursion still is one.
+        assert!(fast.clamp(15.0 * KNOT, edge * 1.001, 520.0 * FOOT).outside[1]);
     }
 }

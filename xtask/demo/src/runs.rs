@@ -82,8 +82,7 @@ pub fn fly(
         .set_boolean(reference("turnFilter")?, configuration.turn_filter)
         .map_err(error)?;
     // The turn rate from `ship.yawRate` (code 2): the exact rate of each step, where rates
-    // differenced from headings sit a rounding error off it (1 deg/s, the edge of fast mode's
-    // envelope, would be clamped with a warning).
+    // differenced from headings sit a rounding error off it.
     instance
         .set_integer(reference("turnRateSource")?, 2)
         .map_err(error)?;
