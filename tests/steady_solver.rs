@@ -311,6 +311,27 @@ fn warm_start_from_a_nearby_condition_needs_fewer_trials_than_cold() {
 }
 
 #[test]
+fn a_tight_short_scope_turn_solves_cold_between_its_neighbours() {
+    // 2 deg/s with 105 ft payed out: the trailing lines' matching once tried a tail at the
+    // turn's centre, where the drogue has no flow to stay taut, and the whole solve failed at
+    // 11.5 kn while 11 and 12 kn solved (seen drawing the default system's towing chart).
+    let at = |knots: f64| {
+        solve(&Condition {
+            ship_speed: knots * KNOT,
+            turn_rate: deg_per_s(2.0),
+            cable_payed_out: 105.0 * FOOT,
+        })
+    };
+    let (slower, middle, faster) = (at(11.0), at(11.5), at(12.0));
+    // The heading difference falls with speed in a steady turn at a given rate (the radius
+    // grows), and the tow-point tension rises.
+    assert!(slower.heading_difference > middle.heading_difference);
+    assert!(middle.heading_difference > faster.heading_difference);
+    assert!(slower.towpoint_tension < middle.towpoint_tension);
+    assert!(middle.towpoint_tension < faster.towpoint_tension);
+}
+
+#[test]
 fn bad_conditions_give_named_errors() {
     let solver = default_solver();
     let err = solver

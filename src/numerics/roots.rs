@@ -33,11 +33,15 @@ pub struct Root {
     pub slope: f64,
 }
 
+/// Most halvings of one step whose trial the function fails at.
+const MAX_RETREATS: usize = 8;
+
 /// Finds a root of `f` near `x0` and brackets it before Brent's method polishes it.
 ///
 /// The first trial is the Newton step with `slope_guess` (an estimate of f'); later trials are
 /// secant steps, and once two trials straddle the root Brent's method takes over; a trial that
-/// makes |f| grow turns the search round. All trials stay inside
+/// makes |f| grow turns the search round, and a step (Brent's too) to where `f` fails is halved
+/// back toward the last point (at most [`MAX_RETREATS`] times). All trials stay inside
 /// `[lower, upper]`. Brent's method then finds the root to `tolerance` in x. A secant step
 /// shorter than the tolerance ends the search at once (a warm start near the root).
 pub fn find_root<E>(
@@ -82,7 +86,8 @@ pub fn find_root<E>(
                 evaluations,
             });
         }
-        let fb = eval(b, &mut evaluations)?;
+        let fb;
+        (b, fb) = step_back_where_it_fails(&mut |x| eval(x, &mut evaluations), a, b)?;
         if fb.abs() < best_residual {
             best = b;
             best_residual = fb.abs();
@@ -146,6 +151,28 @@ pub fn find_root<E>(
             a - 2.0 * (b - a)
         };
         b = next.clamp(lower, upper);
+    }
+}
+
+/// `f` at `to`; where it fails (the model has no answer there) the step from `from`, which
+/// evaluated, was too far: halved back toward `from`, at most [`MAX_RETREATS`] times. The point
+/// taken and `f` there.
+fn step_back_where_it_fails<E>(
+    f: &mut impl FnMut(f64) -> Result<f64, RootError<E>>,
+    from: f64,
+    to: f64,
+) -> Result<(f64, f64), RootError<E>> {
+    let mut x = to;
+    let mut retreats = 0;
+    loop {
+        match f(x) {
+            Ok(value) => return Ok((x, value)),
+            Err(error) if retreats == MAX_RETREATS => return Err(error),
+            Err(_) => {
+                retreats += 1;
+                x = from + 0.5 * (x - from);
+            }
+        }
     }
 }
 
@@ -221,8 +248,10 @@ fn brent<E>(
         }
         a = b;
         fa = fb;
-        b += if d.abs() > tol { d } else { tol.copysign(m) };
-        fb = f(b)?;
+        let step = if d.abs() > tol { d } else { tol.copysign(m) };
+        (b, fb) = step_back_where_it_fails(f, a, a + step)?;
+        // A step shortened where `f` failed still lies inside the bracket.
+        d = b - a;
     }
     Err(RootError::NoConvergence {
         x: b,
@@ -263,6 +292,25 @@ mod tests {
         )
         .unwrap();
         assert!((root.x - 1.0).abs() < 1e-11);
+    }
+
+    #[test]
+    fn a_trial_where_the_function_fails_is_halved_back_until_it_evaluates() {
+        // f fails below 0.5 (the model has no answer there); the first Newton step from 3
+        // with a slope guess ten times too steep lands at -7.
+        let f = |x: f64| {
+            if x < 0.5 {
+                Err("no answer")
+            } else {
+                Ok(x - 1.0)
+            }
+        };
+        let root = find_root(f, 3.0, 0.2, -10.0, 10.0, 1e-12, 100).unwrap();
+        assert!((root.x - 1.0).abs() < 1e-11);
+        // Where every trial but the start fails, the function's error comes back.
+        let never = |x: f64| if x == 3.0 { Ok(2.0) } else { Err("no answer") };
+        let error = find_root(never, 3.0, 1.0, -10.0, 10.0, 1e-12, 100).unwrap_err();
+        assert_eq!(error, RootError::Function("no answer"));
     }
 
     #[test]

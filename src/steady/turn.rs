@@ -223,12 +223,17 @@ impl Model<'_> {
         };
         let rtp = geometry.towpoint_radius;
         let scope_h = warm.horizontal_scope;
-        // Tractrix estimate: the body runs inside on sqrt(Rtp^2 - L^2).
+        // Tractrix estimate: the body runs inside on sqrt(Rtp^2 - L^2), but no deeper than half
+        // the radius in: a line nearly as long as the radius would put the guess by the turn's
+        // centre, where the lines wrap inward, lose their flow and go slack (a branch of no
+        // steady tow), and the matching would start there.
         let tractrix_offset = |radius: f64, length: f64| {
+            let deepest = -0.5 * radius;
             if length < radius {
-                -length * length / (radius + (radius * radius - length * length).sqrt())
+                (-length * length / (radius + (radius * radius - length * length).sqrt()))
+                    .max(deepest)
             } else {
-                -0.5 * radius
+                deepest
             }
         };
         let mirror = if warm.turn_sign != 0.0 && warm.turn_sign != sign {
