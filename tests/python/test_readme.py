@@ -1,7 +1,8 @@
-"""The README's "Using the FMU" snippets run as written: each Python block of that section is run
-from a scratch directory laid out as the repository's root (its `target/` is the repository's,
-where `cargo xtask fmu` put the FMU), with this test's interpreter (the venv with fmpy and
-libcosimpy). The Rust snippet of the same section is a doctest of `tests/fmu-tests`."""
+"""The README's "Using the FMU" and "Towing with a ship model" snippets run as written: each Python
+block of those sections is run from a scratch directory laid out as the repository's root (its
+`target/` is the repository's, where `cargo xtask fmu` put the FMUs), with this test's
+interpreter (the venv with fmpy and libcosimpy). The Rust snippet of "Using the FMU" is a
+doctest of `tests/fmu-tests`."""
 
 import re
 import subprocess
@@ -12,12 +13,13 @@ import pytest
 from conftest import ROOT
 
 SECTION = "## Using the FMU"
+COUPLING_SECTION = "## Towing with a ship model"
 
 
-def python_snippets():
+def python_snippets(section=SECTION):
     text = (ROOT / "README.md").read_text()
-    start = text.index(SECTION)
-    end = text.find("\n## ", start + len(SECTION))
+    start = text.index(section)
+    end = text.find("\n## ", start + len(section))
     section = text[start : end if end >= 0 else len(text)]
     return re.findall(r"```python\n(.*?)```", section, flags=re.DOTALL)
 
@@ -54,3 +56,22 @@ def test_readme_libcosim_snippet_runs_and_the_body_swings_out_to_starboard(tmp_p
     assert found, result.stdout
     # About the steady turn's value at 0.5 deg/s (between the README's 7.2 at 0.25 and 28.0 at 1).
     assert 8.0 < float(found.group(1)) < 25.0
+
+
+def test_readme_coupling_snippet_runs_the_pair_in_libcosim_and_the_tow_slows_the_turn(tmp_path):
+    (snippet,) = python_snippets(COUPLING_SECTION)
+    result = run_snippet(snippet, tmp_path)
+    assert result.returncode == 0, result.stderr
+    found = re.search(
+        r"speed ([\d.]+) kn, turn rate ([\d.]+) deg/s, tow's yaw moment (-?\d+) kN m, "
+        r"heading difference ([\d.]+) deg",
+        result.stdout,
+    )
+    assert found, result.stdout
+    speed, rate, moment, dh = map(float, found.groups())
+    # The README's worked numbers (measured by tests/python/test_coupling.py's loop): 11.7 kn,
+    # 0.93 deg/s, about -570 kN m against the rudder, a starboard heading difference.
+    assert speed == pytest.approx(11.7, abs=0.1)
+    assert rate == pytest.approx(0.93, abs=0.01)
+    assert moment == pytest.approx(-570.0, abs=10.0)
+    assert 30.0 < dh < 45.0
