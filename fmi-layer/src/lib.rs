@@ -5,6 +5,7 @@
 //!
 //! - [`variables`]: the variable table's mechanics (the [`variables::Variable`] row, kinds,
 //!   units, coded choices, values, lookup by value reference);
+//! - [`units`]: the unit definitions the FMUs share (SI with knots, feet, degrees);
 //! - [`logger`]: the importer's logger with FMI's debug-logging categories;
 //! - [`fmi2`]: the FMI 2.0 calling sequence, the 34 C functions' bodies over any
 //!   [`fmi2::Fmi2Model`] and the macro that exports them, the `modelDescription.xml` writer;
@@ -31,6 +32,7 @@ pub mod quiet_panic;
 pub mod resource;
 pub mod saved_states;
 pub mod state_format;
+pub mod units;
 pub mod variables;
 pub mod xml;
 

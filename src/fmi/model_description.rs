@@ -13,8 +13,7 @@
 
 use super::MODEL_IDENTIFIER;
 use super::variables::{LOG_CATEGORIES, UNITS, VARIABLES, VarId};
-use fmi_layer::fmi2::model_description::{Description, guid_and_xml};
-use std::sync::LazyLock;
+use fmi_layer::fmi2::model_description::{Description, Generated};
 
 /// The guid's hash, shared with the FMI 3.0 instantiation token.
 pub(super) use fmi_layer::digest::guid_of;
@@ -41,20 +40,16 @@ fn description() -> Description<VarId> {
     }
 }
 
-/// The guid and the generated modelDescription.xml.
-fn generated() -> &'static (String, String) {
-    static GENERATED: LazyLock<(String, String)> = LazyLock::new(|| guid_and_xml(&description()));
-    &GENERATED
-}
+static GENERATED: Generated<VarId> = Generated::new(description);
 
 /// The generated modelDescription.xml.
 pub fn model_description() -> &'static str {
-    &generated().1
+    GENERATED.xml()
 }
 
-/// The guid in [`model_description`], which fmi2Instantiate checks.
+/// Its guid, which fmi2Instantiate checks.
 pub fn guid() -> &'static str {
-    &generated().0
+    GENERATED.guid()
 }
 
 #[cfg(test)]

@@ -10,7 +10,8 @@ use crate::simulation::parameters::HeadingDifferenceModel;
 use crate::simulation::parameters::defaults;
 use crate::simulation::{DriftAngleSource, Mode, OutputStatus, inputs};
 use crate::turn_rate::TurnRateSource;
-use crate::units::{FOOT, KNOT};
+use crate::units::FOOT;
+use fmi_layer::units::{METRES, METRES_PER_SECOND, RADIANS, RADIANS_PER_SECOND};
 
 /// Identifies a variable inside the crate; the discriminant is its position in [`VARIABLES`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -75,62 +76,12 @@ pub use fmi_layer::variables::{
 /// One scalar variable of the towed system.
 pub type Variable = fmi_layer::variables::Variable<VarId>;
 
-const DEGREES_PER_RADIAN: f64 = 180.0 / std::f64::consts::PI;
-
 /// Every unit the variables use.
 pub const UNITS: &[Unit] = &[
-    Unit {
-        name: "m/s",
-        kg: 0,
-        m: 1,
-        s: -1,
-        kelvin: 0,
-        rad: 0,
-        display: &[DisplayUnit {
-            name: "kn",
-            factor: 1.0 / KNOT,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-        kelvin: 0,
-        rad: 0,
-        display: &[DisplayUnit {
-            name: "ft",
-            factor: 1.0 / FOOT,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "rad",
-        kg: 0,
-        m: 0,
-        s: 0,
-        kelvin: 0,
-        rad: 1,
-        display: &[DisplayUnit {
-            name: "deg",
-            factor: DEGREES_PER_RADIAN,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "rad/s",
-        kg: 0,
-        m: 0,
-        s: -1,
-        kelvin: 0,
-        rad: 1,
-        display: &[DisplayUnit {
-            name: "deg/s",
-            factor: DEGREES_PER_RADIAN,
-            offset: 0.0,
-        }],
-    },
+    METRES_PER_SECOND,
+    METRES,
+    RADIANS,
+    RADIANS_PER_SECOND,
     Unit {
         name: "N",
         kg: 1,
@@ -897,6 +848,7 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::units::KNOT;
     use std::collections::HashSet;
 
     #[test]

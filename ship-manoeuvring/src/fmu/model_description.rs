@@ -9,9 +9,8 @@
 
 use super::MODEL_IDENTIFIER;
 use super::variables::{LOG_CATEGORIES, UNITS, VARIABLES, VarId};
-use fmi_layer::fmi2::model_description::{Description, guid_and_xml};
+use fmi_layer::fmi2::model_description::{Description, Generated};
 use fmi_layer::osp::{Group, group};
-use std::sync::LazyLock;
 
 /// Where the committed copies live, relative to the crate root.
 pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
@@ -35,19 +34,16 @@ fn description() -> Description<VarId> {
     }
 }
 
-fn generated() -> &'static (String, String) {
-    static GENERATED: LazyLock<(String, String)> = LazyLock::new(|| guid_and_xml(&description()));
-    &GENERATED
-}
+static GENERATED: Generated<VarId> = Generated::new(description);
 
 /// The generated modelDescription.xml.
 pub fn model_description() -> &'static str {
-    &generated().1
+    GENERATED.xml()
 }
 
 /// Its guid, which fmi2Instantiate checks.
 pub fn guid() -> &'static str {
-    &generated().0
+    GENERATED.guid()
 }
 
 /// The OSP-IS variable groups: the external force and its point (a tow's loads), the motion

@@ -8,6 +8,7 @@
 
 use crate::hull::KNOX;
 use crate::manoeuvring::{RUDDER_BIAS_DEG, RUDDER_FORCE_DERIVATIVE};
+use fmi_layer::units::{METRES, METRES_PER_SECOND, RADIANS, RADIANS_PER_SECOND};
 use fmi_layer::variables::{DisplayUnit, Start, Unit, ValueType, Variability, Variable as Row};
 
 /// Identifies a variable inside the crate; the discriminant is its position in [`VARIABLES`].
@@ -64,58 +65,10 @@ const DEGREES_PER_RADIAN: f64 = 180.0 / std::f64::consts::PI;
 
 /// Every unit the variables use.
 pub const UNITS: &[Unit] = &[
-    Unit {
-        name: "m/s",
-        kg: 0,
-        m: 1,
-        s: -1,
-        kelvin: 0,
-        rad: 0,
-        display: &[DisplayUnit {
-            name: "kn",
-            factor: 1.0 / KNOT,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-        kelvin: 0,
-        rad: 0,
-        display: &[DisplayUnit {
-            name: "ft",
-            factor: 1.0 / 0.3048,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "rad",
-        kg: 0,
-        m: 0,
-        s: 0,
-        kelvin: 0,
-        rad: 1,
-        display: &[DisplayUnit {
-            name: "deg",
-            factor: DEGREES_PER_RADIAN,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "rad/s",
-        kg: 0,
-        m: 0,
-        s: -1,
-        kelvin: 0,
-        rad: 1,
-        display: &[DisplayUnit {
-            name: "deg/s",
-            factor: DEGREES_PER_RADIAN,
-            offset: 0.0,
-        }],
-    },
+    METRES_PER_SECOND,
+    METRES,
+    RADIANS,
+    RADIANS_PER_SECOND,
     Unit {
         name: "N",
         kg: 1,
