@@ -430,9 +430,9 @@ mod tests {
         let mut sorted = names.clone();
         sorted.sort();
         assert_eq!(names.len(), 3);
-        for index in 0..zip.len() {
+        for (index, name) in sorted.iter().enumerate() {
             let file = zip.by_index(index).unwrap();
-            assert_eq!(file.name(), sorted[index]);
+            assert_eq!(file.name(), name);
             assert_eq!(file.last_modified(), Some(DateTime::default()));
             let expected = if file.name().starts_with("binaries/") {
                 0o755
