@@ -90,7 +90,8 @@ pub struct NonConvergence {
 /// Settings of the Newton iteration of [`Sdirk2`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NewtonSettings {
-    /// Converged when the largest velocity correction is below this [m/s, rad/s].
+    /// Converged when the largest velocity correction, or what the iteration's contraction
+    /// says is left after it, is below this [m/s, rad/s].
     pub tolerance: f64,
     /// Iterations with one factorisation before it is renewed [-].
     pub iterations_per_factorisation: usize,
@@ -308,7 +309,15 @@ impl Sdirk2 {
                 last = f64::INFINITY;
                 continue;
             }
-            if largest <= s.tolerance {
+            // The corrections of simplified Newton shrink by the contraction `theta` each
+            // iteration, so what is left after this one is about `theta / (1 - theta)` of it.
+            let theta = largest / last;
+            let left = if since_factorisation > 1 && theta < 1.0 {
+                largest * theta / (1.0 - theta)
+            } else {
+                largest
+            };
+            if left <= s.tolerance {
                 self.stage_state(rhs, gh, q0, k);
                 return Ok(());
             }
