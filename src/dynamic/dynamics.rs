@@ -47,6 +47,28 @@ struct NewtonScratch {
     system: ChainsAtHub,
     factors: ChainsAtHubFactors,
     arm_rhs: [Vec<Vector3<f64>>; 2],
+    /// Where the Newton matrix's own evaluation of the loads was made, while `cable`,
+    /// `trailing` and `body` still hold it: the scheme's next residual is usually there.
+    evaluated: EvaluatedAt,
+}
+
+/// The point `(t, q, v)` and winch of one evaluation of the loads, and the body's equations
+/// there (mass matrix [kg, kg m, kg m^2], generalised force [N, N m]).
+#[derive(Debug, Clone, Default)]
+struct EvaluatedAt {
+    /// Whether the scratch still holds this evaluation.
+    valid: bool,
+    t: f64,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    winch: Option<WinchInStep>,
+    body: (Matrix6<f64>, Vector6<f64>),
+}
+
+impl EvaluatedAt {
+    fn is_at(&self, t: f64, q: &[f64], v: &[f64], winch: Option<WinchInStep>) -> bool {
+        self.valid && self.t == t && self.winch == winch && self.q == q && self.v == v
+    }
 }
 
 /// Everything the right-hand side needs besides the state.
@@ -219,6 +241,7 @@ impl Dynamics {
     /// equations of motion, mass matrix and generalised force (with the chains' end nodes on
     /// it).
     fn evaluate(&mut self, t: f64, q: &[f64], v: &[f64]) -> (Matrix6<f64>, Vector6<f64>) {
+        self.scratch.evaluated.valid = false;
         self.set_top_length(t);
         let layout = self.layout();
         let b = layout.body();
@@ -339,21 +362,23 @@ impl Dynamics {
 
     /// Derivatives of the body's generalised force with respect to its own positions (tow
     /// point, rotation vector) and velocities, the free nodes held [N/m, N, N m/m, N m; N s/m,
-    /// ...]: central differences of [`Dynamics::body_force_moved`] (the body's own loads,
-    /// shared with the steady solver, and its end nodes), twelve columns.
+    /// ...]: forward differences of [`Dynamics::body_force_moved`] (the body's own loads,
+    /// shared with the steady solver, and its end nodes), twelve columns from thirteen
+    /// evaluations. The block only sets how fast Newton contracts, not where it converges:
+    /// forward differences (half the evaluations of central ones) leave the assembled
+    /// matrix within a few 1e-6 of the right-hand side's derivatives (`implicit_tests`).
     fn body_jacobian(&mut self, q: &[f64], v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
         let (mut d_q, mut d_v) = (Matrix6::zeros(), Matrix6::zeros());
         let steps = [1e-5, 1e-5, 1e-5, 1e-6, 1e-6, 1e-6];
+        let zero = Vector6::zeros();
+        let base = self.body_force_moved(q, v, &zero, &zero);
         for c in 0..6 {
             let mut e = Vector6::zeros();
             e[c] = steps[c];
-            let zero = Vector6::zeros();
-            let plus = self.body_force_moved(q, v, &e, &zero);
-            let minus = self.body_force_moved(q, v, &-e, &zero);
-            d_q.set_column(c, &((plus - minus) / (2.0 * steps[c])));
-            let plus = self.body_force_moved(q, v, &zero, &e);
-            let minus = self.body_force_moved(q, v, &zero, &-e);
-            d_v.set_column(c, &((plus - minus) / (2.0 * steps[c])));
+            let moved = self.body_force_moved(q, v, &e, &zero);
+            d_q.set_column(c, &((moved - base) / steps[c]));
+            let moved = self.body_force_moved(q, v, &zero, &e);
+            d_v.set_column(c, &((moved - base) / steps[c]));
         }
         (d_q, d_v)
     }
@@ -363,7 +388,8 @@ impl Dynamics {
     /// `-(c_v dG/dv + c_q dG/dq)` plus the mass matrix `M` (the implicit scheme's Newton matrix)
     /// into the scratch's block system.
     fn assemble_newton_matrix(&mut self, t: f64, q: &[f64], v: &[f64], c_v: f64, c_q: f64) {
-        let (m6, _) = self.evaluate(t, q, v);
+        let body = self.evaluate(t, q, v);
+        let m6 = body.0;
         let density = self.system.water.density;
         let layout = self.layout();
         let at = layout.attitude();
@@ -450,6 +476,16 @@ impl Dynamics {
 
         let (d_q, d_v) = self.body_jacobian(q, v);
         self.scratch.system.hub = m6 - d_v * c_v - d_q * c_q;
+        // The chains' loads in the scratch are still those at (t, q, v): keep where.
+        let at = &mut self.scratch.evaluated;
+        at.valid = true;
+        at.t = t;
+        at.q.clear();
+        at.q.extend_from_slice(q);
+        at.v.clear();
+        at.v.extend_from_slice(v);
+        at.winch = self.winch_in_step;
+        at.body = body;
     }
 }
 
@@ -501,7 +537,13 @@ impl ImplicitRightHandSide for Dynamics {
     }
 
     fn residual(&mut self, t: f64, q: &[f64], v: &[f64], a: &[f64], r: &mut [f64]) {
-        let (m6, rhs) = self.evaluate(t, q, v);
+        // Right after a factorisation the loads are usually where its evaluation left them.
+        let at = &self.scratch.evaluated;
+        let (m6, rhs) = if at.is_at(t, q, v, self.winch_in_step) {
+            at.body
+        } else {
+            self.evaluate(t, q, v)
+        };
         let layout = self.layout();
         let (cable, trailing) = (&self.scratch.cable, &self.scratch.trailing);
         for k in 1..self.cable.len() {
