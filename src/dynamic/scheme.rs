@@ -134,8 +134,12 @@ pub struct Sdirk2 {
     pub newton: NewtonSettings,
     /// Step length the current factorisation is for [s] (0: none).
     factorised_for: f64,
+    /// The last step's stage rates, each the guess of the same stage of the next step: the
+    /// stiff components' rates differ from stage to stage but repeat from step to step.
     k1: Vec<f64>,
     k2: Vec<f64>,
+    /// Whether `k2` holds the last step's second stage (else stage 2 starts from `k1`).
+    k2_known: bool,
     v1: Vec<f64>,
     base_v: Vec<f64>,
     base_dx: Vec<f64>,
@@ -165,6 +169,7 @@ impl Sdirk2 {
     pub fn forget(&mut self) {
         self.factorised_for = 0.0;
         self.k1.iter_mut().for_each(|k| *k = 0.0);
+        self.k2_known = false;
     }
 
     /// One step of length `h` [s] from time `t` [s]. On error `q` and `v` are unchanged.
@@ -184,6 +189,7 @@ impl Sdirk2 {
             self.factorised_for = 0.0;
             self.k1.clear();
             self.k1.resize(nv, 0.0);
+            self.k2_known = false;
         }
         if self.factorised_for != h {
             self.factorised_for = 0.0;
@@ -224,12 +230,13 @@ impl Sdirk2 {
             *bx = w * v1 + gh * *bv;
         }
         let mut k2 = std::mem::take(&mut self.k2);
-        k2.copy_from_slice(&self.k1);
+        if !self.k2_known {
+            k2.copy_from_slice(&self.k1);
+        }
         let result = self.stage(rhs, t + h, gh, q, &mut k2);
         self.k2 = k2;
+        self.k2_known = result.is_ok();
         result?;
-        // The predictor of the next step's first stage: this step's last velocity rate.
-        self.k1.copy_from_slice(&self.k2);
         q.copy_from_slice(&self.qs);
         v.copy_from_slice(&self.vs);
         rhs.project(q, v);
