@@ -50,6 +50,27 @@
         <Variable ref="current.direction" unit="rad"/>
       </AngularDisplacement>
     </Generic>
+    <Generic name="hydrophoneArray">
+      <LinearDisplacement name="array.head.position">
+        <Variable ref="array.head.trail" unit="m"/>
+        <Variable ref="array.head.crossTrail" unit="m"/>
+        <Variable ref="array.head.depth" unit="m"/>
+      </LinearDisplacement>
+      <LinearDisplacement name="array.tail.position">
+        <Variable ref="array.tail.trail" unit="m"/>
+        <Variable ref="array.tail.crossTrail" unit="m"/>
+        <Variable ref="array.tail.depth" unit="m"/>
+      </LinearDisplacement>
+      <AngularDisplacement name="array.heading">
+        <Variable ref="array.heading" unit="rad"/>
+      </AngularDisplacement>
+      <AngularDisplacement name="array.centreHeading">
+        <Variable ref="array.centreHeading" unit="rad"/>
+      </AngularDisplacement>
+      <AngularDisplacement name="array.headingDifference">
+        <Variable ref="array.headingDifference" unit="rad"/>
+      </AngularDisplacement>
+    </Generic>
     <Force name="towpoint.force">
       <Variable ref="towpoint.force.surge" unit="N"/>
       <Variable ref="towpoint.force.sway" unit="N"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TowedSystem" instantiationToken="{bf35d6ad-e398-0f82-474b-eaca1bd1dc24}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/fmi3/model_description.rs)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TowedSystem" instantiationToken="{56a552b9-554a-e6d2-5873-8fa4e85f212c}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/fmi3/model_description.rs)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -97,6 +97,15 @@
     <Float64 name="towpoint.position.x" valueReference="217" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: forward (negative: aft)" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
     <Float64 name="towpoint.position.y" valueReference="218" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: to starboard (0, on the centreline)" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
     <Float64 name="towpoint.position.z" valueReference="219" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: down (0: the model has no heights)" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
+    <Float64 name="array.heading" valueReference="220" description="heading of the hydrophone array&apos;s chord, from its tail to its head: ship.heading - array.headingDifference, not wrapped" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="array.centreHeading" valueReference="221" description="heading of the hydrophone array at its centre (its tangent half way along it, pointing forward), not wrapped" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="array.headingDifference" valueReference="222" description="ship heading minus array.heading (no sea-trial corrections); positive: the array points to port of the ship, as it lags in a starboard turn" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="array.head.depth" valueReference="223" description="depth of the array&apos;s forward end (head) below the surface" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
+    <Float64 name="array.tail.depth" valueReference="224" description="depth of the array&apos;s aft end (tail) below the surface" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
+    <Float64 name="array.head.trail" valueReference="225" description="the array&apos;s head: distance aft of the ship&apos;s tow point, ship axes" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
+    <Float64 name="array.head.crossTrail" valueReference="226" description="the array&apos;s head: distance to starboard of the ship&apos;s centreline, ship axes" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
+    <Float64 name="array.tail.trail" valueReference="227" description="the array&apos;s tail: distance aft of the ship&apos;s tow point, ship axes" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
+    <Float64 name="array.tail.crossTrail" valueReference="228" description="the array&apos;s tail: distance to starboard of the ship&apos;s centreline, ship axes" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
     <UInt64 name="cable.shapePoints" valueReference="300" description="number of points of cable.shape: its two ends and equally spaced points between" causality="structuralParameter" variability="fixed" initial="exact" min="2" max="10000" start="21"/>
     <Float64 name="cable.shape" valueReference="310" description="the faired cable&apos;s shape: points from the ship&apos;s tow point on the water surface (first) to the body&apos;s tow point (last), equally spaced along the cable, each (x aft, y to starboard, z down) in the axes of body.trail, body.crossTrail, body.depth; fast mode gives the straight chord (an approximation: the metamodel solves no line)" causality="output" variability="continuous" initial="calculated" declaredType="Length">
       <Dimension valueReference="300"/>
@@ -129,6 +138,15 @@
     <Output valueReference="217" dependencies=""/>
     <Output valueReference="218" dependencies=""/>
     <Output valueReference="219" dependencies=""/>
+    <Output valueReference="220" dependencies=""/>
+    <Output valueReference="221" dependencies=""/>
+    <Output valueReference="222" dependencies=""/>
+    <Output valueReference="223" dependencies=""/>
+    <Output valueReference="224" dependencies=""/>
+    <Output valueReference="225" dependencies=""/>
+    <Output valueReference="226" dependencies=""/>
+    <Output valueReference="227" dependencies=""/>
+    <Output valueReference="228" dependencies=""/>
     <Output valueReference="310" dependencies=""/>
     <Output valueReference="311" dependencies=""/>
     <InitialUnknown valueReference="200" dependencies="1 2 3 4 5 6 8 9 10 11 100 101 102 103 104 105 106"/>
@@ -151,6 +169,15 @@
     <InitialUnknown valueReference="217" dependencies="3 8"/>
     <InitialUnknown valueReference="218" dependencies="3 8"/>
     <InitialUnknown valueReference="219" dependencies="3 8"/>
+    <InitialUnknown valueReference="220" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="221" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="222" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="223" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="224" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="225" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="226" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="227" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
+    <InitialUnknown valueReference="228" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106"/>
     <InitialUnknown valueReference="310" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106 300"/>
     <InitialUnknown valueReference="311" dependencies="1 2 3 4 8 9 10 11 100 101 102 103 106 301"/>
   </ModelStructure>

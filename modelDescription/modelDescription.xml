@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{c680c9c6-e9b9-b2f1-05cf-745821d4abe6}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{6093bd1b-d08e-58bc-f9ed-180301216491}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -155,6 +155,33 @@
     <ScalarVariable name="towpoint.position.z" valueReference="219" description="the tow point relative to the ship&apos;s centre of gravity, ship axes: down (0: the model has no heights)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="ft"/>
     </ScalarVariable>
+    <ScalarVariable name="array.heading" valueReference="220" description="heading of the hydrophone array&apos;s chord, from its tail to its head: ship.heading - array.headingDifference, not wrapped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="array.centreHeading" valueReference="221" description="heading of the hydrophone array at its centre (its tangent half way along it, pointing forward), not wrapped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="array.headingDifference" valueReference="222" description="ship heading minus array.heading (no sea-trial corrections); positive: the array points to port of the ship, as it lags in a starboard turn" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="array.head.depth" valueReference="223" description="depth of the array&apos;s forward end (head) below the surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <ScalarVariable name="array.tail.depth" valueReference="224" description="depth of the array&apos;s aft end (tail) below the surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <ScalarVariable name="array.head.trail" valueReference="225" description="the array&apos;s head: distance aft of the ship&apos;s tow point, ship axes" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <ScalarVariable name="array.head.crossTrail" valueReference="226" description="the array&apos;s head: distance to starboard of the ship&apos;s centreline, ship axes" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <ScalarVariable name="array.tail.trail" valueReference="227" description="the array&apos;s tail: distance aft of the ship&apos;s tow point, ship axes" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <ScalarVariable name="array.tail.crossTrail" valueReference="228" description="the array&apos;s tail: distance to starboard of the ship&apos;s centreline, ship axes" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -178,6 +205,15 @@
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="19" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16 17 18"/>
@@ -200,6 +236,15 @@
       <Unknown index="36" dependencies="3 8"/>
       <Unknown index="37" dependencies="3 8"/>
       <Unknown index="38" dependencies="3 8"/>
+      <Unknown index="39" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="40" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="41" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="42" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="43" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="44" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="45" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="46" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
+      <Unknown index="47" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

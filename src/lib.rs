@@ -7,6 +7,7 @@
 //! `simulation` core runs the modes on typed parameters, inputs and outputs; the `fmi` module
 //! is the thin shell that exports it.
 
+pub mod array;
 pub mod body;
 #[cfg(feature = "tools")]
 pub mod calibration;

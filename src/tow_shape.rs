@@ -17,8 +17,9 @@
 //!   the cable as the straight chord from the tow point to the body, and the trailing chain
 //!   straight astern of the body (along its heading) at the body's depth, over its length.
 
+use crate::array::ArrayPlacement;
 use crate::dynamic::DynamicModel;
-use crate::steady::{SteadyShape, SteadySolution};
+use crate::steady::{SteadyShape, SteadySolution, ship_axes_point};
 use nalgebra::Vector3;
 
 /// The fewest points a line is given by: its two ends.
@@ -40,9 +41,6 @@ pub struct TowShape {
 /// `n` points equally spaced by arc length along the polyline `points`, from its first point to
 /// its last (`n` >= 2; a polyline of one point gives `n` copies of it).
 pub fn resample(points: &[Vector3<f64>], n: usize) -> Vec<Vector3<f64>> {
-    let Some(first) = points.first() else {
-        return Vec::new();
-    };
     let mut lengths = Vec::with_capacity(points.len());
     let mut total = 0.0;
     lengths.push(0.0);
@@ -50,6 +48,17 @@ pub fn resample(points: &[Vector3<f64>], n: usize) -> Vec<Vector3<f64>> {
         total += (pair[1] - pair[0]).norm();
         lengths.push(total);
     }
+    resample_along(points, &lengths, n)
+}
+
+/// `n` points equally spaced in `lengths`, the arc length [m] at each of `points` (from 0,
+/// non-decreasing), linear between them: [`resample`] with the arc lengths given, which need
+/// not be the polyline's own (a line drawn as a chord keeps its own length).
+fn resample_along(points: &[Vector3<f64>], lengths: &[f64], n: usize) -> Vec<Vector3<f64>> {
+    let Some(first) = points.first() else {
+        return Vec::new();
+    };
+    let total = lengths.last().copied().unwrap_or(0.0);
     if total <= 0.0 || n < 2 {
         return vec![*first; n];
     }
@@ -69,6 +78,28 @@ pub fn resample(points: &[Vector3<f64>], n: usize) -> Vec<Vector3<f64>> {
         out.push(points[segment - 1] * (1.0 - f) + points[segment] * f);
     }
     out
+}
+
+/// What the chord approximation knows of the hydrophone array: its place (from the
+/// metamodel's tables) and the lengths of the trailing chain before it, of it and after it [m].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChordArray {
+    pub placement: ArrayPlacement,
+    /// Length of the trailing lines between the body and the array's head [m].
+    pub before: f64,
+    /// The array's length [m].
+    pub length: f64,
+    /// Length of the trailing lines aft of the array's tail [m].
+    pub after: f64,
+}
+
+/// The horizontal direction astern of a body whose heading is `heading_difference` [rad] to
+/// port of the ship's, in ship axes (aft, starboard, down).
+fn astern(heading_difference: f64) -> Vector3<f64> {
+    // The body's heading is the ship's turned by -DH: astern of it, in (aft, starboard), is
+    // (cos DH, sin DH).
+    let (sin_d, cos_d) = heading_difference.sin_cos();
+    Vector3::new(cos_d, sin_d, 0.0)
 }
 
 /// `n` points equally spaced on the straight line from `from` to `to`.
@@ -92,15 +123,7 @@ impl TowShape {
     ) -> TowShape {
         let top = *shape.cable.position.last().unwrap_or(&Vector3::zeros());
         let heading = solution.body_lag + solution.towpoint_lag + solution.drift_angle;
-        let (sin_h, cos_h) = heading.sin_cos();
-        let to_ship = |q: &Vector3<f64>| {
-            let d = q - top;
-            Vector3::new(
-                -(d.x * cos_h + d.y * sin_h),
-                -d.x * sin_h + d.y * cos_h,
-                d.z,
-            )
-        };
+        let to_ship = |q: &Vector3<f64>| ship_axes_point(q, &top, heading);
         let cable_length = shape.cable.arc_length.last().copied().unwrap_or(0.0);
         let cable = (0..cable_points)
             .map(|k| {
@@ -155,29 +178,47 @@ impl TowShape {
     }
 
     /// The straight-chord approximation, for a mode that solves no line: the cable straight
-    /// from the tow point to the body at `body` (trail, cross trail, depth) [m], the trailing
+    /// from the tow point to the body at `body` (trail, cross trail, depth) [m]; the trailing
     /// chain of length `trailing_length` [m] straight astern of the body along its heading,
     /// `heading_difference` [rad] to port of the ship's (ship heading minus body heading), at
-    /// the body's depth.
+    /// the body's depth, or, where the array's place is known (`array`), as chords from the
+    /// body to the array's head, along the array to its tail and on from it in the array's
+    /// direction, each line's points spaced by its own length.
     pub fn chord(
         body: Vector3<f64>,
         heading_difference: f64,
         trailing_length: f64,
+        array: Option<&ChordArray>,
         cable_points: usize,
         trailing_points: usize,
     ) -> TowShape {
-        let (sin_d, cos_d) = heading_difference.sin_cos();
-        // The body's heading is the ship's turned by -DH: astern of it, in (aft, starboard),
-        // is (cos DH, sin DH).
-        let tail = body + Vector3::new(cos_d, sin_d, 0.0) * trailing_length;
         let trailing_points = if trailing_length > 0.0 {
             trailing_points
         } else {
             0
         };
+        let trailing = match array {
+            Some(a) => {
+                let (head, tail) = (a.placement.head, a.placement.tail);
+                let along = tail - head;
+                let direction = if along.norm() > 0.0 {
+                    along / along.norm()
+                } else {
+                    astern(heading_difference)
+                };
+                let points = [body, head, tail, tail + direction * a.after];
+                let lengths = [0.0, a.before, a.before + a.length, trailing_length];
+                resample_along(&points, &lengths, trailing_points)
+            }
+            None => straight(
+                body,
+                body + astern(heading_difference) * trailing_length,
+                trailing_points,
+            ),
+        };
         TowShape {
             cable: straight(Vector3::zeros(), body, cable_points),
-            trailing: straight(body, tail, trailing_points),
+            trailing,
         }
     }
 
@@ -326,7 +367,7 @@ mod tests {
     fn the_chord_runs_straight_to_the_body_and_the_chain_astern_of_it() {
         let body = Vector3::new(120.0, 3.0, 40.0);
         let dh = 5.0_f64.to_radians();
-        let tow = TowShape::chord(body, dh, 200.0, 5, 3);
+        let tow = TowShape::chord(body, dh, 200.0, None, 5, 3);
         assert_eq!(tow.cable[0], Vector3::zeros());
         assert!((tow.cable[4] - body).norm() < 1e-12);
         assert!((tow.cable[2] - body * 0.5).norm() < 1e-12);
@@ -336,6 +377,30 @@ mod tests {
         assert!(((end - body).norm() - 200.0).abs() < 1e-9);
         // A starboard turn (DH > 0): the body's stern points to starboard of the ship's.
         assert!(end.y > body.y);
-        assert!(TowShape::chord(body, dh, 0.0, 5, 3).trailing.is_empty());
+        assert!(
+            TowShape::chord(body, dh, 0.0, None, 5, 3)
+                .trailing
+                .is_empty()
+        );
+        // With the array's place: through its head and tail, at the points of the lengths
+        // before and of the array (20 m of tether, 100 m of array, 80 m of drogue).
+        let placement = ArrayPlacement {
+            head: body + Vector3::new(19.0, 1.0, 2.0),
+            tail: body + Vector3::new(118.0, 9.0, 3.0),
+            heading_difference: 0.08,
+            centre_heading_difference: 0.08,
+        };
+        let array = ChordArray {
+            placement,
+            before: 20.0,
+            length: 100.0,
+            after: 80.0,
+        };
+        let tow = TowShape::chord(body, dh, 200.0, Some(&array), 5, 11);
+        assert_eq!(tow.trailing[0], body);
+        assert!((tow.trailing[1] - placement.head).norm() < 1e-12);
+        assert!((tow.trailing[6] - placement.tail).norm() < 1e-12);
+        let on = (tow.trailing[10] - placement.tail).normalize();
+        assert!((on - (placement.tail - placement.head).normalize()).norm() < 1e-12);
     }
 }

@@ -32,6 +32,7 @@ fn solve(condition: &Condition) -> SteadySolution {
 fn tractrix_system(length: f64) -> TowedSystem {
     TowedSystem {
         description: "tractrix oracle".into(),
+        array_line: None,
         water: Water {
             density: 1025.0,
             gravity: 9.80665,

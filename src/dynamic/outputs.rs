@@ -3,6 +3,7 @@
 use super::DynamicModel;
 use super::line::{ChainNodes, add_chain_energy};
 use super::state::{rotation_of, vec3};
+use crate::array::ArrayPlacement;
 use crate::system::BodySpec;
 use crate::turn_rate::wrap_difference;
 use nalgebra::{Rotation3, Vector3};
@@ -47,6 +48,9 @@ pub struct DynamicOutputs {
     pub cable_payed_out: f64,
     /// Largest strain of any segment [-].
     pub max_strain: f64,
+    /// The hydrophone array's place from its nodes ([`crate::array`]); the body's place and
+    /// heading difference for a system without an array.
+    pub array: ArrayPlacement,
 }
 
 /// Mechanical energy of the system in earth axes [J].
@@ -106,18 +110,43 @@ impl DynamicModel {
             -down_the_cable.x * sh + down_the_cable.y * ch,
             down_the_cable.z,
         );
-        let to_body = origin - pose.towpoint;
+        // Earth axes to the ship's axes at the tow point (x aft, y starboard, z down).
+        let to_ship = |q: &Vector3<f64>| {
+            let d = q - pose.towpoint;
+            Vector3::new(-(d.x * ch + d.y * sh), -d.x * sh + d.y * ch, q.z)
+        };
+        let body_in_ship_axes = to_ship(&origin);
+        let heading_difference = wrap_difference(pose.heading - body_heading);
+        // The array's nodes: the ends of its segments (line i + 1: line 0 is the cable), which
+        // the trailing chain lists from the tail up to the body; from its head to its tail.
+        let array = d
+            .system
+            .array_index()
+            .and_then(|i| {
+                let mut segments = d
+                    .trailing
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, seg)| seg.line == i + 1)
+                    .map(|(j, _)| j);
+                let first = segments.next()?;
+                let last = segments.next_back().unwrap_or(first);
+                let points: Vec<Vector3<f64>> =
+                    p[first..=last + 1].iter().rev().map(to_ship).collect();
+                ArrayPlacement::from_points(&points)
+            })
+            .unwrap_or_else(|| ArrayPlacement::at_body(body_in_ship_axes, heading_difference));
         DynamicOutputs {
             time: self.time,
-            heading_difference: wrap_difference(pose.heading - body_heading),
+            heading_difference,
             ship_heading: pose.heading,
             body_heading,
             body_roll: roll,
             body_pitch: pitch,
             body_yaw: wrap_difference(body_heading - track),
-            body_depth: origin.z,
-            body_trail: -(to_body.x * ch + to_body.y * sh),
-            body_cross_trail: -to_body.x * sh + to_body.y * ch,
+            body_depth: body_in_ship_axes.z,
+            body_trail: body_in_ship_axes.x,
+            body_cross_trail: body_in_ship_axes.y,
             body_speed: v_origin.norm(),
             body_turn_radius: d
                 .ship
@@ -128,6 +157,7 @@ impl DynamicModel {
             body_tension,
             cable_payed_out: self.cable_payed_out(),
             max_strain,
+            array,
         }
     }
 

@@ -53,6 +53,15 @@ pub fn get(v: &Variables, id: VarId) -> Value {
         VarId::TowpointPositionX => Value::Real(o.towpoint_position[0]),
         VarId::TowpointPositionY => Value::Real(o.towpoint_position[1]),
         VarId::TowpointPositionZ => Value::Real(o.towpoint_position[2]),
+        VarId::ArrayHeading => Value::Real(o.array_heading),
+        VarId::ArrayCentreHeading => Value::Real(o.array_centre_heading),
+        VarId::ArrayHeadingDifference => Value::Real(o.array.heading_difference),
+        VarId::ArrayHeadDepth => Value::Real(o.array.head.z),
+        VarId::ArrayTailDepth => Value::Real(o.array.tail.z),
+        VarId::ArrayHeadTrail => Value::Real(o.array.head.x),
+        VarId::ArrayHeadCrossTrail => Value::Real(o.array.head.y),
+        VarId::ArrayTailTrail => Value::Real(o.array.tail.x),
+        VarId::ArrayTailCrossTrail => Value::Real(o.array.tail.y),
     }
 }
 
@@ -151,6 +160,15 @@ pub fn set(v: &mut Variables, id: VarId, value: Value) -> Result<(), String> {
         VarId::TowpointPositionX => o.towpoint_position[0] = real(&value)?,
         VarId::TowpointPositionY => o.towpoint_position[1] = real(&value)?,
         VarId::TowpointPositionZ => o.towpoint_position[2] = real(&value)?,
+        VarId::ArrayHeading => o.array_heading = real(&value)?,
+        VarId::ArrayCentreHeading => o.array_centre_heading = real(&value)?,
+        VarId::ArrayHeadingDifference => o.array.heading_difference = real(&value)?,
+        VarId::ArrayHeadDepth => o.array.head.z = real(&value)?,
+        VarId::ArrayTailDepth => o.array.tail.z = real(&value)?,
+        VarId::ArrayHeadTrail => o.array.head.x = real(&value)?,
+        VarId::ArrayHeadCrossTrail => o.array.head.y = real(&value)?,
+        VarId::ArrayTailTrail => o.array.tail.x = real(&value)?,
+        VarId::ArrayTailCrossTrail => o.array.tail.y = real(&value)?,
     }
     Ok(())
 }

@@ -13,7 +13,8 @@
 //!       start time f64 | initial outputs current u8
 //!       the simulation's state, each part written by its own type
 //!           ([`crate::simulation::Snapshot::write_state`]): time f64, turn-rate front end,
-//!           speed warning given u8, the mode's engine (mode code i32, then its own part)
+//!           speed warning given u8, the array's centre heading difference f64, the mode's
+//!           engine (mode code i32, then its own part)
 //! option = u8 0/1 then the value if 1.
 //! ```
 //!
@@ -40,8 +41,9 @@ pub const MAGIC: &[u8; 8] = b"TOWSIMFS";
 /// The format version written (4: the checksum was added; 5: the simulation's state written
 /// by its parts, without the unused stop time and has-solution flag; 6: the ship's drift
 /// angle in the dynamic model's state, and the tow point's load and the drift-angle source
-/// among the variables; 7: the origin).
-pub const FORMAT_VERSION: u32 = 7;
+/// among the variables; 7: the origin; 8: the hydrophone array's outputs among the variables
+/// and its centre heading difference in the simulation's state).
+pub const FORMAT_VERSION: u32 = 8;
 /// The frame of the towed system's states.
 const FORMAT: Format = Format {
     magic: MAGIC,

@@ -73,6 +73,48 @@ pub const GROUPS: &[Group] = &[
             ),
         ],
     },
+    // The hydrophone array: its ends' positions (ship axes: aft, starboard, down, as the
+    // body's) and its headings.
+    Group {
+        kind: "Generic",
+        name: "hydrophoneArray",
+        variables: &[],
+        groups: &[
+            group(
+                "LinearDisplacement",
+                "array.head.position",
+                &[
+                    VarId::ArrayHeadTrail,
+                    VarId::ArrayHeadCrossTrail,
+                    VarId::ArrayHeadDepth,
+                ],
+            ),
+            group(
+                "LinearDisplacement",
+                "array.tail.position",
+                &[
+                    VarId::ArrayTailTrail,
+                    VarId::ArrayTailCrossTrail,
+                    VarId::ArrayTailDepth,
+                ],
+            ),
+            group(
+                "AngularDisplacement",
+                "array.heading",
+                &[VarId::ArrayHeading],
+            ),
+            group(
+                "AngularDisplacement",
+                "array.centreHeading",
+                &[VarId::ArrayCentreHeading],
+            ),
+            group(
+                "AngularDisplacement",
+                "array.headingDifference",
+                &[VarId::ArrayHeadingDifference],
+            ),
+        ],
+    },
     // The tow's load on the ship, in ship axes: x (surge), y (sway), z (heave), the order of
     // an OSP ship model's body-frame force; its point of attack below.
     group(

@@ -53,6 +53,15 @@ pub enum VarId {
     TowpointPositionX,
     TowpointPositionY,
     TowpointPositionZ,
+    ArrayHeading,
+    ArrayCentreHeading,
+    ArrayHeadingDifference,
+    ArrayHeadDepth,
+    ArrayTailDepth,
+    ArrayHeadTrail,
+    ArrayHeadCrossTrail,
+    ArrayTailTrail,
+    ArrayTailCrossTrail,
 }
 
 impl VarId {
@@ -805,6 +814,92 @@ pub const VARIABLES: &[Variable] = &[
         "the tow point relative to the ship's centre of gravity, ship axes: down (0: the model \
          has no heights)",
     ),
+    // The hydrophone array: the trailing line the system file names (`array_line`; the line
+    // named "array" by default), the model's values without the sea-trial corrections.
+    output(
+        VarId::ArrayHeading,
+        "array.heading",
+        220,
+        "rad",
+        "deg",
+        SOLVE_KNOWNS,
+        "heading of the hydrophone array's chord, from its tail to its head: ship.heading - \
+         array.headingDifference, not wrapped",
+    ),
+    output(
+        VarId::ArrayCentreHeading,
+        "array.centreHeading",
+        221,
+        "rad",
+        "deg",
+        SOLVE_KNOWNS,
+        "heading of the hydrophone array at its centre (its tangent half way along it, \
+         pointing forward), not wrapped",
+    ),
+    output(
+        VarId::ArrayHeadingDifference,
+        "array.headingDifference",
+        222,
+        "rad",
+        "deg",
+        SOLVE_KNOWNS,
+        "ship heading minus array.heading (no sea-trial corrections); positive: the array \
+         points to port of the ship, as it lags in a starboard turn",
+    ),
+    output(
+        VarId::ArrayHeadDepth,
+        "array.head.depth",
+        223,
+        "m",
+        "ft",
+        SOLVE_KNOWNS,
+        "depth of the array's forward end (head) below the surface",
+    ),
+    output(
+        VarId::ArrayTailDepth,
+        "array.tail.depth",
+        224,
+        "m",
+        "ft",
+        SOLVE_KNOWNS,
+        "depth of the array's aft end (tail) below the surface",
+    ),
+    output(
+        VarId::ArrayHeadTrail,
+        "array.head.trail",
+        225,
+        "m",
+        "ft",
+        SOLVE_KNOWNS,
+        "the array's head: distance aft of the ship's tow point, ship axes",
+    ),
+    output(
+        VarId::ArrayHeadCrossTrail,
+        "array.head.crossTrail",
+        226,
+        "m",
+        "ft",
+        SOLVE_KNOWNS,
+        "the array's head: distance to starboard of the ship's centreline, ship axes",
+    ),
+    output(
+        VarId::ArrayTailTrail,
+        "array.tail.trail",
+        227,
+        "m",
+        "ft",
+        SOLVE_KNOWNS,
+        "the array's tail: distance aft of the ship's tow point, ship axes",
+    ),
+    output(
+        VarId::ArrayTailCrossTrail,
+        "array.tail.crossTrail",
+        228,
+        "m",
+        "ft",
+        SOLVE_KNOWNS,
+        "the array's tail: distance to starboard of the ship's centreline, ship axes",
+    ),
 ];
 
 /// The lines whose shape the FMI 3.0 FMU gives as array outputs.
@@ -956,6 +1051,15 @@ mod tests {
             ("towpoint.position.x", 217),
             ("towpoint.position.y", 218),
             ("towpoint.position.z", 219),
+            ("array.heading", 220),
+            ("array.centreHeading", 221),
+            ("array.headingDifference", 222),
+            ("array.head.depth", 223),
+            ("array.tail.depth", 224),
+            ("array.head.trail", 225),
+            ("array.head.crossTrail", 226),
+            ("array.tail.trail", 227),
+            ("array.tail.crossTrail", 228),
         ];
         for (name, vr) in expected {
             assert_eq!(by_name(name).map(|v| v.value_reference), Some(vr), "{name}");

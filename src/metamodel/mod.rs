@@ -35,8 +35,8 @@ pub use file::MetamodelError;
 pub use fit::{Accuracy, ErrorSummary, FitError};
 pub use paper::PaperFit;
 pub use sampling::{
-    AZIMUTH, DEPRESSION, Matrix, ODD_OUTPUTS, OUTPUT_COUNT, OUTPUTS, Sample, TENSION, sample_one,
-    solve_sequentially, towpoint_cable_angles, towpoint_force,
+    ARRAY, AZIMUTH, DEPRESSION, Matrix, ODD_OUTPUTS, OUTPUT_COUNT, OUTPUTS, Sample, TENSION,
+    array_placement, sample_one, solve_sequentially, towpoint_cable_angles, towpoint_force,
 };
 pub use tables::Tables;
 
@@ -46,8 +46,9 @@ use crate::turn_rate::TurnFilterConstants;
 use serde::{Deserialize, Serialize};
 
 /// Version of the metamodel file format (2: the turn-filter constants were added; 3: the
-/// tables of the cable's angles at the tow point were added).
-pub const FORMAT_VERSION: u32 = 3;
+/// tables of the cable's angles at the tow point were added; 4: the tables of the hydrophone
+/// array's place were added).
+pub const FORMAT_VERSION: u32 = 4;
 
 /// The `format` name every metamodel file carries.
 pub const FORMAT_NAME: &str = "towsim-metamodel";

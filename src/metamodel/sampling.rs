@@ -68,10 +68,12 @@ impl Matrix {
 }
 
 /// How many outputs the metamodel predicts.
-pub const OUTPUT_COUNT: usize = 11;
+pub const OUTPUT_COUNT: usize = 19;
 
 /// The outputs the metamodel predicts, in the order of [`Sample::values`]. The cable's angles
-/// at the tow point give the direction of its force on the ship ([`towpoint_force`]).
+/// at the tow point give the direction of its force on the ship ([`towpoint_force`]); from
+/// [`ARRAY`] on, the hydrophone array's place ([`crate::array::ArrayPlacement`]): its heading
+/// differences, the depths of its ends, then their trails and cross-trails.
 pub const OUTPUTS: [&str; OUTPUT_COUNT] = [
     "heading_difference_deg",
     "body_depth_m",
@@ -84,16 +86,27 @@ pub const OUTPUTS: [&str; OUTPUT_COUNT] = [
     "towpoint_tension_n",
     "towpoint_cable_depression_deg",
     "towpoint_cable_azimuth_deg",
+    "array_heading_difference_deg",
+    "array_centre_heading_difference_deg",
+    "array_head_depth_m",
+    "array_tail_depth_m",
+    "array_head_trail_m",
+    "array_head_cross_trail_m",
+    "array_tail_trail_m",
+    "array_tail_cross_trail_m",
 ];
 
 /// Where the tow point's tension and the cable's angles there are in [`OUTPUTS`].
 pub const TENSION: usize = 8;
 pub const DEPRESSION: usize = 9;
 pub const AZIMUTH: usize = 10;
+/// Where the array's outputs start in [`OUTPUTS`] (eight of them, in the order listed there).
+pub const ARRAY: usize = 11;
 
 /// Which outputs are odd in the turn rate (the rest are even).
 pub const ODD_OUTPUTS: [bool; OUTPUT_COUNT] = [
-    true, false, false, true, true, false, true, false, false, false, true,
+    true, false, false, true, true, false, true, false, false, false, true, true, true, false,
+    false, false, true, false, true,
 ];
 
 /// The cable's angles where it leaves the ship's tow point [rad] from its force on the ship
@@ -140,7 +153,27 @@ fn sample_values(s: &SteadySolution) -> [f64; OUTPUT_COUNT] {
         s.towpoint_tension,
         depression.to_degrees(),
         azimuth.to_degrees(),
+        s.array.heading_difference.to_degrees(),
+        s.array.centre_heading_difference.to_degrees(),
+        s.array.head.z,
+        s.array.tail.z,
+        s.array.head.x,
+        s.array.head.y,
+        s.array.tail.x,
+        s.array.tail.y,
     ]
+}
+
+/// The array's place ([`crate::array::ArrayPlacement`], SI) from the metamodel's outputs `v`
+/// (order and units of [`OUTPUTS`]).
+pub fn array_placement(v: &[f64; OUTPUT_COUNT]) -> crate::array::ArrayPlacement {
+    let a = &v[ARRAY..];
+    crate::array::ArrayPlacement {
+        heading_difference: a[0].to_radians(),
+        centre_heading_difference: a[1].to_radians(),
+        head: Vector3::new(a[4], a[5], a[2]),
+        tail: Vector3::new(a[6], a[7], a[3]),
+    }
 }
 
 /// Solves one condition (speed [kn], turn rate [deg/s], cable payed out [ft]).

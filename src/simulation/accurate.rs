@@ -53,6 +53,7 @@ impl From<&SteadySolution> for ModelOutputs {
             body_speed: s.body_speed,
             towpoint_tension: s.towpoint_tension,
             towpoint_force: s.towpoint_force,
+            array: s.array,
         }
     }
 }

@@ -58,6 +58,7 @@ impl From<&DynamicOutputs> for ModelOutputs {
             body_speed: o.body_speed,
             towpoint_tension: o.towpoint_tension,
             towpoint_force: o.towpoint_force,
+            array: o.array,
         }
     }
 }

@@ -9,7 +9,7 @@ use super::models::Models;
 use super::outputs::ModelOutputs;
 use super::parameters::{Mode, Parameters};
 use crate::snapshot::Writer;
-use crate::tow_shape::TowShape;
+use crate::tow_shape::{ChordArray, TowShape};
 use crate::turn_rate::{TurnFilterConstants, TurnRateEstimate, TurnRateFrontEnd};
 
 /// What an engine works with in one initialization or step.
@@ -162,7 +162,7 @@ pub trait Engine {
 
 /// The straight-chord shape of `variables`' outputs ([`TowShape::chord`]): the body where the
 /// outputs put it, its heading the model's (`headingDifferenceSymmetric`), the trailing chain
-/// as long as the system's trailing lines.
+/// as long as the system's trailing lines, through the array's ends where the outputs put them.
 pub fn chord_shape(
     models: &Models,
     variables: &Variables,
@@ -170,17 +170,19 @@ pub fn chord_shape(
     trailing_points: usize,
 ) -> Result<TowShape, SimulationError> {
     let o = &variables.outputs;
-    let trailing_length = models
-        .solver()?
-        .system()
-        .trailing
-        .iter()
-        .map(|line| line.length())
-        .sum();
+    let system = models.solver()?.system();
+    let lengths: Vec<f64> = system.trailing.iter().map(|line| line.length()).collect();
+    let array = system.array_index().map(|i| ChordArray {
+        placement: o.array,
+        before: lengths[..i].iter().sum(),
+        length: lengths[i],
+        after: lengths[i + 1..].iter().sum(),
+    });
     Ok(TowShape::chord(
         nalgebra::Vector3::new(o.body_trail, o.body_cross_trail, o.body_depth),
         o.heading_difference_symmetric,
-        trailing_length,
+        lengths.iter().sum(),
+        array.as_ref(),
         cable_points,
         trailing_points,
     ))

@@ -1,6 +1,7 @@
 //! The end of every initialization and step, whatever the mode: the sea-trial corrections
 //! (Versions B and C, [`crate::corrections`]) on the model's heading difference, the outputs
-//! set (all finite, or none), the status, the low-speed excursion, and the body heading.
+//! set (all finite, or none), the status, the low-speed excursion, and the body's and the
+//! array's headings.
 
 use super::engine::Evaluation;
 use super::events::{Event, SimulationError};
@@ -70,6 +71,7 @@ impl Epilogue<'_> {
                     o.towpoint_force = model.towpoint_force.into();
                     o.towpoint_yaw_moment =
                         yaw_moment(&self.towpoint_position, &model.towpoint_force);
+                    o.array = model.array;
                     o.status = if clamped {
                         OutputStatus::InputOutOfRange
                     } else {
@@ -110,7 +112,11 @@ impl Epilogue<'_> {
         // Not wrapped: wrapping into [0, 2 pi) would jump by 2 pi wherever the body's heading
         // crosses north, a jump the ship's heading does not have; this way body.heading jumps
         // only where a wrapped ship.heading does.
-        self.outputs.body_heading = self.inputs.ship_heading - self.outputs.heading_difference;
+        let o = &mut *self.outputs;
+        o.body_heading = self.inputs.ship_heading - o.heading_difference;
+        // The array's the same way, from the model's differences (no sea-trial corrections).
+        o.array_heading = self.inputs.ship_heading - o.array.heading_difference;
+        o.array_centre_heading = self.inputs.ship_heading - o.array.centre_heading_difference;
         result
     }
 }

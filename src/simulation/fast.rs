@@ -10,7 +10,8 @@ use super::models::Models;
 use super::outputs::ModelOutputs;
 use super::parameters::Mode;
 use crate::metamodel::{
-    AZIMUTH, DEPRESSION, HeadingDifferenceModel, Metamodel, TENSION, towpoint_force,
+    AZIMUTH, DEPRESSION, HeadingDifferenceModel, Metamodel, TENSION, array_placement,
+    towpoint_force,
 };
 use crate::ship;
 use crate::snapshot::{Reader, SnapshotError, Writer};
@@ -126,6 +127,7 @@ impl<'a> FastModel<'a> {
                 v[DEPRESSION].to_radians(),
                 v[AZIMUTH].to_radians(),
             ),
+            array: array_placement(&v),
         }
     }
 

@@ -177,7 +177,9 @@ impl Snapshot {
 
     /// Writes everything but the variables, which the caller writes in its own order: the
     /// time f64, the turn-rate front end ([`TurnRateFrontEnd::write_snapshot`]), the speed
-    /// warning flag u8, and the engine: its mode's code i32, then its own part (fast: the
+    /// warning flag u8, the array's centre heading difference f64 (an output's part that is no
+    /// variable: `array.centreHeading` follows the ship's heading from it while outputs are
+    /// held), and the engine: its mode's code i32, then its own part (fast: the
     /// envelope warnings given 3 x u8 and the metamodel digest u64; accurate: the warm start
     /// ([`crate::steady::WarmStart::write_snapshot`]); dynamic: the model's state, an option
     /// of its flat state (u32 count + f64s) and internal step f64).
@@ -185,17 +187,25 @@ impl Snapshot {
         w.f64(self.time);
         self.front_end.write_snapshot(w);
         w.bool(self.speed_excursion);
+        w.f64(self.variables.outputs.array.centre_heading_difference);
         self.engine.write(w);
     }
 
     /// Reads what [`Snapshot::write_state`] wrote, for `variables` (read by the caller).
-    pub fn read_state(r: &mut Reader<'_>, variables: Variables) -> Result<Snapshot, SnapshotError> {
+    pub fn read_state(
+        r: &mut Reader<'_>,
+        mut variables: Variables,
+    ) -> Result<Snapshot, SnapshotError> {
         let time = crate::snapshot::finite("time", r.f64()?)?;
+        let front_end = TurnRateFrontEnd::read_snapshot(r)?;
+        let speed_excursion = r.bool()?;
+        variables.outputs.array.centre_heading_difference =
+            crate::snapshot::finite("the array's centre heading difference", r.f64()?)?;
         Ok(Snapshot {
             variables,
             time,
-            front_end: TurnRateFrontEnd::read_snapshot(r)?,
-            speed_excursion: r.bool()?,
+            front_end,
+            speed_excursion,
             engine: ModeEngine::read(r)?,
         })
     }
@@ -533,3 +543,6 @@ impl Simulation {
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod array_tests;

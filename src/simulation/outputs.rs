@@ -4,6 +4,7 @@
 //! Ship axes: x forward (surge), y to starboard (sway), z down (heave); a yaw moment is
 //! positive bow to starboard.
 
+use crate::array::ArrayPlacement;
 use nalgebra::Vector3;
 
 /// How good the outputs are.
@@ -56,6 +57,15 @@ pub struct Outputs {
     /// `towpoint.position.x`, `.y`, `.z`: the tow point relative to the ship's centre of
     /// gravity, ship axes [m].
     pub towpoint_position: [f64; 3],
+    /// `array.heading`: ship heading minus `array.headingDifference`, not wrapped [rad].
+    pub array_heading: f64,
+    /// `array.centreHeading`: ship heading minus the array's centre heading difference, not
+    /// wrapped [rad].
+    pub array_centre_heading: f64,
+    /// `array.headingDifference` (the chord's), the ends `array.head.*`, `array.tail.*` (trail,
+    /// cross trail, depth: ship axes from the ship's tow point) and the centre's heading
+    /// difference: the model's, without the sea-trial corrections ([`crate::array`]) [rad, m].
+    pub array: ArrayPlacement,
     /// `status`.
     pub status: OutputStatus,
 }
@@ -83,6 +93,8 @@ pub struct ModelOutputs {
     pub towpoint_tension: f64,
     /// Force of the cable on the ship at the tow point, ship axes [N].
     pub towpoint_force: Vector3<f64>,
+    /// The hydrophone array's place ([`crate::array`]) [m, rad].
+    pub array: ArrayPlacement,
 }
 
 /// Yaw moment about the ship's centre of gravity of `force` [N] acting at `position` [m]
@@ -93,8 +105,9 @@ pub fn yaw_moment(position: &Vector3<f64>, force: &Vector3<f64>) -> f64 {
 
 impl ModelOutputs {
     /// The outputs of a ship whose centreline is turned `delta` [rad] further to starboard of
-    /// the lines than the model's: the heading difference grows by `delta`, and what is in ship
-    /// axes (the body's trail and cross-trail, the tow point's force) turns by `-delta`.
+    /// the lines than the model's: the heading differences grow by `delta`, and what is in ship
+    /// axes (the body's trail and cross-trail, the tow point's force, the array's ends) turns by
+    /// `-delta`.
     pub fn turned(&self, delta: f64) -> ModelOutputs {
         let (sin_d, cos_d) = delta.sin_cos();
         let f = self.towpoint_force;
@@ -107,12 +120,13 @@ impl ModelOutputs {
                 -f.x * sin_d + f.y * cos_d,
                 f.z,
             ),
+            array: self.array.turned(delta),
             ..*self
         }
     }
 
     /// Each value with its output's interface name, for messages.
-    pub fn named(&self) -> [(&'static str, f64); 12] {
+    pub fn named(&self) -> impl Iterator<Item = (&'static str, f64)> {
         [
             ("headingDifferenceSymmetric", self.heading_difference),
             ("body.depth", self.body_depth),
@@ -127,5 +141,7 @@ impl ModelOutputs {
             ("towpoint.force.sway", self.towpoint_force.y),
             ("towpoint.force.heave", self.towpoint_force.z),
         ]
+        .into_iter()
+        .chain(self.array.named())
     }
 }

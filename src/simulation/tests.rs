@@ -298,6 +298,10 @@ fn non_finite_outputs_are_refused_and_the_last_good_ones_held() {
         body_speed: 7.0,
         towpoint_tension: 1e4,
         towpoint_force: nalgebra::Vector3::new(-1e4, 0.0, 0.0),
+        array: crate::array::ArrayPlacement {
+            tail: nalgebra::Vector3::new(300.0, f64::NAN, 60.0),
+            ..Default::default()
+        },
     };
     let result = Epilogue {
         parameters: &parameters,
@@ -319,6 +323,7 @@ fn non_finite_outputs_are_refused_and_the_last_good_ones_held() {
     assert!(
         message.contains("body.depth = NaN")
             && message.contains("body.yaw = inf")
+            && message.contains("array.tail.crossTrail = NaN")
             && message.contains("t = 3 s"),
         "{message}"
     );

@@ -14,7 +14,7 @@ mod turn;
 
 pub use solution::{
     Condition, Junction, LineShape, RadiusMethod, SolverOptions, SteadyShape, SteadySolution,
-    WarmStart,
+    WarmStart, ship_axes_point,
 };
 pub use solver::SteadySolver;
 

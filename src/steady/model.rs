@@ -2,7 +2,8 @@
 //! surroundings, the trailing chain from its free tail to the body, the faired cable from the body
 //! to the tow point, and the shapes of the lines.
 
-use super::{Junction, LineShape, SolverOptions, SteadyShape};
+use super::{Junction, LineShape, SolverOptions, SteadyShape, ship_axes_point};
+use crate::array::ArrayPlacement;
 use crate::body::{self, Attitude, BodySurroundings};
 use crate::error::SolveError;
 use crate::line::{self, Frame, LineEquations, LineFailure, LinePoint};
@@ -190,36 +191,88 @@ impl<'a> Model<'a> {
         let mut nodes = Vec::with_capacity(self.cable_steps + 1);
         self.cable_top_nodes(frame, pull, Some(&mut nodes))?;
         let cable = LineShape::new(&self.cable.name, self.cable.length, nodes);
-        let mut trailing = Vec::with_capacity(self.aft.len());
-        if !self.aft.is_empty() {
-            let (top, _) = self.aft_chain(frame, tail, Some(&mut trailing))?;
-            // The loads do not depend on depth, nor (in a turn) on the polar angle: move the
-            // chain so that its top meets the tail, as the matching does for its pull.
-            let target = body::tail_point(&self.system.body, &attitude);
-            let (centre, turn) = match frame {
-                Frame::Turn { origin, .. } => {
-                    let centre = Vector3::new(-origin.x, -origin.y, 0.0);
-                    let (a, b) = (top.position - centre, target - centre);
-                    let zeta = (a.x * b.y - a.y * b.x).atan2(a.x * b.x + a.y * b.y);
-                    (centre, Rotation3::from_axis_angle(&Vector3::z_axis(), zeta))
-                }
-                Frame::Straight { .. } => (Vector3::zeros(), Rotation3::identity()),
-            };
-            let moved = |p: &Vector3<f64>| centre + turn * (p - centre);
-            let shift = target - moved(&top.position);
-            for line in &mut trailing {
-                for p in &mut line.position {
-                    *p = moved(p) + shift;
-                }
-            }
-            // Recorded from the tail forward; the system lists them from the body aft.
-            trailing.reverse();
-        }
+        let trailing = self.trailing_shapes(frame, attitude, tail)?;
         Ok(SteadyShape {
             frame,
             attitude,
             cable,
             trailing,
         })
+    }
+
+    /// The trailing lines' shapes for a body at `attitude`, in the system's order (from the
+    /// body aft), each from its aft end: integrated from `tail` (a turn's matched free end)
+    /// and placed ([`Model::place_trailing`]).
+    pub(super) fn trailing_shapes(
+        &self,
+        frame: Frame,
+        attitude: Attitude,
+        tail: Vector3<f64>,
+    ) -> Result<Vec<LineShape>, SolveError> {
+        let mut trailing = Vec::with_capacity(self.aft.len());
+        if self.aft.is_empty() {
+            return Ok(trailing);
+        }
+        let (top, _) = self.aft_chain(frame, tail, Some(&mut trailing))?;
+        self.place_trailing(frame, attitude, &top.position, &mut trailing);
+        Ok(trailing)
+    }
+
+    /// Places the trailing lines `trailing` as [`Model::aft_chain`] recorded them (from the
+    /// tail forward, the chain's top at `top`) for a body at `attitude`: moved so that the
+    /// chain's top meets the body's tail attachment, and put in the system's order.
+    pub(super) fn place_trailing(
+        &self,
+        frame: Frame,
+        attitude: Attitude,
+        top: &Vector3<f64>,
+        trailing: &mut [LineShape],
+    ) {
+        // The loads do not depend on depth, nor (in a turn) on the polar angle: move the
+        // chain so that its top meets the tail, as the matching does for its pull.
+        let target = body::tail_point(&self.system.body, &attitude);
+        let (centre, turn) = match frame {
+            Frame::Turn { origin, .. } => {
+                let centre = Vector3::new(-origin.x, -origin.y, 0.0);
+                let (a, b) = (top - centre, target - centre);
+                let zeta = (a.x * b.y - a.y * b.x).atan2(a.x * b.x + a.y * b.y);
+                (centre, Rotation3::from_axis_angle(&Vector3::z_axis(), zeta))
+            }
+            Frame::Straight { .. } => (Vector3::zeros(), Rotation3::identity()),
+        };
+        let moved = |p: &Vector3<f64>| centre + turn * (p - centre);
+        let shift = target - moved(top);
+        for line in trailing.iter_mut() {
+            for p in &mut line.position {
+                *p = moved(p) + shift;
+            }
+        }
+        // Recorded from the tail forward; the system lists them from the body aft.
+        trailing.reverse();
+    }
+
+    /// The array's place in ship axes ([`crate::array`]) from the trailing lines' shapes
+    /// (system order, [`Model::trailing_shapes`]), the cable's top `top` (local) and the
+    /// ship's heading `heading` [rad] to starboard of the local x axis; for a system without
+    /// an array, the body's place and `body_heading_difference` [rad].
+    pub(super) fn array_placement(
+        &self,
+        trailing: &[LineShape],
+        top: &Vector3<f64>,
+        heading: f64,
+        body_heading_difference: f64,
+    ) -> ArrayPlacement {
+        let to_ship = |q: &Vector3<f64>| ship_axes_point(q, top, heading);
+        self.system
+            .array_index()
+            .and_then(|i| trailing.get(i))
+            .and_then(|line| {
+                // Each line runs from its aft end: the head is its last point.
+                let points: Vec<Vector3<f64>> = line.position.iter().rev().map(to_ship).collect();
+                ArrayPlacement::from_points(&points)
+            })
+            .unwrap_or_else(|| {
+                ArrayPlacement::at_body(to_ship(&Vector3::zeros()), body_heading_difference)
+            })
     }
 }

@@ -1,6 +1,7 @@
 //! What a steady solve takes and gives: the condition, the solver's options, the solution with
 //! its junctions, the warm start a nearby solve starts from, and the lines' shapes.
 
+use crate::array::ArrayPlacement;
 use crate::body::Attitude;
 use crate::line::Frame;
 use crate::snapshot::{Reader, SnapshotError, Writer};
@@ -103,6 +104,9 @@ pub struct SteadySolution {
     pub body_tension: f64,
     /// Tensions at the tail junctions, from the body aft [N].
     pub junctions: Vec<Junction>,
+    /// The hydrophone array's place, ship axes ([`crate::array`]); the body's place and
+    /// heading for a system without an array.
+    pub array: ArrayPlacement,
     /// Outer (turn-radius) iterations used.
     pub iterations: usize,
 }
@@ -195,6 +199,21 @@ impl WarmStart {
         }
         Ok(Some(warm))
     }
+}
+
+/// The point `q` of a steady frame's local axes (origin at the body's tow point, x along the
+/// frame's track or the body's velocity, y to starboard, z down) in the ship's axes of
+/// [`crate::tow_shape`] (origin at the ship's tow point on the surface, x aft, y to starboard,
+/// z down), for the cable's top at `top` (local) and a ship whose centreline is turned
+/// `heading` [rad] to starboard of the local x axis [m].
+pub fn ship_axes_point(q: &Vector3<f64>, top: &Vector3<f64>, heading: f64) -> Vector3<f64> {
+    let (sin_h, cos_h) = heading.sin_cos();
+    let d = q - top;
+    Vector3::new(
+        -(d.x * cos_h + d.y * sin_h),
+        -d.x * sin_h + d.y * cos_h,
+        d.z,
+    )
 }
 
 /// The shape of one line in a steady configuration, from its lower (aft) end toward the ship.

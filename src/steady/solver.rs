@@ -205,6 +205,7 @@ impl SteadySolver {
         ] {
             *odd *= scale;
         }
+        s.array = s.array.scaled_odd(scale);
         s.ship_turn_radius = Some(condition.ship_speed / condition.turn_rate.abs());
         s.body_turn_radius = s.body_turn_radius.map(|r| r / scale);
         Ok((s, warm_out))

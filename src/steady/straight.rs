@@ -37,11 +37,12 @@ impl Model<'_> {
         let frame = Frame::Straight {
             speed: c.ship_speed,
         };
-        let (tail_force, junctions) = if self.aft.is_empty() {
-            (Vector3::zeros(), Vec::new())
+        let mut trailing = Vec::with_capacity(self.aft.len());
+        let (tail_force, junctions, chain_top) = if self.aft.is_empty() {
+            (Vector3::zeros(), Vec::new(), Vector3::zeros())
         } else {
-            let (top, junctions) = self.aft_chain(frame, Vector3::zeros(), None)?;
-            (-top.tension_vector(), junctions)
+            let (top, junctions) = self.aft_chain(frame, Vector3::zeros(), Some(&mut trailing))?;
+            (-top.tension_vector(), junctions, top.position)
         };
         let eq = body::solve(
             &self.system.body,
@@ -55,9 +56,12 @@ impl Model<'_> {
         // of it (the lines stream along the track whatever the heading).
         let beta = self.drift.unwrap_or(0.0);
         let at_ship = in_ship_axes(&top, beta);
+        self.place_trailing(frame, a, &chain_top, &mut trailing);
+        let heading_difference = beta - a.yaw;
+        let array = self.array_placement(&trailing, &top.position, beta, heading_difference);
         let solution = SteadySolution {
             condition: *c,
-            heading_difference: beta - a.yaw,
+            heading_difference,
             drift_angle: beta,
             towpoint_lag: 0.0,
             body_lag: 0.0,
@@ -74,6 +78,7 @@ impl Model<'_> {
             towpoint_force: at_ship.towpoint_force,
             body_tension: eq.cable_pull.norm(),
             junctions,
+            array,
             iterations: 0,
         };
         Ok(Straight {

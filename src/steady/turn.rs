@@ -328,7 +328,8 @@ impl Model<'_> {
             Some(t) => t.clone(),
             None => self.turn_trial(c, rtp, root, &mut guess)?,
         };
-        let (solution, mut warm_out) = self.turn_solution(c, &geometry, trial.clone(), evaluations);
+        let (solution, mut warm_out) =
+            self.turn_solution(c, &geometry, trial.clone(), evaluations)?;
         warm_out.radius_slope = radius_slope;
         Ok((solution, warm_out, trial))
     }
@@ -339,7 +340,7 @@ impl Model<'_> {
         geometry: &ship::TurnGeometry,
         trial: TurnTrial,
         iterations: usize,
-    ) -> (SteadySolution, WarmStart) {
+    ) -> Result<(SteadySolution, WarmStart), SolveError> {
         let sign = c.turn_rate.signum();
         let (o, p) = (trial.origin, trial.top.position);
         // Signed polar angle from the body to the cable top (positive = about +z).
@@ -348,9 +349,22 @@ impl Model<'_> {
         let heading = body_lag + geometry.towpoint_lag + geometry.drift_angle;
         let at_ship = in_ship_axes(&trial.top, heading);
         let a = trial.attitude;
+        let heading_difference = geometry.drift_angle + geometry.towpoint_lag + body_lag - a.yaw;
+        let frame = Frame::Turn {
+            yaw_rate: c.turn_rate,
+            origin: o,
+        };
+        let tail = tail_start(
+            sign,
+            trial.body_radius,
+            trial.tail_polar_angle,
+            trial.tail_radius_offset,
+        );
+        let trailing = self.trailing_shapes(frame, a, tail)?;
+        let array = self.array_placement(&trailing, &p, heading, heading_difference);
         let solution = SteadySolution {
             condition: *c,
-            heading_difference: geometry.drift_angle + geometry.towpoint_lag + body_lag - a.yaw,
+            heading_difference,
             drift_angle: geometry.drift_angle,
             towpoint_lag: geometry.towpoint_lag,
             body_lag,
@@ -367,6 +381,7 @@ impl Model<'_> {
             towpoint_force: at_ship.towpoint_force,
             body_tension: trial.bottom_tension,
             junctions: trial.junctions,
+            array,
             iterations,
         };
         let warm = WarmStart {
@@ -379,7 +394,7 @@ impl Model<'_> {
             horizontal_scope: p.x.hypot(p.y),
             radius_slope: f64::NAN,
         };
-        (solution, warm)
+        Ok((solution, warm))
     }
 }
 

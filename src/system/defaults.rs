@@ -46,6 +46,8 @@ impl TowedSystem {
                 "Default system of Calkins (1999) Sec. 2: Knox-class frigate, 600 ft faired \
                           cable, VDS towed body, tether, hydrophone array and rope drogue"
                     .into(),
+            // The trailing line named "array" (DEFAULT_ARRAY_LINE) is the array.
+            array_line: None,
             water: water.clone(),
             ship: Ship {
                 // Paper Sec. 5.5: Knox class.

@@ -301,6 +301,10 @@ pub struct TowedSystem {
     /// Free text saying what the system is.
     #[serde(default)]
     pub description: String,
+    /// Name of the trailing line that is the hydrophone array (whose heading and position
+    /// the FMU reports); absent: the line named [`DEFAULT_ARRAY_LINE`], if there is one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub array_line: Option<String>,
     /// Sea water.
     pub water: Water,
     /// The towing ship.
@@ -314,7 +318,19 @@ pub struct TowedSystem {
     pub trailing: Vec<LineSpec>,
 }
 
+/// The trailing line taken for the hydrophone array when the system file names none: the
+/// default system's.
+pub const DEFAULT_ARRAY_LINE: &str = "array";
+
 impl TowedSystem {
+    /// Index in [`TowedSystem::trailing`] of the hydrophone array: the line `array_line`
+    /// names, else the one named [`DEFAULT_ARRAY_LINE`]; `None` for a system without it (a
+    /// named line that does not exist is refused when the system is loaded or validated).
+    pub fn array_index(&self) -> Option<usize> {
+        let name = self.array_line.as_deref().unwrap_or(DEFAULT_ARRAY_LINE);
+        self.trailing.iter().position(|l| l.name() == name)
+    }
+
     /// The faired cable's solver properties.
     pub fn cable_properties(&self) -> LineProperties {
         self.cable.properties(&self.water)

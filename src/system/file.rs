@@ -95,6 +95,7 @@ impl TowedSystem {
             key: e.span().and_then(|s| key_at_offset(text, s.start)),
             reason: e.message().to_string(),
         })?;
+        system.check_array_line(file, line_of_key(text, "array_line"))?;
         if let Some(c) = system
             .checks()
             .into_iter()
@@ -164,6 +165,31 @@ mod tests {
             }
             other => panic!("unexpected {other:?}"),
         }
+    }
+
+    #[test]
+    fn array_line_names_the_array_and_a_line_that_does_not_exist_is_refused() {
+        let system = TowedSystem::default_system();
+        assert_eq!(system.array_index(), Some(1), "the default system's array");
+        let named = format!("array_line = \"drogue\"\n{}", system.to_toml_string());
+        let drogue = TowedSystem::from_toml_str(&named, "drogue.toml").unwrap();
+        assert_eq!(drogue.array_index(), Some(2));
+        assert!(drogue.to_toml_string().contains("array_line = \"drogue\""));
+        let bad = format!("array_line = \"hydrophones\"\n{}", system.to_toml_string());
+        let err = TowedSystem::from_toml_str(&bad, "bad.toml").unwrap_err();
+        let message = err.to_string();
+        assert!(
+            message.contains("bad.toml:1: array_line:")
+                && message.contains("\"hydrophones\"")
+                && message.contains("\"tether\", \"array\", \"drogue\""),
+            "{message}"
+        );
+        let mut built = system.clone();
+        built.array_line = Some("hydrophones".into());
+        assert!(built.validate().is_err());
+        built.trailing.clear();
+        built.array_line = None;
+        assert_eq!(built.array_index(), None, "no trailing lines, no array");
     }
 
     #[test]

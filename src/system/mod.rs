@@ -15,8 +15,8 @@ mod validation;
 
 pub use defaults::{CALIBRATED_DRIFT_INTERCEPT, CALIBRATED_DRIFT_SLOPE};
 pub use description::{
-    BodyPoint, BodySpec, DriftModel, LineProperties, LineSpec, PNA_DRIFT_INTERCEPT,
-    PNA_DRIFT_SLOPE, PointBody, Ship, TowedSystem, Water, WingedBody,
+    BodyPoint, BodySpec, DEFAULT_ARRAY_LINE, DriftModel, LineProperties, LineSpec,
+    PNA_DRIFT_INTERCEPT, PNA_DRIFT_SLOPE, PointBody, Ship, TowedSystem, Water, WingedBody,
 };
 pub use file::SystemError;
 pub use validation::{Range, bounds};

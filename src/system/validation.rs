@@ -207,6 +207,7 @@ fn line_checks(prefix: &str, line: &LineSpec, length_range: Range, out: &mut Vec
 impl TowedSystem {
     /// Validates a system built in code (the same checks as loading a file).
     pub fn validate(&self) -> Result<(), SystemError> {
+        self.check_array_line("<built-in>", None)?;
         match self.checks().into_iter().find(|c| !c.range.holds(c.value)) {
             Some(c) => Err(SystemError::OutOfRange {
                 file: "<built-in>".into(),
@@ -217,6 +218,40 @@ impl TowedSystem {
             }),
             None => Ok(()),
         }
+    }
+
+    /// `array_line`, if given, must name one of the trailing lines; `file` and `line` locate
+    /// it in errors.
+    pub(super) fn check_array_line(
+        &self,
+        file: &str,
+        line: Option<usize>,
+    ) -> Result<(), SystemError> {
+        let Some(name) = &self.array_line else {
+            return Ok(());
+        };
+        if self.trailing.iter().any(|l| l.name() == name) {
+            return Ok(());
+        }
+        let names: Vec<String> = self
+            .trailing
+            .iter()
+            .map(|l| format!("\"{}\"", l.name()))
+            .collect();
+        let allowed = if names.is_empty() {
+            "none: the system has no [[trailing]] line".to_string()
+        } else {
+            names.join(", ")
+        };
+        Err(SystemError::Syntax {
+            file: file.to_string(),
+            line,
+            key: Some("array_line".into()),
+            reason: format!(
+                "\"{name}\" names no trailing line (allowed: the name of a [[trailing]] line: \
+                 {allowed})"
+            ),
+        })
     }
 
     /// Every range check of the description, in file order.
