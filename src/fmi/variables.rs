@@ -960,9 +960,10 @@ pub const SHAPES: [ShapeVariables; 2] = [
         shape_description: "the trailing chain's shape (the trailing lines end to end): points \
                             from the body's tail (first) to the end of the last line (last), \
                             equally spaced along the chain, in the axes of cable.shape; fast \
-                            mode gives the chain straight astern of the body along its heading \
-                            at its depth (an approximation); all points at the body's tail for \
-                            a system without trailing lines",
+                            mode gives chords through the array's ends (array.head.*, \
+                            array.tail.*), or with no array the chain straight astern of the \
+                            body along its heading at its depth (an approximation); all points \
+                            at the body's tail for a system without trailing lines",
     },
 ];
 
