@@ -1,8 +1,8 @@
 """The FMU in the Open Simulation Platform's co-simulation engine, libcosim (through libcosimpy):
 every choice parameter reaches it (they are Integers; libcosim ignores FMI 2.0 Enumerations),
 each mode runs with an override of ship.yawRate mid-run, the modes agree in the steady part of
-the turn, and the FMU's OspModelDescription.xml and example OspSystemStructure.xml load
-(docs/interface.md Secs. 2.2 and 10)."""
+the turn, each gives the hydrophone array's heading and position as FMI 2.0 scalars, and the FMU's OspModelDescription.xml and example OspSystemStructure.xml load
+(docs/interface.md Secs. 2.2, 2.8 and 10)."""
 
 import math
 import shutil
@@ -89,7 +89,13 @@ def turns(fmu_path):
             "turnRate": run.real("turnRate"),
             "status": run.integer("status"),
         }
+        results[mode].update({name: run.real(name) for name in ARRAY_OUTPUTS})
     return results
+
+
+ARRAY_OUTPUTS = ["array.heading", "array.centreHeading", "array.headingDifference", "array.head.depth",
+                 "array.tail.depth", "array.head.trail", "array.head.crossTrail", "array.tail.trail",
+                 "array.tail.crossTrail"]
 
 
 @pytest.mark.parametrize("mode", [MODE_FAST, MODE_ACCURATE, MODE_DYNAMIC])
@@ -186,3 +192,20 @@ def test_libcosim_connects_towed_systems_by_variable_group(fmu_path, tmp_path):
     assert execution.simulate_until(nanoseconds(10.0))
     [follower_rate] = observer.last_real_values(follower, [follower_references["ship.yawRate"]])
     assert follower_rate == pytest.approx(RATE, rel=1e-9)
+
+
+@pytest.mark.parametrize("mode", [MODE_FAST, MODE_ACCURATE, MODE_DYNAMIC])
+def test_each_mode_gives_the_hydrophone_array_as_fmi2_scalars(turns, mode):
+    result = turns[mode]
+    # docs/interface.md Sec. 2.8: in a starboard turn the array lags the body (a larger heading
+    # difference) and runs inside the turn, its tail further in; ship.heading stays 0 here (the
+    # yaw-rate source), so array.heading = -array.headingDifference.
+    assert result["array.headingDifference"] > result["after"] > 0
+    assert result["array.heading"] == pytest.approx(-result["array.headingDifference"], abs=1e-12)
+    assert abs(result["array.centreHeading"] - result["array.heading"]) < math.radians(1.0)
+    assert result["array.tail.crossTrail"] > result["array.head.crossTrail"] > 0
+    assert result["array.tail.trail"] > result["array.head.trail"] > 0
+    assert result["array.head.depth"] > 10 and result["array.tail.depth"] > 10
+    accurate = turns[MODE_ACCURATE]
+    assert math.degrees(result["array.headingDifference"]) == pytest.approx(
+        math.degrees(accurate["array.headingDifference"]), abs=1.0)

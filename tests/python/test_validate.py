@@ -64,6 +64,15 @@ CONTRACT = {
     "towpoint.position.x": ("output", "m", "ft"),
     "towpoint.position.y": ("output", "m", "ft"),
     "towpoint.position.z": ("output", "m", "ft"),
+    "array.heading": ("output", "rad", "deg"),
+    "array.centreHeading": ("output", "rad", "deg"),
+    "array.headingDifference": ("output", "rad", "deg"),
+    "array.head.depth": ("output", "m", "ft"),
+    "array.tail.depth": ("output", "m", "ft"),
+    "array.head.trail": ("output", "m", "ft"),
+    "array.head.crossTrail": ("output", "m", "ft"),
+    "array.tail.trail": ("output", "m", "ft"),
+    "array.tail.crossTrail": ("output", "m", "ft"),
 }
 
 
