@@ -868,6 +868,16 @@ fn solution_json(s: &SteadySolution) -> serde_json::Value {
         "towpoint_tension_N": s.towpoint_tension,
         "body_tension_N": s.body_tension,
         "junctions": junctions,
+        "array": {
+            "heading_difference_rad": s.array.heading_difference,
+            "centre_heading_difference_rad": s.array.centre_heading_difference,
+            "head_trail_m": s.array.head.x,
+            "head_cross_trail_m": s.array.head.y,
+            "head_depth_m": s.array.head.z,
+            "tail_trail_m": s.array.tail.x,
+            "tail_cross_trail_m": s.array.tail.y,
+            "tail_depth_m": s.array.tail.z,
+        },
         "iterations": s.iterations,
     })
 }
@@ -964,6 +974,29 @@ fn solution_table(s: &SteadySolution) -> String {
         row(
             &format!("tension at {}", j.name),
             format!("{:.0} lbf ({:.0} N)", j.tension / POUND_FORCE, j.tension),
+        );
+    }
+    let a = &s.array;
+    row(
+        "array heading difference",
+        format!(
+            "{:.4} deg (at its centre {:.4} deg)",
+            a.heading_difference.to_degrees(),
+            a.centre_heading_difference.to_degrees()
+        ),
+    );
+    for (end, p) in [("head", a.head), ("tail", a.tail)] {
+        row(
+            &format!("array {end} trail / cross / depth"),
+            format!(
+                "{:.2} / {:.2} / {:.2} ft ({:.3} / {:.3} / {:.3} m)",
+                p.x / FOOT,
+                p.y / FOOT,
+                p.z / FOOT,
+                p.x,
+                p.y,
+                p.z
+            ),
         );
     }
     row("turn-radius iterations", format!("{}", s.iterations));

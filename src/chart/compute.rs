@@ -8,18 +8,6 @@ use crate::system::TowedSystem;
 use rayon::prelude::*;
 use std::fmt;
 
-/// The name of the trailing line that is the hydrophone array.
-pub const ARRAY_LINE: &str = "array";
-
-/// Index of the system's hydrophone array among its trailing lines (the line named
-/// [`ARRAY_LINE`]), if it has one.
-pub fn array_line(system: &TowedSystem) -> Option<usize> {
-    system
-        .trailing
-        .iter()
-        .position(|line| line.name().eq_ignore_ascii_case(ARRAY_LINE))
-}
-
 /// Depths of the array's forward end, middle (by arc length) and aft end [m].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ArrayDepth {
@@ -166,7 +154,7 @@ pub fn solve_point(solver: &SteadySolver, condition: &Condition) -> Result<Towin
     let (solution, shape) = solver
         .solve_cold_with_shape(condition)
         .map_err(Missing::NoSolution)?;
-    let values = towing_point(&solution, &shape, array_line(solver.system()));
+    let values = towing_point(&solution, &shape, solver.system().array_index());
     let finite = [
         values.body_depth,
         values.body_layback,
@@ -213,7 +201,7 @@ pub fn towing_chart(system: &TowedSystem, speeds: &[f64], cables: &[f64], turn_r
         turn_rate,
         speeds: speeds.to_vec(),
         cables: cables.to_vec(),
-        has_array: array_line(system).is_some(),
+        has_array: system.array_index().is_some(),
         points,
     }
 }

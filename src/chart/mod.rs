@@ -14,7 +14,7 @@ pub mod limits;
 pub mod plot;
 pub mod sweep;
 
-pub use compute::{ArrayDepth, Chart, ChartPoint, Missing, TowingPoint, array_line, towing_chart};
+pub use compute::{ArrayDepth, Chart, ChartPoint, Missing, TowingPoint, towing_chart};
 pub use display::{DisplayUnits, LengthUnit, SpeedUnit};
 pub use inverse::{CableForTarget, InverseError, Target, cable_for};
 pub use sweep::{Sweep, SweepError, SweepLimits, parse_sweep};

@@ -302,7 +302,8 @@ pub struct TowedSystem {
     #[serde(default)]
     pub description: String,
     /// Name of the trailing line that is the hydrophone array (whose heading and position
-    /// the FMU reports); absent: the line named [`DEFAULT_ARRAY_LINE`], if there is one.
+    /// the FMU and the towing charts report); absent: the line named [`DEFAULT_ARRAY_LINE`],
+    /// if there is one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub array_line: Option<String>,
     /// Sea water.
@@ -324,11 +325,17 @@ pub const DEFAULT_ARRAY_LINE: &str = "array";
 
 impl TowedSystem {
     /// Index in [`TowedSystem::trailing`] of the hydrophone array: the line `array_line`
-    /// names, else the one named [`DEFAULT_ARRAY_LINE`]; `None` for a system without it (a
-    /// named line that does not exist is refused when the system is loaded or validated).
+    /// names, else the first named [`DEFAULT_ARRAY_LINE`] in any case (`Array`, `ARRAY`);
+    /// `None` for a system without it (a named line that does not exist is refused when the
+    /// system is loaded or validated).
     pub fn array_index(&self) -> Option<usize> {
-        let name = self.array_line.as_deref().unwrap_or(DEFAULT_ARRAY_LINE);
-        self.trailing.iter().position(|l| l.name() == name)
+        match &self.array_line {
+            Some(name) => self.trailing.iter().position(|l| l.name() == name),
+            None => self
+                .trailing
+                .iter()
+                .position(|l| l.name().eq_ignore_ascii_case(DEFAULT_ARRAY_LINE)),
+        }
     }
 
     /// The faired cable's solver properties.
