@@ -3,7 +3,7 @@
 //! lands on the tow point's radius.
 
 use super::model::{Model, in_ship_axes};
-use super::{Condition, Junction, RadiusMethod, SteadySolution, WarmStart};
+use super::{Condition, Junction, LineShape, RadiusMethod, SteadySolution, WarmStart};
 use crate::body::{self, Attitude};
 use crate::error::SolveError;
 use crate::line::{Frame, LinePoint};
@@ -32,6 +32,10 @@ pub(super) fn tail_start(sign: f64, body_radius: f64, gamma: f64, epsilon: f64) 
         + motion * ((body_radius + epsilon) * gamma.sin())
 }
 
+/// What the trailing lines' matching gives: the tether's pull on the body [N], the junction
+/// tensions, and the lines as integrated (from the tail forward) with the chain's top [m].
+type MatchedChain = (Vector3<f64>, Vec<Junction>, (Vec<LineShape>, Vector3<f64>));
+
 /// What one turn-radius trial produced.
 #[derive(Clone)]
 pub(super) struct TurnTrial {
@@ -43,6 +47,9 @@ pub(super) struct TurnTrial {
     pub pull: Vector3<f64>,
     pub attitude: Attitude,
     pub junctions: Vec<Junction>,
+    /// The trailing lines as the last matching integrated them (from the tail forward) and
+    /// the chain's top there, for [`Model::place_trailing`] [m].
+    pub trailing: (Vec<LineShape>, Vector3<f64>),
     pub tail_radius_offset: f64,
     pub tail_polar_angle: f64,
     pub residual: f64,
@@ -86,6 +93,7 @@ impl Model<'_> {
         let mut attitude = guess.attitude;
         let mut pull = Vector3::zeros();
         let mut junctions = Vec::new();
+        let mut trailing = (Vec::new(), Vector3::zeros());
         let mut converged = false;
         let mut change = f64::INFINITY;
         for _ in 0..MAX_COUPLING_PASSES {
@@ -93,8 +101,10 @@ impl Model<'_> {
             let tail_force = if self.aft.is_empty() {
                 Vector3::zeros()
             } else {
-                let (force, j) = self.matched_aft_chain(frame, body_radius, sign, &tail, guess)?;
+                let (force, j, lines) =
+                    self.matched_aft_chain(frame, body_radius, sign, &tail, guess)?;
                 junctions = j;
+                trailing = lines;
                 force
             };
             let eq = body::solve(&self.system.body, &around, &tail_force, attitude)?;
@@ -130,6 +140,7 @@ impl Model<'_> {
             pull,
             attitude,
             junctions,
+            trailing,
             tail_radius_offset: guess.tail_radius_offset,
             tail_polar_angle: guess.tail_polar_angle,
             residual: difference / (top_radius + towpoint_radius),
@@ -137,7 +148,8 @@ impl Model<'_> {
     }
 
     /// The trailing lines matched so that the top of the foremost reaches the body's tail at
-    /// local `tail` [m]; returns the tether's pull on the body [N] and the junction tensions.
+    /// local `tail` [m]; returns the tether's pull on the body [N], the junction tensions, and
+    /// the lines as integrated (from the tail forward) with the chain's top there.
     fn matched_aft_chain(
         &self,
         frame: Frame,
@@ -145,7 +157,7 @@ impl Model<'_> {
         sign: f64,
         tail: &Vector3<f64>,
         guess: &mut TurnGuess,
-    ) -> Result<(Vector3<f64>, Vec<Junction>), SolveError> {
+    ) -> Result<MatchedChain, SolveError> {
         let origin = Vector3::new(0.0, -sign, 0.0) * body_radius;
         let gamma = guess.tail_polar_angle;
         let start_for = |epsilon: f64| tail_start(sign, body_radius, gamma, epsilon);
@@ -160,12 +172,15 @@ impl Model<'_> {
                 + (origin.x + tail.x).hypot(origin.y + tail.y);
             d / sum
         };
-        let mut last: Option<(f64, LinePoint, Vec<Junction>)> = None;
+        // Each trial's lines are kept: the last one's are the matched chain's shape.
+        let mut last: Option<(f64, LinePoint, Vec<Junction>, Vec<LineShape>)> = None;
         let root = roots::find_root(
             |epsilon| {
-                let (top, junctions) = self.aft_chain(frame, start_for(epsilon), None)?;
+                let mut lines = Vec::with_capacity(self.aft.len());
+                let (top, junctions) =
+                    self.aft_chain(frame, start_for(epsilon), Some(&mut lines))?;
                 let r = radius_difference(&top.position);
-                last = Some((epsilon, top, junctions));
+                last = Some((epsilon, top, junctions, lines));
                 Ok(r)
             },
             guess.tail_radius_offset,
@@ -176,9 +191,14 @@ impl Model<'_> {
             60,
         )
         .map_err(|e| root_error(e, "trailing-line radius matching"))?;
-        let (top, junctions) = match last {
-            Some((epsilon, top, junctions)) if epsilon == root.x => (top, junctions),
-            _ => self.aft_chain(frame, start_for(root.x), None)?,
+        let (top, junctions, lines) = match last {
+            Some((epsilon, top, junctions, lines)) if epsilon == root.x => (top, junctions, lines),
+            _ => {
+                let mut lines = Vec::with_capacity(self.aft.len());
+                let (top, junctions) =
+                    self.aft_chain(frame, start_for(root.x), Some(&mut lines))?;
+                (top, junctions, lines)
+            }
         };
         guess.tail_radius_offset = root.x;
         if root.slope.is_finite() && root.slope > 0.0 {
@@ -197,7 +217,7 @@ impl Model<'_> {
         guess.tail_polar_angle = gamma + sign * zeta;
         let pull_on_chain =
             Rotation3::from_axis_angle(&Vector3::z_axis(), zeta) * top.tension_vector();
-        Ok((-pull_on_chain, junctions))
+        Ok((-pull_on_chain, junctions, (lines, top.position)))
     }
 
     pub(super) fn turn(
@@ -333,8 +353,7 @@ impl Model<'_> {
             Some(t) => t.clone(),
             None => self.turn_trial(c, rtp, root, &mut guess)?,
         };
-        let (solution, mut warm_out) =
-            self.turn_solution(c, &geometry, trial.clone(), evaluations)?;
+        let (solution, mut warm_out) = self.turn_solution(c, &geometry, trial.clone(), evaluations);
         warm_out.radius_slope = radius_slope;
         Ok((solution, warm_out, trial))
     }
@@ -345,7 +364,7 @@ impl Model<'_> {
         geometry: &ship::TurnGeometry,
         trial: TurnTrial,
         iterations: usize,
-    ) -> Result<(SteadySolution, WarmStart), SolveError> {
+    ) -> (SteadySolution, WarmStart) {
         let sign = c.turn_rate.signum();
         let (o, p) = (trial.origin, trial.top.position);
         // Signed polar angle from the body to the cable top (positive = about +z).
@@ -359,13 +378,8 @@ impl Model<'_> {
             yaw_rate: c.turn_rate,
             origin: o,
         };
-        let tail = tail_start(
-            sign,
-            trial.body_radius,
-            trial.tail_polar_angle,
-            trial.tail_radius_offset,
-        );
-        let trailing = self.trailing_shapes(frame, a, tail)?;
+        let (mut trailing, chain_top) = trial.trailing;
+        self.place_trailing(frame, a, &chain_top, &mut trailing);
         let array = self.array_placement(&trailing, &p, heading, heading_difference);
         let solution = SteadySolution {
             condition: *c,
@@ -399,7 +413,7 @@ impl Model<'_> {
             horizontal_scope: p.x.hypot(p.y),
             radius_slope: f64::NAN,
         };
-        Ok((solution, warm))
+        (solution, warm)
     }
 }
 
