@@ -47,8 +47,8 @@ struct NewtonScratch {
     system: ChainsAtHub,
     factors: ChainsAtHubFactors,
     arm_rhs: [Vec<Vector3<f64>>; 2],
-    /// Where the Newton matrix's own evaluation of the loads was made, while `cable`,
-    /// `trailing` and `body` still hold it: the scheme's next residual is usually there.
+    /// Where the Newton matrix's own evaluation of the loads was made, while `cable` and
+    /// `trailing` still hold its loads: the scheme's next residual is usually there.
     evaluated: EvaluatedAt,
 }
 
@@ -476,7 +476,7 @@ impl Dynamics {
 
         let (d_q, d_v) = self.body_jacobian(q, v);
         self.scratch.system.hub = m6 - d_v * c_v - d_q * c_q;
-        // The chains' loads in the scratch are still those at (t, q, v): keep where.
+        // The chains' loads in the scratch are still those at (t, q, v): say so.
         let at = &mut self.scratch.evaluated;
         at.valid = true;
         at.t = t;
