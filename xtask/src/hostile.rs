@@ -122,16 +122,11 @@ pub fn valgrind(root: &Path, campaign: &Campaign) -> Result<()> {
 
 /// The hostile suite's test binary (built if needed), from cargo's JSON messages.
 fn test_executable(root: &Path) -> Result<PathBuf> {
+    // The workspace's test build, which `cargo xtask test` has just made: the package's alone
+    // resolves the shared crates' features otherwise and builds towsim again (1 min 47 s of a
+    // fresh run).
     let output = cargo(root)
-        .args([
-            "test",
-            "--package",
-            "towsim",
-            "--test",
-            "hostile",
-            "--no-run",
-            "--message-format=json",
-        ])
+        .args(["test", "--workspace", "--no-run", "--message-format=json"])
         .stderr(std::process::Stdio::inherit())
         .output()
         .context("building the hostile suite")?;

@@ -141,17 +141,10 @@ fn test() -> Result<()> {
     if let Err(error) = hostile::valgrind(&root, &hostile::SHORT) {
         failures.push(error);
     }
-    // The Python tests compare the FMU with the steady solver called through this binary.
-    // The test profile's build, which `cargo test` made already.
-    run(cargo(&root).args([
-        "build",
-        "--profile",
-        "test",
-        "--package",
-        "towsim",
-        "--bin",
-        "towsim",
-    ]))?;
+    // The Python tests compare the FMU with the steady solver called through the `towsim`
+    // binary that the workspace's test build made for the integration tests (a `cargo build`
+    // of the binary alone leaves out the test build's features and builds it again).
+    run(cargo(&root).args(["test", "--workspace", "--no-run"]))?;
     let python = python_venv(&root)?;
     // The Python tests, then the study package's tests (their own pytest run: each suite has
     // its own conftest).
