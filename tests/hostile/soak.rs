@@ -20,7 +20,8 @@ use crate::support::instantiate;
 
 /// Steps per mode of the short soak (fast, accurate, dynamic).
 const SHORT_STEPS: [usize; 3] = [500_000, 5_000, 3_000];
-/// Largest ratio of the last tenth's time per step to the first tenth's in the short soak: a
+/// Largest ratio of the last tenth's time per step to the first tenth's (of a fresh instance,
+/// timed right after the run: see [`soak`]) in the short soak: a
 /// property check on a machine that may be busy with other work, not a benchmark. The time is
 /// the stepping thread's CPU time, which other processes do not add to, and each tenth's figure
 /// is its fastest block, which what load still adds (caches, frequency) slows least.
@@ -69,6 +70,8 @@ struct Figures {
     /// CPU time per step of the first and last tenth (fastest block of each) [s].
     first_tenth: f64,
     last_tenth: f64,
+    /// The same of the first tenth again, in a fresh instance right after the run [s].
+    fresh_first_tenth: f64,
     /// Mean wall-clock time per step of the first and last tenth [s].
     first_tenth_mean: f64,
     last_tenth_mean: f64,
@@ -89,42 +92,49 @@ fn inputs(time: f64, cable_low: f64, cable_high: f64) -> [f64; 3] {
     [speed, heading, cable]
 }
 
-/// `steps` steps of `mode` in one instance through the C ABI.
-fn soak(mode: i32, steps: usize) -> Figures {
+/// An instance of `mode`, set up and initialised at the inputs of time 0.
+fn start(mode: i32) -> fmi2Component {
     let c = instantiate("soak", None);
+    assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+    assert_eq!(fmi2SetInteger(c, &reference(VarId::Mode), 1, &mode), 0);
+    set_inputs(c, 0.0);
+    assert_eq!(fmi2EnterInitializationMode(c), 0);
+    assert_eq!(fmi2ExitInitializationMode(c), 0);
+    c
+}
+
+/// The inputs of `time` [s] set in `c`.
+fn set_inputs(c: fmi2Component, time: f64) {
     let max = TowedSystem::default_system().max_cable_payed_out();
-    let (cable_low, cable_high) = (0.8 * max, 0.95 * max);
-    let input_references = [
+    let references = [
         reference(VarId::ShipSpeed),
         reference(VarId::ShipHeading),
         reference(VarId::CablePayedOut),
     ];
-    let outputs: Vec<fmi2ValueReference> = (200..=211).collect();
-    let set = |time: f64| {
-        let values = inputs(time, cable_low, cable_high);
-        assert_eq!(
-            fmi2SetReal(c, input_references.as_ptr(), 3, values.as_ptr()),
-            0
-        );
-    };
-    assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
-    assert_eq!(fmi2SetInteger(c, &reference(VarId::Mode), 1, &mode), 0);
-    set(0.0);
-    assert_eq!(fmi2EnterInitializationMode(c), 0);
-    assert_eq!(fmi2ExitInitializationMode(c), 0);
+    let values = inputs(time, 0.8 * max, 0.95 * max);
+    assert_eq!(fmi2SetReal(c, references.as_ptr(), 3, values.as_ptr()), 0);
+}
 
-    let block = (steps / BLOCKS).max(1);
-    let mut block_seconds = Vec::with_capacity(BLOCKS);
-    let mut block_cpu_seconds = Vec::with_capacity(BLOCKS);
-    let mut resident = Vec::with_capacity(BLOCKS);
+/// What blocks of steps measured: wall-clock and CPU time [s] and resident memory after each
+/// [KiB].
+#[derive(Default)]
+struct Blocks {
+    seconds: Vec<f64>,
+    cpu_seconds: Vec<f64>,
+    resident: Vec<i64>,
+}
+
+/// Blocks `blocks` of `block` steps each of `c` in `mode`, each timed.
+fn run_blocks(c: fmi2Component, mode: i32, block: usize, blocks: std::ops::Range<usize>) -> Blocks {
+    let outputs: Vec<fmi2ValueReference> = (200..=211).collect();
     let mut values = vec![0.0; outputs.len()];
-    let started = Instant::now();
-    for b in 0..BLOCKS {
+    let mut measured = Blocks::default();
+    for b in blocks {
         let block_started = Instant::now();
         let cpu_started = thread_cpu_seconds();
         for k in b * block..(b + 1) * block {
             let time = k as f64 * STEP;
-            set(time + STEP);
+            set_inputs(c, time + STEP);
             let status = fmi2DoStep(c, time, STEP, 1);
             assert!(status <= 1, "mode {mode}, step {k}: status {status}");
             assert_eq!(
@@ -136,15 +146,33 @@ fn soak(mode: i32, steps: usize) -> Figures {
                 round_trip_state(c);
             }
         }
-        block_seconds.push(block_started.elapsed().as_secs_f64());
-        block_cpu_seconds.push(thread_cpu_seconds() - cpu_started);
-        resident.push(resident_kib());
+        measured.seconds.push(block_started.elapsed().as_secs_f64());
+        measured
+            .cpu_seconds
+            .push(thread_cpu_seconds() - cpu_started);
+        measured.resident.push(resident_kib());
     }
-    let seconds = started.elapsed().as_secs_f64();
-    fmi2Terminate(c);
-    fmi2FreeInstance(c);
+    measured
+}
 
+/// `steps` steps of `mode` in one instance through the C ABI, then the first tenth again in a
+/// fresh instance: timed at the same hour as the last tenth, it is what the last tenth's time
+/// is held against, so that a machine that runs slower late in the soak (other work, its
+/// clock) is not taken for a run that slows down.
+fn soak(mode: i32, steps: usize) -> Figures {
+    let c = start(mode);
+    let block = (steps / BLOCKS).max(1);
+    let started = Instant::now();
+    let run = run_blocks(c, mode, block, 0..BLOCKS);
+    let seconds = started.elapsed().as_secs_f64();
     let tenth = BLOCKS / 10;
+    let fresh = start(mode);
+    let again = run_blocks(fresh, mode, block, 0..tenth);
+    for instance in [c, fresh] {
+        fmi2Terminate(instance);
+        fmi2FreeInstance(instance);
+    }
+
     let per_step = |blocks: &[f64], pick: fn(&[f64]) -> f64| pick(blocks) / block as f64;
     let fastest = |blocks: &[f64]| blocks.iter().cloned().fold(f64::INFINITY, f64::min);
     let mean = |blocks: &[f64]| blocks.iter().sum::<f64>() / blocks.len() as f64;
@@ -154,17 +182,18 @@ fn soak(mode: i32, steps: usize) -> Figures {
             per_step(&blocks[BLOCKS - tenth..], pick),
         )
     };
-    let (first_tenth, last_tenth) = first_and_last(&block_cpu_seconds, fastest);
-    let (first_tenth_mean, last_tenth_mean) = first_and_last(&block_seconds, mean);
-    let after_warm_up = resident[tenth - 1];
+    let (first_tenth, last_tenth) = first_and_last(&run.cpu_seconds, fastest);
+    let (first_tenth_mean, last_tenth_mean) = first_and_last(&run.seconds, mean);
+    let after_warm_up = run.resident[tenth - 1];
     Figures {
         mode,
         steps: block * BLOCKS,
         seconds,
         resident_after_warm_up: after_warm_up,
-        growth: resident[tenth..].iter().max().unwrap() - after_warm_up,
+        growth: run.resident[tenth..].iter().max().unwrap() - after_warm_up,
         first_tenth,
         last_tenth,
+        fresh_first_tenth: per_step(&again.cpu_seconds, fastest),
         first_tenth_mean,
         last_tenth_mean,
     }
@@ -224,7 +253,8 @@ fn soak_in_a_process_of_its_own() {
         println!(
             "soak mode {}: {} steps in {:.1} s; resident {} KiB after the warm-up, grew by {} \
              KiB after it; CPU time per step (fastest block) first tenth {:.3} us, last tenth \
-             {:.3} us, ratio {:.3}; wall-clock means {:.3} us and {:.3} us, ratio {:.3}",
+             {:.3} us, ratio {:.3}; the first tenth again in a fresh instance {:.3} us, last \
+             tenth over it {:.3}; wall-clock means {:.3} us and {:.3} us, ratio {:.3}",
             f.mode,
             f.steps,
             f.seconds,
@@ -233,6 +263,8 @@ fn soak_in_a_process_of_its_own() {
             f.first_tenth * 1e6,
             f.last_tenth * 1e6,
             f.last_tenth / f.first_tenth,
+            f.fresh_first_tenth * 1e6,
+            f.last_tenth / f.fresh_first_tenth,
             f.first_tenth_mean * 1e6,
             f.last_tenth_mean * 1e6,
             f.last_tenth_mean / f.first_tenth_mean,
@@ -243,11 +275,11 @@ fn soak_in_a_process_of_its_own() {
                 f.growth
             ));
         }
-        if f.last_tenth > ratio * f.first_tenth {
+        if f.last_tenth > ratio * f.fresh_first_tenth {
             failures.push(format!(
-                "mode {mode}: the last tenth's time per step is {:.3} times the first's \
-                 (allowed: {ratio})",
-                f.last_tenth / f.first_tenth
+                "mode {mode}: the last tenth's time per step is {:.3} times the first tenth's \
+                 of a fresh instance timed right after it (allowed: {ratio})",
+                f.last_tenth / f.fresh_first_tenth
             ));
         }
     }
