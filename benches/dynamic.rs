@@ -52,6 +52,16 @@ const SCHEMES: [(&str, TimeScheme); 2] = [
 
 /// One 0.2 s communication step of a steady 1 deg/s turn, the model running on from step to
 /// step (as an FMU's `fmi2DoStep` does).
+/// The inputs that hold `c`: its speed, yaw rate and cable.
+fn turning(c: &Condition) -> DynamicInputs {
+    DynamicInputs {
+        ship_speed: c.ship_speed,
+        steering: Steering::YawRate(c.turn_rate),
+        cable_payed_out: c.cable_payed_out,
+        drift_angle: None,
+    }
+}
+
 fn bench_step(
     c: &mut Criterion,
     group: &str,
@@ -59,12 +69,7 @@ fn bench_step(
     schemes: &[(&str, TimeScheme)],
 ) {
     let c1 = condition(1.0);
-    let inputs = DynamicInputs {
-        ship_speed: c1.ship_speed,
-        steering: Steering::YawRate(c1.turn_rate),
-        cable_payed_out: c1.cable_payed_out,
-        drift_angle: None,
-    };
+    let inputs = turning(&c1);
     let mut g = c.benchmark_group(group);
     for (name, scheme) in schemes {
         let mut model = DynamicModel::start(system, options(*scheme), &c1, 0.0).unwrap();
@@ -95,12 +100,7 @@ fn dynamic(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("dynamic implicit 0.2 s step against EA");
     let c1 = condition(1.0);
-    let inputs = DynamicInputs {
-        ship_speed: c1.ship_speed,
-        steering: Steering::YawRate(c1.turn_rate),
-        cable_payed_out: c1.cable_payed_out,
-        drift_angle: None,
-    };
+    let inputs = turning(&c1);
     for factor in [1.0, 10.0] {
         let stiff = stiffened(factor);
         let mut model = DynamicModel::start(&stiff, options(TimeScheme::Sdirk2), &c1, 0.0).unwrap();

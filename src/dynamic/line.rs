@@ -232,17 +232,7 @@ impl ChainNodes {
                 inertia.mass += line.mass_per_length * share;
                 inertia.added += line.normal_added_mass * share;
             };
-            match (i.checked_sub(1).map(|k| &segments[k]), segments.get(i)) {
-                (Some(a), Some(b)) if a.line == b.line => half(a, 0.5 * (a.length + b.length)),
-                (a, b) => {
-                    if let Some(a) = a {
-                        half(a, 0.5 * a.length);
-                    }
-                    if let Some(b) = b {
-                        half(b, 0.5 * b.length);
-                    }
-                }
-            }
+            for_each_share(segments, i, &mut half);
             self.forces[i] += load;
             self.inertias.push(inertia);
         }
@@ -345,17 +335,7 @@ impl ChainNodes {
                 d_t += a * share;
                 d_u += b * share;
             };
-            match (i.checked_sub(1).map(|k| &segments[k]), segments.get(i)) {
-                (Some(a), Some(b)) if a.line == b.line => half(a, 0.5 * (a.length + b.length)),
-                (a, b) => {
-                    if let Some(a) = a {
-                        half(a, 0.5 * a.length);
-                    }
-                    if let Some(b) = b {
-                        half(b, 0.5 * b.length);
-                    }
-                }
-            }
+            for_each_share(segments, i, &mut half);
             let node = &mut out[i];
             node.velocity[1] -= d_u;
             if norm > 0.0 {
@@ -421,6 +401,22 @@ pub(super) fn trailing_mesh(lines: &[LineProperties], options: &DynamicOptions) 
         segments.extend(std::iter::repeat_n(seg, n));
     }
     segments
+}
+
+/// Calls `half` with each segment next to node `i` and the length of it the node carries [m]:
+/// half of each, as one share where both belong to one line.
+fn for_each_share(segments: &[Segment], i: usize, half: &mut impl FnMut(&Segment, f64)) {
+    match (i.checked_sub(1).map(|k| &segments[k]), segments.get(i)) {
+        (Some(a), Some(b)) if a.line == b.line => half(a, 0.5 * (a.length + b.length)),
+        (a, b) => {
+            if let Some(a) = a {
+                half(a, 0.5 * a.length);
+            }
+            if let Some(b) = b {
+                half(b, 0.5 * b.length);
+            }
+        }
+    }
 }
 
 #[cfg(test)]

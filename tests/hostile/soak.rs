@@ -103,15 +103,21 @@ fn start(mode: i32) -> fmi2Component {
     c
 }
 
+/// The drum's capacity of the default system [m], found once: not on the stepping path.
+fn drum() -> f64 {
+    static DRUM: std::sync::LazyLock<f64> =
+        std::sync::LazyLock::new(|| TowedSystem::default_system().max_cable_payed_out());
+    *DRUM
+}
+
 /// The inputs of `time` [s] set in `c`.
 fn set_inputs(c: fmi2Component, time: f64) {
-    let max = TowedSystem::default_system().max_cable_payed_out();
     let references = [
         reference(VarId::ShipSpeed),
         reference(VarId::ShipHeading),
         reference(VarId::CablePayedOut),
     ];
-    let values = inputs(time, 0.8 * max, 0.95 * max);
+    let values = inputs(time, 0.8 * drum(), 0.95 * drum());
     assert_eq!(fmi2SetReal(c, references.as_ptr(), 3, values.as_ptr()), 0);
 }
 
