@@ -47,9 +47,18 @@ struct NewtonScratch {
     system: ChainsAtHub,
     factors: ChainsAtHubFactors,
     arm_rhs: [Vec<Vector3<f64>>; 2],
+    /// The body's yaw where the Newton matrix was made [rad]: a solve turns it about the
+    /// vertical with the body (in a steady turn the whole system turns so).
+    yaw: f64,
     /// Where the Newton matrix's own evaluation of the loads was made, while `cable` and
     /// `trailing` still hold its loads: the scheme's next residual is usually there.
     evaluated: EvaluatedAt,
+}
+
+/// The yaw of the body's attitude at `at` in `q` [rad] (its heading, from north to east).
+fn body_yaw(q: &[f64], at: usize) -> f64 {
+    let r = rotation_of(q, at);
+    r[(1, 0)].atan2(r[(0, 0)])
 }
 
 /// The point `(t, q, v)` and winch of one evaluation of the loads, and the body's equations
@@ -93,8 +102,19 @@ pub(super) struct Dynamics {
     /// The winch within the current implicit step; `None` outside one (the explicit scheme
     /// pays out between its steps).
     pub winch_in_step: Option<WinchInStep>,
+    /// The ship's motion and the winch when the Newton matrix was last factorised (with the
+    /// scheme's linearisation point, what it was made from); `None` before the first.
+    pub factorised_in: Option<FactorisedIn>,
     /// Scratch for the chains' evaluation and the Newton matrix.
     scratch: NewtonScratch,
+}
+
+/// What, besides the point `(t, q, v)`, a factorisation of the Newton matrix was made from:
+/// the ship's motion (which moves the cable's top node) and the winch within the step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct FactorisedIn {
+    pub ship: ShipMotion,
+    pub winch: Option<WinchInStep>,
 }
 
 impl Dynamics {
@@ -147,6 +167,7 @@ impl Dynamics {
             ship,
             payout_rate: 0.0,
             winch_in_step: None,
+            factorised_in: None,
             scratch: NewtonScratch::default(),
         })
     }
@@ -235,6 +256,11 @@ impl Dynamics {
             let top = self.cable.len() - 1;
             self.cable[top].length = w.top_length + w.rate * (t - w.start);
         }
+    }
+
+    /// Forgets the loads the scratch holds (the next residual evaluates them afresh).
+    pub fn forget_loads(&mut self) {
+        self.scratch.evaluated.valid = false;
     }
 
     /// Loads both chains' nodes at `(t, q, v)` into the scratch and returns the body's
@@ -562,37 +588,128 @@ impl ImplicitRightHandSide for Dynamics {
     }
 
     fn factorise(&mut self, t: f64, q: &[f64], v: &[f64], c_v: f64, c_q: f64) -> bool {
+        self.factorised_in = Some(FactorisedIn {
+            ship: self.ship,
+            winch: self.winch_in_step,
+        });
         self.assemble_newton_matrix(t, q, v, c_v, c_q);
+        self.scratch.yaw = body_yaw(q, self.layout().attitude());
         let s = &mut self.scratch;
         s.factors.factorise(&s.system).is_ok()
     }
 
-    fn solve(&mut self, r: &mut [f64]) {
+    fn solve(&mut self, q: &[f64], r: &mut [f64]) {
         let layout = self.layout();
         let (nc, nt) = (self.cable.len() - 1, self.trailing.len());
         let s = &mut self.scratch;
+        // The matrix turned with the body since it was made: N' = R N R^T, so
+        // N'^-1 r = R N^-1 R^T r, every 3-vector (the body's two included) in earth axes.
+        let (sin, cos) = (body_yaw(q, layout.attitude()) - s.yaw).sin_cos();
+        let turn = Matrix3::new(cos, -sin, 0.0, sin, cos, 0.0, 0.0, 0.0, 1.0);
+        let back = turn.transpose();
         let [trailing, cable] = &mut s.arm_rhs;
         trailing.clear();
-        trailing.extend((0..nt).map(|j| vec3(r, layout.trailing_node(j))));
+        trailing.extend((0..nt).map(|j| back * vec3(r, layout.trailing_node(j))));
         cable.clear();
-        cable.extend((0..nc).map(|i| vec3(r, layout.cable_node(nc - i))));
+        cable.extend((0..nc).map(|i| back * vec3(r, layout.cable_node(nc - i))));
         let b = layout.body();
-        let mut hub = Vector6::from_column_slice(&r[b..b + 6]);
+        let (force, moment) = (back * vec3(r, b), back * vec3(r, b + 3));
+        let mut hub = Vector6::new(force.x, force.y, force.z, moment.x, moment.y, moment.z);
         s.factors.solve(
             &mut [trailing.as_mut_slice(), cable.as_mut_slice()],
             &mut hub,
         );
         for (j, x) in trailing.iter().enumerate() {
-            put3(r, layout.trailing_node(j), x);
+            put3(r, layout.trailing_node(j), &(turn * x));
         }
         for (i, x) in cable.iter().enumerate() {
-            put3(r, layout.cable_node(nc - i), x);
+            put3(r, layout.cable_node(nc - i), &(turn * x));
         }
-        r[b..b + 6].copy_from_slice(hub.as_slice());
+        put3(r, b, &(turn * hub.fixed_rows::<3>(0)));
+        put3(r, b + 3, &(turn * hub.fixed_rows::<3>(3)));
     }
 
     fn project(&mut self, q: &mut [f64], _v: &mut [f64]) {
         let at = self.layout().attitude();
         body::normalise_attitude(&mut q[at..at + 4]);
     }
+
+    /// Turned about the vertical with the body (as [`ImplicitRightHandSide::solve`] turns
+    /// the matrix), every segment's chord within [`MATRIX_CHORD_TURN`] of its length and its
+    /// length within [`MATRIX_STRETCH`] (the axial stiffness's direction and the tension), every
+    /// velocity within [`MATRIX_VELOCITY`] (the drag's derivatives) and the body's attitude
+    /// within [`MATRIX_ATTITUDE`].
+    fn matrix_serves(&self, q0: &[f64], v0: &[f64], q: &[f64], v: &[f64]) -> bool {
+        let layout = self.layout();
+        if q0.len() != layout.q_len() || q.len() != q0.len() || v0.len() != v.len() {
+            return false;
+        }
+        let (b, at) = (layout.body(), layout.attitude());
+        let (sin, cos) = (body_yaw(q, at) - body_yaw(q0, at)).sin_cos();
+        let turn = Matrix3::new(cos, -sin, 0.0, sin, cos, 0.0, 0.0, 0.0, 1.0);
+        let (r0, r) = (rotation_of(q0, at), rotation_of(q, at));
+        if (turn * r0 - r).norm() > MATRIX_ATTITUDE {
+            return false;
+        }
+        let chord_serves =
+            |from0: Vector3<f64>, to0: Vector3<f64>, from: Vector3<f64>, to: Vector3<f64>| {
+                let (d0, d) = (turn * (to0 - from0), to - from);
+                let length = d.norm();
+                (d0 - d).norm() <= MATRIX_CHORD_TURN * length
+                    && (d0.norm() - length).abs() <= MATRIX_STRETCH * length
+            };
+        // The faired cable from the body's tow point up to the highest free node (the top
+        // segment's other end is the ship's, the same in both).
+        let nc = self.cable.len() - 1;
+        let cable_node = |x: &[f64], k: usize| {
+            if k == 0 {
+                vec3(x, b)
+            } else {
+                vec3(x, layout.cable_node(k))
+            }
+        };
+        let cable = (0..nc).all(|k| {
+            chord_serves(
+                cable_node(q0, k),
+                cable_node(q0, k + 1),
+                cable_node(q, k),
+                cable_node(q, k + 1),
+            )
+        });
+        // The trailing chain from the tail up to the body's tail attachment.
+        let nt = self.trailing.len();
+        let trailing_node = |x: &[f64], rotation: &Matrix3<f64>, j: usize| {
+            if j == nt {
+                vec3(x, b) + rotation * self.inertia.tail
+            } else {
+                vec3(x, layout.trailing_node(j))
+            }
+        };
+        let trailing = (0..nt).all(|j| {
+            chord_serves(
+                trailing_node(q0, &r0, j),
+                trailing_node(q0, &r0, j + 1),
+                trailing_node(q, &r, j),
+                trailing_node(q, &r, j + 1),
+            )
+        });
+        let velocities = (0..layout.v_len()).step_by(3).all(|i| {
+            let (w0, w) = (turn * vec3(v0, i), vec3(v, i));
+            (w0 - w).norm() <= MATRIX_VELOCITY * (1.0 + w.norm())
+        });
+        cable && trailing && velocities
+    }
 }
+
+/// How far a Newton matrix may serve from where it was made (turned with the body): each
+/// chord's direction [rad] and stretch [-], each node's velocity and the body's angular
+/// velocity [fraction of 1 + |v| in m/s, rad/s] and the body's attitude [Frobenius norm of
+/// the rotations' difference, about rad]. In a steady turn the system turns as a whole and a
+/// matrix serves on; in a maneuver it is made again when a chord has turned by 1 deg or a
+/// segment's tension has changed by 0.1 % of EA. So bounded, a matrix's stiffness and
+/// damping are within a small factor of the true ones: a correction it gives is not much
+/// smaller than Newton's own, and a forged linearisation point beyond them is refused.
+const MATRIX_CHORD_TURN: f64 = 0.02;
+const MATRIX_STRETCH: f64 = 1e-3;
+const MATRIX_VELOCITY: f64 = 0.1;
+const MATRIX_ATTITUDE: f64 = 0.05;

@@ -91,7 +91,7 @@ fn newton_matrix_equals_finite_differences_of_the_same_right_hand_side() {
         let b: Vec<f64> = (0..v.len()).map(|_| noise(&mut k)).collect();
         assert!(d.factorise(t, &q, &v, c_v, c_q));
         let mut y = b.clone();
-        d.solve(&mut y);
+        d.solve(&q, &mut y);
         // N y = M y - c_v dG/dv y - c_q dG/dq y, M y from the residual's linearity in a.
         let mut m_y = vec![0.0; v.len()];
         d.residual(t, &q, &v, &y, &mut m_y);
@@ -282,5 +282,163 @@ fn implicit_steady_turn_and_straight_tow_settle_on_the_accurate_solver() {
         let depth = (o.body_depth - s.body_depth) / s.body_depth;
         assert!(dh.abs() < 0.02, "{to:?}: DH off by {dh} deg");
         assert!(depth.abs() < 1e-4, "{to:?}: depth off by {depth}");
+    }
+}
+
+#[test]
+fn a_steady_turn_and_straight_tow_step_on_one_iteration_a_stage_without_factorising() {
+    // The scheme's memory goes on from call to call: its factorisation (turned with the body)
+    // and each stage's guess, extrapolated from the last two steps. A 0.2 s call is two steps,
+    // four stages: one iteration each and a second in the first stage, which checks that the
+    // factorisation from an earlier call still contracts (docs/dynamic-model.md, "Implicit
+    // speed").
+    let system = TowedSystem::default_system();
+    for rate in [1.0, 0.0] {
+        let c = condition(15.0, rate, 520.0);
+        let mut model = DynamicModel::start(&system, options(TimeScheme::Sdirk2), &c, 0.0).unwrap();
+        let held = inputs(15.0, rate, 520.0);
+        for _ in 0..10 {
+            model.advance(&held, 0.2).unwrap();
+        }
+        let before = model.implicit.counts;
+        let calls = 50;
+        for _ in 0..calls {
+            model.advance(&held, 0.2).unwrap();
+        }
+        let after = model.implicit.counts;
+        let iterations = (after.iterations - before.iterations) as f64 / calls as f64;
+        let factorisations = after.factorisations - before.factorisations;
+        assert!(
+            iterations <= 5.0 && factorisations == 0,
+            "{rate} deg/s: {iterations} iterations a call, {factorisations} factorisations"
+        );
+    }
+}
+
+/// `n` calls of 0.2 s with the inputs `at(t)` from the model's time on: every output's DH
+/// [rad] and depth [m], and the state after.
+fn run_on(
+    model: &mut DynamicModel,
+    n: usize,
+    at: impl Fn(f64) -> DynamicInputs,
+) -> (Vec<[f64; 2]>, Vec<f64>) {
+    let outputs = (0..n)
+        .map(|_| {
+            model.advance(&at(model.time()), 0.2).unwrap();
+            let o = model.outputs();
+            [o.heading_difference, o.body_depth]
+        })
+        .collect();
+    (outputs, model.state_to_vec())
+}
+
+/// A turn entry with 20 ft of cable payed out, from 5 s on (the winch remeshes the cable).
+fn entry_and_payout(t: f64) -> DynamicInputs {
+    if t < 5.0 {
+        inputs(15.0, 0.0, 400.0)
+    } else {
+        inputs(15.0, 0.7, 420.0)
+    }
+}
+
+#[test]
+fn a_restored_state_continues_the_implicit_run_bit_for_bit() {
+    // The scheme's memory is part of the state: a model built from the state (or given it)
+    // makes the factorisation again where it was made and goes on with the same guesses, at
+    // any call, also right after the winch remeshed the cable.
+    let system = TowedSystem::default_system();
+    let opts = options(TimeScheme::Sdirk2);
+    let mut model = DynamicModel::start(&system, opts, &condition(15.0, 0.0, 400.0), 0.0).unwrap();
+    let mut elsewhere =
+        DynamicModel::start(&system, opts, &condition(10.0, 0.5, 300.0), 0.0).unwrap();
+    let mut remeshes = 0;
+    for _ in 0..8 {
+        let nodes = model.node_count();
+        let saved = model.state_to_vec();
+        let mut restored =
+            DynamicModel::from_state(&system, opts, &saved, model.max_internal_step()).unwrap();
+        assert_eq!(restored.state_to_vec(), saved);
+        elsewhere.set_state_from_slice(&saved).unwrap();
+        let mut original = model.clone();
+        let a = run_on(&mut original, 10, entry_and_payout);
+        assert_eq!(run_on(&mut restored, 10, entry_and_payout), a);
+        assert_eq!(run_on(&mut elsewhere, 10, entry_and_payout), a);
+        run_on(&mut model, 13, entry_and_payout);
+        remeshes += usize::from(model.node_count() != nodes);
+    }
+    assert!(remeshes >= 2, "{remeshes} remeshes between the restores");
+}
+
+#[test]
+fn a_forged_scheme_memory_is_refused_or_costs_only_iterations() {
+    let system = TowedSystem::default_system();
+    let opts = options(TimeScheme::Sdirk2);
+    let mut model = DynamicModel::start(&system, opts, &condition(15.0, 0.0, 400.0), 0.0).unwrap();
+    run_on(&mut model, 30, entry_and_payout);
+    let saved = model.state_to_vec();
+    let layout = model.dynamics.layout();
+    let (nq, nv) = (layout.q_len(), layout.v_len());
+    let memory = super::state::StateHeader::LEN + nq + nv + super::state::MEMORY_CONTEXT_LEN;
+    // The scheme's header: gamma h, time, the rates' step, the steps known; then the
+    // linearisation point's q and v, then the rates.
+    assert_eq!(saved.len(), memory + 4 + nq + nv + 4 * nv, "a full memory");
+    let from =
+        |state: &[f64]| DynamicModel::from_state(&system, opts, state, model.max_internal_step());
+    let refused = |at: usize, x: f64| {
+        let mut forged = saved.clone();
+        forged[at] = x;
+        match from(&forged) {
+            Err(DynamicError::BadState { reason }) => reason,
+            other => panic!("{x} at {at}: {other:?}"),
+        }
+    };
+    let first_rate = memory + 4 + nq + nv;
+    for (at, x) in [
+        (memory, -1.0),
+        (memory + 3, 1.5),
+        (memory + 4, f64::NAN),
+        (memory + 4, 1e10),
+        (memory + 4 + nq, 1e5),
+        (first_rate, f64::INFINITY),
+    ] {
+        let reason = refused(at, x);
+        assert!(!reason.is_empty(), "{x} at {at}");
+    }
+    assert!(from(&saved[..saved.len() - 1]).is_err());
+    // The linearisation point moved so far that its matrix could understate Newton's
+    // corrections: refused.
+    let moved = |by: f64, by_velocity: f64, times: f64| {
+        let mut forged = saved.clone();
+        let mut k = 11;
+        for x in &mut forged[memory + 4..memory + 4 + layout.attitude()] {
+            *x += by * noise(&mut k);
+        }
+        for x in &mut forged[memory + 4 + nq..first_rate] {
+            *x += by_velocity * noise(&mut k);
+        }
+        for x in &mut forged[first_rate..] {
+            *x *= times;
+        }
+        forged
+    };
+    let reason = match from(&moved(1.0, 0.0, 1.0)) {
+        Err(DynamicError::BadState { reason }) => reason,
+        other => panic!("{other:?}"),
+    };
+    assert!(reason.contains("too far"), "{reason}");
+    assert!(from(&moved(0.0, 1.0, 1.0)).is_err());
+    // Within the bounds (a millimetre and 1 cm/s at every node) and the guesses ten times the
+    // rates: Newton converges where it does with the genuine memory, or cuts a step that the
+    // genuine run takes whole (here at the winch's stop), which moves the outputs by far less
+    // than the scheme's difference from the explicit reference (0.1 deg, 0.1 m).
+    let mut genuine = model.clone();
+    let mut restored = from(&moved(1e-3, 1e-2, 10.0)).unwrap();
+    let (a, _) = run_on(&mut genuine, 20, entry_and_payout);
+    let (b, _) = run_on(&mut restored, 20, entry_and_payout);
+    for (x, y) in a.iter().zip(&b) {
+        assert!(
+            (x[0] - y[0]).abs().to_degrees() < 1e-3 && (x[1] - y[1]).abs() < 1e-3,
+            "{x:?} against {y:?}"
+        );
     }
 }

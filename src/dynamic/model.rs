@@ -16,7 +16,8 @@ use nalgebra::Vector3;
 pub struct DynamicModel {
     pub(super) dynamics: Dynamics,
     pub(super) scheme: SemiImplicitEuler,
-    /// The implicit scheme (its factorisation kept within one call of `advance`).
+    /// The implicit scheme (its factorisation and guesses kept from call to call, and saved
+    /// with the state).
     pub(super) implicit: Sdirk2,
     /// Model time [s].
     pub(super) time: f64,
@@ -99,9 +100,10 @@ impl DynamicModel {
                 }
             }
             TimeScheme::Sdirk2 => {
-                // A call's result depends on the state and the inputs alone (a restored state
-                // continues bit for bit): no factorisation or guess from the last call.
-                self.implicit.forget();
+                // The scheme's memory (factorisation and guesses) goes on from the last call;
+                // a saved state keeps it, so a restored state continues bit for bit.
+                self.implicit.new_interval();
+                self.dynamics.forget_loads();
                 for i in 0..steps {
                     let t = start + h * i as f64;
                     self.implicit_step(payed_out, t, h, 0)?;

@@ -131,6 +131,8 @@ impl DynamicModel {
         let quat = UnitQuaternion::from_quaternion(quaternion_at(&self.q, at));
         let turned = UnitQuaternion::from_rotation_matrix(&turn) * quat;
         put_quaternion(&mut self.q, at, turned.quaternion());
+        // The implicit scheme's memory is of the run before the move.
+        self.implicit.forget();
         self.time = 0.0;
         self.dynamics.ship = ShipMotion::new(
             &self.dynamics.system.ship,

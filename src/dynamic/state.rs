@@ -2,6 +2,9 @@
 //! body's coordinates sit in the positions `q` and velocities `v`, and the named header that
 //! precedes them in [`super::DynamicModel::state_to_vec`].
 
+use super::dynamics::WinchInStep;
+use super::options::TimeScheme;
+use super::scheme::{ImplicitRightHandSide, Sdirk2Memory};
 use super::ship::{ShipMotion, ShipState};
 use super::{DynamicError, DynamicModel};
 use crate::snapshot::{Reader, SnapshotError, Writer};
@@ -195,13 +198,98 @@ impl DynamicModel {
     }
 
     /// The whole state as reals (for an FMU state): a [`StateHeader`] (time, ship, winch,
-    /// mesh), then positions and velocities.
+    /// mesh), positions and velocities, then the implicit scheme's memory: where its
+    /// factorisation was made (the ship's motion and the winch then, [`MEMORY_CONTEXT_LEN`]
+    /// reals, then the scheme's [`Sdirk2Memory::to_reals`]).
     pub fn state_to_vec(&self) -> Vec<f64> {
-        let mut out = Vec::with_capacity(StateHeader::LEN + self.q.len() + self.v.len());
+        let (nq, nv) = (self.q.len(), self.v.len());
+        let context = self
+            .dynamics
+            .factorised_in
+            .and_then(|f| f.winch.map(|w| (f.ship.state(), w)));
+        let memory = self.implicit.memory().to_reals(nq, nv, context.is_some());
+        let mut out =
+            Vec::with_capacity(StateHeader::LEN + nq + nv + MEMORY_CONTEXT_LEN + memory.len());
         out.extend_from_slice(&self.state_header().to_reals());
         out.extend_from_slice(&self.q);
         out.extend_from_slice(&self.v);
+        match context {
+            Some((ship, w)) if memory[0] > 0.0 => {
+                out.extend_from_slice(&ship.to_reals());
+                out.extend_from_slice(&[w.start, w.top_length, w.rate]);
+            }
+            _ => out.extend_from_slice(&[0.0; MEMORY_CONTEXT_LEN]),
+        }
+        out.extend_from_slice(&memory);
         out
+    }
+
+    /// Whether `ship` (and the winch speed `payout_rate` [m/s]) is a motion the model can
+    /// have: speed, yaw rate, winch speed and drift angle within their ranges, times and
+    /// positions within [`MAX_STATE_POSITION`]; else what is not, in words.
+    fn check_ship(&self, ship: &ShipState, payout_rate: f64) -> Result<(), String> {
+        let max_rate = crate::steady::MAX_TURN_RATE;
+        let winch = self.dynamics.options.winch_speed;
+        for (what, value, range) in [
+            ("ship speed [m/s]", ship.speed, (0.0, MAX_STATE_SPEED)),
+            (
+                "ship yaw rate [rad/s]",
+                ship.yaw_rate,
+                (-max_rate, max_rate),
+            ),
+            ("winch speed [m/s]", payout_rate, (-winch, winch)),
+            (
+                "ship drift angle [rad]",
+                ship.drift_angle,
+                (-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2),
+            ),
+        ] {
+            if !(range.0..=range.1).contains(&value) {
+                return Err(format!(
+                    "{what} = {value} is outside [{}, {}]",
+                    range.0, range.1
+                ));
+            }
+        }
+        let times_and_positions = [
+            ship.start_time,
+            ship.start_position[0],
+            ship.start_position[1],
+            ship.start_heading,
+        ];
+        match times_and_positions
+            .iter()
+            .find(|x| x.abs() > MAX_STATE_POSITION)
+        {
+            Some(x) => Err(format!(
+                "a time or position of {x} is beyond the {MAX_STATE_POSITION} the model reaches"
+            )),
+            None => Ok(()),
+        }
+    }
+
+    /// Whether positions `q` and velocities `v` of `layout` are a state the model can have:
+    /// within [`MAX_STATE_POSITION`] and [`MAX_STATE_SPEED`], the attitude a unit quaternion;
+    /// else what is not, in words.
+    fn check_positions_and_velocities(layout: &Layout, q: &[f64], v: &[f64]) -> Result<(), String> {
+        if let Some(x) = q.iter().find(|x| x.abs() > MAX_STATE_POSITION) {
+            return Err(format!(
+                "a position of {x} is beyond the {MAX_STATE_POSITION} the model reaches"
+            ));
+        }
+        if let Some(x) = v.iter().find(|x| x.abs() > MAX_STATE_SPEED) {
+            return Err(format!(
+                "a velocity of {x} is beyond the {MAX_STATE_SPEED} the model reaches"
+            ));
+        }
+        let at = layout.attitude();
+        let norm = q[at..at + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
+        if (norm - 1.0).abs() > 1e-6 {
+            return Err(format!(
+                "the body's attitude quaternion has norm {norm} (allowed: 1 within 1e-6)"
+            ));
+        }
+        Ok(())
     }
 
     /// Restores a state from [`DynamicModel::state_to_vec`] of a model of the same system
@@ -243,89 +331,123 @@ impl DynamicModel {
                  holds"
             ));
         }
-        let max_rate = crate::steady::MAX_TURN_RATE;
-        let winch = self.dynamics.options.winch_speed;
-        for (what, value, range) in [
-            (
-                "ship speed [m/s]",
-                header.ship.speed,
-                (0.0, MAX_STATE_SPEED),
-            ),
-            (
-                "ship yaw rate [rad/s]",
-                header.ship.yaw_rate,
-                (-max_rate, max_rate),
-            ),
-            ("winch speed [m/s]", header.payout_rate, (-winch, winch)),
-            (
-                "ship drift angle [rad]",
-                header.ship.drift_angle,
-                (-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2),
-            ),
-        ] {
-            if !(range.0..=range.1).contains(&value) {
-                return bad(format!(
-                    "{what} = {value} is outside [{}, {}]",
-                    range.0, range.1
-                ));
-            }
+        if let Err(reason) = self.check_ship(&header.ship, header.payout_rate) {
+            return bad(reason);
         }
         let layout = Layout {
             cable_free: segments as usize - 1,
             trailing_free: self.dynamics.trailing.len(),
         };
         let (nq, nv) = (layout.q_len(), layout.v_len());
+        let memory_at = StateHeader::LEN + nq + nv;
         if header.q_len != nq as f64
             || header.v_len != nv as f64
-            || state.len() != StateHeader::LEN + nq + nv
+            || state.len() < memory_at + MEMORY_CONTEXT_LEN
         {
             return bad(format!(
-                "{} reals do not fit {segments} cable segments ({} expected)",
+                "{} reals do not fit {segments} cable segments (at least {} expected)",
                 state.len(),
-                StateHeader::LEN + nq + nv
+                memory_at + MEMORY_CONTEXT_LEN
             ));
         }
-        let (q, v) = state[StateHeader::LEN..].split_at(nq);
-        let s = &header.ship;
-        let times_and_positions = [
-            header.time,
-            s.start_time,
-            s.start_position[0],
-            s.start_position[1],
-            s.start_heading,
-        ];
-        if let Some(x) = q
-            .iter()
-            .chain(&times_and_positions)
-            .find(|x| x.abs() > MAX_STATE_POSITION)
-        {
+        let (q, v) = state[StateHeader::LEN..memory_at].split_at(nq);
+        if header.time.abs() > MAX_STATE_POSITION {
             return bad(format!(
-                "a time or position of {x} is beyond the {MAX_STATE_POSITION} the model reaches"
+                "a time of {} is beyond the {MAX_STATE_POSITION} the model reaches",
+                header.time
             ));
         }
-        if let Some(x) = v.iter().find(|x| x.abs() > MAX_STATE_SPEED) {
-            return bad(format!(
-                "a velocity of {x} is beyond the {MAX_STATE_SPEED} the model reaches"
-            ));
+        if let Err(reason) = Self::check_positions_and_velocities(&layout, q, v) {
+            return bad(reason);
         }
-        let at = layout.attitude();
-        let norm = q[at..at + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
-        if (norm - 1.0).abs() > 1e-6 {
-            return bad(format!(
-                "the body's attitude quaternion has norm {norm} (allowed: 1 within 1e-6)"
-            ));
-        }
+        let (context, memory) = state[memory_at..].split_at(MEMORY_CONTEXT_LEN);
+        let memory = match Sdirk2Memory::from_reals(memory, nq, nv) {
+            Ok(memory) => memory,
+            Err(reason) => return bad(format!("the implicit scheme's memory: {reason}")),
+        };
+        let winch_in_step = if memory.factorised_gh > 0.0 {
+            let ship: &[f64; ShipState::LEN] = context[..ShipState::LEN].try_into().expect("LEN");
+            let ship = ShipState::from_reals(ship);
+            let [start, top_length, rate] = context[ShipState::LEN..] else {
+                unreachable!("the context's length")
+            };
+            let checked = self
+                .check_ship(&ship, rate)
+                .and_then(|()| Self::check_positions_and_velocities(&layout, &memory.q, &memory.v))
+                .and_then(|()| {
+                    if start.abs() <= MAX_STATE_POSITION
+                        && top_length > 0.0
+                        && top_length < 2.0 * nominal
+                    {
+                        Ok(())
+                    } else {
+                        Err(format!(
+                            "a winch step from {start} s with a top segment of {top_length} m \
+                             (allowed: within {MAX_STATE_POSITION} s, (0, {}) m)",
+                            2.0 * nominal
+                        ))
+                    }
+                });
+            if let Err(reason) = checked {
+                return bad(format!("the implicit scheme's factorisation: {reason}"));
+            }
+            Some((
+                ship,
+                WinchInStep {
+                    start,
+                    top_length,
+                    rate,
+                },
+            ))
+        } else {
+            None
+        };
         let mut cable = vec![self.dynamics.segment(0, nominal); segments as usize - 1];
         cable.push(self.dynamics.segment(0, top));
-        self.dynamics.ship = ShipMotion::from_state(&self.dynamics.system.ship, &header.ship);
-        self.dynamics.cable = cable;
+        let ship = ShipMotion::from_state(&self.dynamics.system.ship, &header.ship);
+        let old_cable = std::mem::replace(&mut self.dynamics.cable, cable);
+        if memory.factorised_gh > 0.0 && !self.dynamics.matrix_serves(&memory.q, &memory.v, q, v) {
+            self.dynamics.cable = old_cable;
+            return bad(
+                "the implicit scheme's factorisation was made too far from the state to serve it"
+                    .to_string(),
+            );
+        }
         self.dynamics.payout_rate = header.payout_rate;
         self.time = header.time;
         self.q = q.to_vec();
         self.v = v.to_vec();
+        self.restore_memory(memory, winch_in_step);
+        self.dynamics.ship = ship;
         Ok(())
     }
+
+    /// Gives the implicit scheme `memory` back, its factorisation made again where it was
+    /// made: with the ship's motion and the winch of `made_in` (none: no factorisation).
+    fn restore_memory(&mut self, memory: Sdirk2Memory, made_in: Option<(ShipState, WinchInStep)>) {
+        let d = &mut self.dynamics;
+        d.factorised_in = None;
+        if d.options.scheme != TimeScheme::Sdirk2 {
+            self.implicit.forget();
+            return;
+        }
+        let top = d.cable.len() - 1;
+        let top_length = d.cable[top].length;
+        if let Some((ship, winch)) = made_in {
+            d.ship = ShipMotion::from_state(&d.system.ship, &ship);
+            d.winch_in_step = Some(winch);
+        }
+        self.implicit.restore(d, memory);
+        d.winch_in_step = None;
+        d.cable[top].length = top_length;
+        d.forget_loads();
+    }
 }
+
+/// Reals of the implicit scheme's factorisation context in [`DynamicModel::state_to_vec`]:
+/// the ship's motion ([`ShipState::to_reals`]) and the winch's step (start [s], top segment
+/// length at the start [m], rate [m/s]); zeros without a factorisation.
+pub(super) const MEMORY_CONTEXT_LEN: usize = ShipState::LEN + 3;
 
 /// A model's whole state as a saved state keeps it: [`DynamicModel::state_to_vec`] and the
 /// internal step. It is read back before the system it is for is known, and checked against
