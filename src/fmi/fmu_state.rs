@@ -42,8 +42,10 @@ pub const MAGIC: &[u8; 8] = b"TOWSIMFS";
 /// by its parts, without the unused stop time and has-solution flag; 6: the ship's drift
 /// angle in the dynamic model's state, and the tow point's load and the drift-angle source
 /// among the variables; 7: the origin; 8: the hydrophone array's outputs among the variables
-/// and its centre heading difference in the simulation's state).
-pub const FORMAT_VERSION: u32 = 8;
+/// and its centre heading difference in the simulation's state; 9: the implicit scheme's
+/// memory, its factorisation's linearisation point and stage rates, in the dynamic model's
+/// state).
+pub const FORMAT_VERSION: u32 = 9;
 /// The frame of the towed system's states.
 const FORMAT: Format = Format {
     magic: MAGIC,
