@@ -257,11 +257,61 @@ fn one_straight_leg_cannot_separate_the_offset_from_the_current() {
     assert!(towsim::calibration::estimate::rms(&c.residual_after).to_degrees() < 0.6);
 }
 
-/// The full calibration in dynamic mode (the default) of a coefficient too: a model run per
-/// Jacobian column and step, minutes in all. `cargo test --release --test calibration --
+/// The master maneuver's last part: the full circles at 1 deg/s to starboard and to port
+/// from the 150 s straight leg before them (the body settled: some three transit times) [s].
+const ONE_DEGREE_CIRCLES_FROM: f64 = 6090.0;
+
+#[test]
+fn dynamic_mode_recovers_the_cable_drag_offset_and_current_from_the_one_degree_circles() {
+    // The drag sets how far the body swings out in a turn; the circles turn the ship through
+    // every heading, which separates the current from the offset. A model run per
+    // Levenberg-Marquardt step and one per Jacobian column, each some 1200 s of the 2 s log.
+    let log = TrialLog::parse(
+        &rows_where(|t| t >= ONE_DEGREE_CIRCLES_FROM),
+        "master-circles.csv",
+    )
+    .unwrap();
+    let setup = setup(
+        TowedSystem::default_system(),
+        Mode::Dynamic,
+        "staticOffset,current,cable.normal_drag_coefficient",
+    );
+    let c = calibrate(&log, &setup, &|_| {}).unwrap();
+    let (drag, interval) = estimate(&c, "cable.normal_drag_coefficient");
+    let (offset, _) = estimate(&c, "staticOffset");
+    let (speed, _) = estimate(&c, "current.speedDifference");
+    let (direction, _) = estimate(&c, "current.direction");
+    let summary = format!(
+        "drag {drag:.4} {interval:?}, offset {:.3} deg, current {:.3} kn toward {:.1} deg, \
+         {} runs",
+        offset.to_degrees(),
+        speed / KNOT,
+        direction.to_degrees(),
+        c.simulations
+    );
+    eprintln!("{summary}");
+    // The log's own coarseness (headings to 1 deg) is what is left.
+    assert!(
+        (drag - TRUE_CABLE_DRAG).abs() < 0.1 * TRUE_CABLE_DRAG,
+        "{summary}"
+    );
+    assert!(
+        interval.0 < TRUE_CABLE_DRAG && TRUE_CABLE_DRAG < interval.1,
+        "{summary}"
+    );
+    assert!((offset.to_degrees() - OFFSET_DEG).abs() < 0.2, "{summary}");
+    assert!((speed / KNOT - CURRENT_KN).abs() < 0.1, "{summary}");
+    assert!(
+        angle_error_deg(direction, CURRENT_DIRECTION_DEG) < 5.0,
+        "{summary}"
+    );
+}
+
+/// The same fit over the whole master maneuver: a model run per Jacobian column and step over
+/// two hours of log (13 runs, about 25 s of CPU). `cargo test --release --test calibration --
 /// --ignored`.
 #[test]
-#[ignore = "minutes: dynamic-mode coefficient fit over the whole master maneuver"]
+#[ignore = "a minute: dynamic-mode coefficient fit over the whole two-hour master maneuver"]
 fn dynamic_mode_recovers_the_cable_drag_too() {
     let log = TrialLog::parse(master_log_text(), "master.csv").unwrap();
     let setup = setup(

@@ -35,9 +35,10 @@ impl DynamicModel {
     }
 
     /// Longest `dt` one [`DynamicModel::advance`] takes [s]: [`MAX_NODE_STEPS_PER_CALL`] over
-    /// the node count, in internal steps.
+    /// the node count and the scheme's cost of a step, in internal steps.
     pub fn max_advance(&self) -> f64 {
-        MAX_NODE_STEPS_PER_CALL / self.node_count() as f64 * self.max_step
+        let cost = self.dynamics.options.scheme.node_step_cost();
+        MAX_NODE_STEPS_PER_CALL / (self.node_count() as f64 * cost) * self.max_step
     }
 
     /// The ship's yaw rate over the last communication step (or the start's), positive =

@@ -8,11 +8,26 @@ use crate::system::{LineSpec, TowedSystem};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TimeScheme {
     /// Semi-implicit Euler at a fraction of its stability limit for the stiffest axial mode
-    /// (some 1.9 ms with the default system): the explicit reference.
+    /// (some 1.9 ms with the default system): the explicit reference the implicit scheme is
+    /// checked against.
     SemiImplicitEuler,
     /// The L-stable two-stage SDIRK scheme with Newton's method on the model's Jacobian, at
-    /// [`DynamicOptions::implicit_step`] whatever the stiffness.
+    /// [`DynamicOptions::implicit_step`] whatever the stiffness: the default.
     Sdirk2,
+}
+
+impl TimeScheme {
+    /// Cost of one internal step in explicit node-steps, per node [-]: what
+    /// [`MAX_NODE_STEPS_PER_CALL`] counts. An implicit step (two stages of Newton iterations
+    /// and a factorisation) costs some 8-10 explicit steps of the same model
+    /// (docs/dynamic-model.md, "Implicit speed"); 20 leaves room for steps that need more
+    /// iterations.
+    pub fn node_step_cost(self) -> f64 {
+        match self {
+            TimeScheme::SemiImplicitEuler => 1.0,
+            TimeScheme::Sdirk2 => 20.0,
+        }
+    }
 }
 
 /// Numerical and representative physical settings of the time-domain model.
@@ -58,7 +73,7 @@ impl Default for DynamicOptions {
             default_wave_speed: 1700.0,
             internal_damping_ratio: 0.1,
             step_safety: 0.9,
-            scheme: TimeScheme::SemiImplicitEuler,
+            scheme: TimeScheme::Sdirk2,
             implicit_step: 0.1,
             body_radii_of_gyration: [0.4, 1.15, 1.15],
             winch_speed: 1.0,
@@ -108,8 +123,9 @@ pub const MAX_CHAIN_SEGMENTS: usize = 1000;
 /// default system steps at 1.86e-3 s).
 pub const MIN_INTERNAL_STEP: f64 = 1e-5;
 
-/// Most node-steps (nodes times internal steps) one call of [`DynamicModel::advance`] or the
-/// start's relaxation computes: a few seconds of computing at most (about 30 ns a node-step).
+/// Most node-steps (nodes times internal steps times [`TimeScheme::node_step_cost`]) one call
+/// of [`DynamicModel::advance`] or the start's relaxation computes: a few seconds of computing
+/// at most (about 30-50 ns a node-step).
 pub const MAX_NODE_STEPS_PER_CALL: f64 = 1e8;
 
 /// Refuses an internal step too short to step in bounded time.

@@ -577,8 +577,9 @@ fn a_step_longer_than_one_call_computes_is_refused_naming_the_limit() {
     let c = condition(15.0, 0.0, 520.0);
     let mut model = start(&c);
     let limit = model.max_advance();
+    // 1e8 node-steps over 87 nodes at 20 node-steps an implicit step of 0.1 s.
     assert!(
-        (1000.0..5000.0).contains(&limit),
+        (5000.0..6000.0).contains(&limit),
         "the default system takes {limit} s per call"
     );
     let before = model.state_to_vec();
@@ -611,7 +612,7 @@ fn lines_too_long_for_the_segment_budget_get_longer_segments() {
 }
 
 #[test]
-fn a_system_that_would_step_below_the_shortest_internal_step_is_refused() {
+fn a_system_the_explicit_scheme_would_step_below_its_shortest_step_is_refused_there_only() {
     let mut system = TowedSystem::default_system();
     if let LineSpec::General {
         axial_stiffness,
@@ -623,13 +624,25 @@ fn a_system_that_would_step_below_the_shortest_internal_step_is_refused() {
         *mass_per_length = 1e-3;
     }
     let c = condition(15.0, 0.0, 520.0);
-    match DynamicModel::start(&system, DynamicOptions::default(), &c, 0.0) {
+    let explicit = DynamicOptions {
+        scheme: TimeScheme::SemiImplicitEuler,
+        ..DynamicOptions::default()
+    };
+    match DynamicModel::start(&system, explicit, &c, 0.0) {
         Err(DynamicError::InvalidInput { name, value, .. }) => {
             assert!(name.starts_with("internal step"), "{name}");
             assert!(value < MIN_INTERNAL_STEP, "{value}");
         }
-        other => panic!("{other:?}"),
+        Err(other) => panic!("{other:?}"),
+        Ok(_) => panic!("the explicit scheme took a 1e7 m/s axial wave"),
     }
+    // The implicit scheme's step is set by accuracy, not by the axial waves: it runs.
+    let model = DynamicModel::start(&system, DynamicOptions::default(), &c, 0.0).unwrap();
+    assert_eq!(
+        model.max_internal_step(),
+        DynamicOptions::default().implicit_step
+    );
+    assert!(model.outputs().body_depth.is_finite());
 }
 
 #[test]
