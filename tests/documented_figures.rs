@@ -113,3 +113,28 @@ fn documentation_page_states_the_default_system_and_the_parameters_defaults() {
     let offset = towsim::simulation::parameters::defaults::STATIC_OFFSET.to_degrees();
     assert_states(&page, "index.html", &format!("{offset:.2} deg by default"));
 }
+
+#[test]
+fn documentation_page_and_interface_state_the_dynamic_mode_s_longest_step() {
+    // The longest `fmi2DoStep` the time-domain model takes in one call, for the default
+    // system at the start's default inputs (15 kn, 520 ft: the variable table's start values).
+    let condition = towsim::Condition {
+        ship_speed: 15.0 * towsim::units::KNOT,
+        turn_rate: 0.0,
+        cable_payed_out: 520.0 * FOOT,
+    };
+    let model = towsim::dynamic::DynamicModel::start(
+        &TowedSystem::default_system(),
+        towsim::dynamic::DynamicOptions::default(),
+        &condition,
+        0.0,
+    )
+    .unwrap();
+    let limit = format!("some {:.0} s for the default system", model.max_advance());
+    assert_states(
+        &text("fmu-build/documentation/index.html"),
+        "index.html",
+        &limit,
+    );
+    assert_states(&text("docs/interface.md"), "docs/interface.md", &limit);
+}

@@ -304,7 +304,7 @@ impl Driver {
 }
 
 /// The node-step bound (docs/interface.md Sec. 6): a dynamic-mode step of 1e6 s, which the
-/// time-domain model would take some 5e8 internal steps for, is refused at once naming the
+/// time-domain model would take some 1e7 implicit steps for, is refused at once naming the
 /// step and the longest one call computes; a 1e308 s step once ran without end.
 #[test]
 fn a_dynamic_step_beyond_the_node_step_bound_is_refused_in_bounded_time() {
