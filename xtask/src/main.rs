@@ -37,9 +37,10 @@ use command::{cargo, run};
 pub const LOADER_PACKAGES: &[&str] = &["libclang-dev", PLOT_FONT_PACKAGE];
 /// The Debian package of the TTF font the plots' text uses (DejaVu Sans).
 pub const PLOT_FONT_PACKAGE: &str = "fonts-dejavu-core";
-/// Debian packages the tests need besides: Wine, which runs the win64 binary, and oneTBB,
-/// which ecos's library (Python package ecospy) links against.
-const TEST_PACKAGES: &[&str] = &["wine64", "libtbb12"];
+/// Debian packages the tests need besides: Wine, which runs the win64 binary, oneTBB, which
+/// ecos's library (Python package ecospy) links against, valgrind for the hostile suite's leak
+/// checks and Debian's `venv` module for the Python tests' environment.
+const TEST_PACKAGES: &[&str] = &["wine64", "libtbb12", "valgrind", "python3-venv"];
 
 const USAGE: &str = "usage: cargo xtask <command>
 
@@ -132,6 +133,12 @@ fn test() -> Result<()> {
         ]
         .concat(),
     )?;
+    // The Python tests' environment installs (mostly downloads) while the builds use the
+    // cores; every package it could need from apt is in already.
+    let venv = {
+        let root = root.clone();
+        std::thread::spawn(move || python_venv(&root))
+    };
     fmu::build(&root)?;
     // Every suite runs even when an earlier one fails, so that one run shows every failure.
     let mut failures = Vec::new();
@@ -145,7 +152,9 @@ fn test() -> Result<()> {
     // binary that the workspace's test build made for the integration tests (a `cargo build`
     // of the binary alone leaves out the test build's features and builds it again).
     run(cargo(&root).args(["test", "--workspace", "--no-run"]))?;
-    let python = python_venv(&root)?;
+    let python = venv
+        .join()
+        .map_err(|_| anyhow::anyhow!("the Python environment's installation panicked"))??;
     // The Python tests, then the study package's tests (their own pytest run: each suite has
     // its own conftest).
     for suite in ["tests/python", "studies/tests"] {
