@@ -61,6 +61,12 @@ fn body_yaw(q: &[f64], at: usize) -> f64 {
     r[(1, 0)].atan2(r[(0, 0)])
 }
 
+/// The rotation by `angle` [rad] about the vertical (z down: north towards east).
+fn turn_about_vertical(angle: f64) -> Matrix3<f64> {
+    let (sin, cos) = angle.sin_cos();
+    Matrix3::new(cos, -sin, 0.0, sin, cos, 0.0, 0.0, 0.0, 1.0)
+}
+
 /// The point `(t, q, v)` and winch of one evaluation of the loads, and the body's equations
 /// there (mass matrix [kg, kg m, kg m^2], generalised force [N, N m]).
 #[derive(Debug, Clone, Default)]
@@ -604,8 +610,7 @@ impl ImplicitRightHandSide for Dynamics {
         let s = &mut self.scratch;
         // The matrix turned with the body since it was made: N' = R N R^T, so
         // N'^-1 r = R N^-1 R^T r, every 3-vector (the body's two included) in earth axes.
-        let (sin, cos) = (body_yaw(q, layout.attitude()) - s.yaw).sin_cos();
-        let turn = Matrix3::new(cos, -sin, 0.0, sin, cos, 0.0, 0.0, 0.0, 1.0);
+        let turn = turn_about_vertical(body_yaw(q, layout.attitude()) - s.yaw);
         let back = turn.transpose();
         let [trailing, cable] = &mut s.arm_rhs;
         trailing.clear();
@@ -645,8 +650,7 @@ impl ImplicitRightHandSide for Dynamics {
             return false;
         }
         let (b, at) = (layout.body(), layout.attitude());
-        let (sin, cos) = (body_yaw(q, at) - body_yaw(q0, at)).sin_cos();
-        let turn = Matrix3::new(cos, -sin, 0.0, sin, cos, 0.0, 0.0, 0.0, 1.0);
+        let turn = turn_about_vertical(body_yaw(q, at) - body_yaw(q0, at));
         let (r0, r) = (rotation_of(q0, at), rotation_of(q, at));
         if (turn * r0 - r).norm() > MATRIX_ATTITUDE {
             return false;
@@ -659,7 +663,7 @@ impl ImplicitRightHandSide for Dynamics {
                     && (d0.norm() - length).abs() <= MATRIX_STRETCH * length
             };
         // The faired cable from the body's tow point up to the highest free node (the top
-        // segment's other end is the ship's, the same in both).
+        // segment's upper end is the ship's tow point, which is not in the state).
         let nc = self.cable.len() - 1;
         let cable_node = |x: &[f64], k: usize| {
             if k == 0 {

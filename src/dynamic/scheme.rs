@@ -424,7 +424,7 @@ impl Sdirk2 {
         result?;
         self.v1.copy_from_slice(&self.vs);
 
-        // Stage 2: v2 = v + (1 - g) h k1, q2 = q + (1 - g) h v1 + gh v2.
+        // Stage 2: v2 = v + (1 - g) h k1 + gh k2, q2 = q + (1 - g) h v1 + gh v2.
         let w = (1.0 - g) * h;
         for (((bv, bx), (vi, ki)), v1) in self
             .base_v
