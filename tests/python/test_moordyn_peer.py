@@ -30,9 +30,8 @@ DEPTH, TRAIL, CROSS_TRAIL, HEADING_DIFFERENCE, TENSION = range(5)
 
 
 @pytest.fixture(scope="module")
-def runs(fmu_path):
-    fmi3 = fmu_path.replace("TowedSystem.fmu", "TowedSystem-fmi3.fmu")
-    ours, theirs, _ = run_both(fmi3, TURN_START, DURATION)
+def runs(fmi3_fmu_path):
+    ours, theirs, _ = run_both(fmi3_fmu_path, TURN_START, DURATION)
     times = STEP * np.arange(1, len(ours) + 1)
     return times, ours, theirs
 
