@@ -54,8 +54,8 @@ BODY_MASS = 2000.0  # kg
 BODY_VOLUME = 0.25  # m^3
 BODY_DRAG_AREA = 0.2  # m^2: Cd x area, the same in every direction (towsim) = MoorDyn CdA
 BODY_ADDED_MASS = 0.5  # on the displaced mass: towsim added_mass_coefficient = MoorDyn Ca
-# MoorDyn's explicit RK2 step: at 1 ms the settled body moves by under 1e-6 m against 0.25 ms
-# (measured on this case); 2 ms is unstable.
+# MoorDyn's explicit RK2 step: at 1 ms the body stays within a few micrometres of its path at
+# 0.25 and 0.5 ms (measured on this case); from 1.25 ms on its axial waves grow.
 MOORDYN_STEP = 1e-3  # s
 
 SYSTEM_FILE = f"""description = "MoorDyn peer case: a bare cylindrical cable to a point body"
