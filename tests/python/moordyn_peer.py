@@ -1,10 +1,10 @@
 """The MoorDyn peer case (docs/dynamic-model.md, "Against MoorDyn"): one bare cylindrical cable from
 the ship's tow point to a point body, in still water, modelled alike in towsim's dynamic mode (the
-packaged FMI 3.0 FMU, whose `cable.shape` output gives the start's nodes) and in MoorDyn v2 (its
+packaged FMI 3.0 FMU, whose `cable.shape` output gives the nodes) and in MoorDyn v2 (its
 Python wrapper, `moordyn`): a line from a prescribed-motion ("Coupled") point to a free point.
 
 The ship's tow point runs north at 15 kn, then turns to starboard on a circle at 1 deg/s. Both codes
-start from towsim's settled straight-tow nodes, moving with the ship. The test
+start from towsim's settled straight-tow nodes and their velocities. The test
 (test_moordyn_peer.py) and the benchmark (bench_moordyn_peer.py) share this module.
 
 Axes: towsim's earth axes (x north, y east, z down) throughout; MoorDyn's are (x north, y west,
@@ -35,6 +35,9 @@ GRAVITY = 9.80665  # m/s^2
 SCOPE = 160.0  # m: 40 segments of 4 m (towsim's default cable segment, DynamicOptions)
 SEGMENT = 4.0  # m
 SEGMENTS = round(SCOPE / SEGMENT)
+SHAPE_POINTS_A_SEGMENT = 50
+SHAPE_POINTS = SEGMENTS * SHAPE_POINTS_A_SEGMENT + 1
+SHAPE_MARGIN = 2
 DIAMETER = 0.03  # m
 MASS_PER_LENGTH = 4.0  # kg/m
 NORMAL_DRAG = 1.2  # on the diameter: towsim normal_drag_coefficient = MoorDyn Cd
@@ -93,7 +96,7 @@ added_mass_coefficient = {BODY_ADDED_MASS!r}
 def moordyn_input(body_start, step=MOORDYN_STEP):
     """MoorDyn's input file for the case, the free point at `body_start` (MoorDyn axes) [m], its
     time step `step` [s]."""
-    x, y, z = body_start
+    x, y, z = (float(c) for c in body_start)
     return f"""--------------------- MoorDyn Input File ------------------------------------
 towsim peer case (docs/dynamic-model.md, "Against MoorDyn")
 ----------------------- LINE TYPES ------------------------------------------
@@ -191,7 +194,7 @@ class TowsimRun:
         )
         self.fmu.instantiate()
         self.fmu.enterConfigurationMode()
-        self.fmu.setUInt64([self.vr["cable.shapePoints"]], [SEGMENTS + 1])
+        self.fmu.setUInt64([self.vr["cable.shapePoints"]], [SHAPE_POINTS])
         self.fmu.exitConfigurationMode()
         vr = self.vr
         self.fmu.setInt32([vr["mode"], vr["turnRateSource"]], [MODE_DYNAMIC, TURN_RATE_FROM_YAW_RATE])
@@ -203,13 +206,30 @@ class TowsimRun:
         self.start_seconds = time.perf_counter() - started
         self.time = 0.0
 
-    def start_nodes(self):
-        """The cable's nodes at time 0, tow point first, body last, earth axes with the tow point
-        at the origin heading north [m]: the FMU's `cable.shape` (x aft, y starboard, z down) at
-        one point a node, equally spaced along the line (so off the nodes by the strain's change
-        along the cable, some millimetres; the settling run before the comparison takes that out)."""
-        shape = np.array(self.fmu.getFloat64([self.vr["cable.shape"]], 3 * (SEGMENTS + 1))).reshape(-1, 3)
-        return shape * np.array([-1.0, 1.0, 1.0])
+    def nodes(self):
+        """The cable's nodes, tow point first, body last, from the tow point in earth axes while
+        the ship heads north [m]. The FMU's `cable.shape` (x aft, y starboard, z down)
+        resamples the nodes' polyline at equal arc length, so it is read at SHAPE_POINTS_A_SEGMENT
+        points a segment: the points well inside a segment lie on its chord, and each inner node
+        is where two neighbouring chords meet."""
+        shape = np.array(self.fmu.getFloat64([self.vr["cable.shape"]], 3 * SHAPE_POINTS)).reshape(-1, 3)
+        shape *= np.array([-1.0, 1.0, 1.0])
+        # A node sits within a centimetre of its share of the arc (the strain changes by 0.05 %
+        # along the cable); SHAPE_MARGIN points (8 cm apart) keep each chord's points off it.
+        chords = []
+        for segment in range(SEGMENTS):
+            first = shape[segment * SHAPE_POINTS_A_SEGMENT + SHAPE_MARGIN]
+            last = shape[(segment + 1) * SHAPE_POINTS_A_SEGMENT - SHAPE_MARGIN]
+            chords.append((first, (last - first) / np.linalg.norm(last - first)))
+        nodes = [shape[0]]
+        for (a, u), (b, w) in zip(chords, chords[1:]):
+            # The closest points of the two lines a + s u and b + t w.
+            c = u @ w
+            d = a - b
+            s = (c * (w @ d) - (u @ d)) / (1.0 - c * c)
+            nodes.append(a + s * u)
+        nodes.append(shape[-1])
+        return np.array(nodes)
 
     def step(self, yaw_rate):
         """One communication step at `yaw_rate` [rad/s]; returns the outputs of OUTPUTS at its end."""
@@ -226,12 +246,12 @@ class TowsimRun:
 
 
 class MoorDynRun:
-    """MoorDyn v2 on the peer case, started from towsim's nodes `nodes` (earth axes, tow point
-    first) moving with the ship: its state file (the format MoorDyn's LoadState reads, a header
-    and per instance its rows and columns of positions and velocities) written over the one
-    MoorDyn saves after an initialisation without its own initial-condition solve."""
+    """MoorDyn v2 on the peer case, started from towsim's nodes `nodes` moving at `velocities`
+    (earth axes, tow point first, at the origin): its state file (the format MoorDyn's LoadState
+    reads: a header, then per instance its rows and columns of positions and velocities) written
+    over the one MoorDyn saves after an initialisation without its own initial-condition solve."""
 
-    def __init__(self, nodes, track, directory, step=MOORDYN_STEP):
+    def __init__(self, nodes, velocities, track, directory, step=MOORDYN_STEP):
         import moordyn
 
         self.md = moordyn
@@ -265,10 +285,14 @@ class MoorDynRun:
         assert offset == len(words)
         (coupled, _), (free, _), (inner, rows) = blocks
         assert rows == SEGMENTS - 1
+        # The points in the order of the input file: the free one where it puts it.
+        assert np.allclose(reals[free : free + 3], body), reals[free : free + 3]
         reals[coupled : coupled + 6] = np.concatenate([to_moordyn(track.position(0.0)), v])
-        reals[free : free + 6] = np.concatenate([body, v])
+        reals[free : free + 6] = np.concatenate([body, to_moordyn(velocities[-1])])
         for i in range(rows):
-            reals[inner + 6 * i : inner + 6 * i + 6] = np.concatenate([to_moordyn(nodes[i + 1]), v])
+            reals[inner + 6 * i : inner + 6 * i + 6] = np.concatenate(
+                [to_moordyn(nodes[i + 1]), to_moordyn(velocities[i + 1])]
+            )
         state.write_bytes(header + words.tobytes())
         moordyn.LoadState(self.system, str(state))
         self.point = moordyn.GetPoint(self.system, 2)
@@ -318,23 +342,30 @@ def quiet():
 
 
 def run_both(fmu_path, turn_start, duration, moordyn_step=MOORDYN_STEP):
-    """Both codes over `duration` [s] on the track that turns at `turn_start` [s]: the outputs
-    (rows of TowsimRun.OUTPUTS) of towsim and of MoorDyn (at `moordyn_step` [s]) at every STEP,
-    and each one's seconds of computing the run (towsim's start, its steady solve and settling
-    run, apart: "towsim start")."""
+    """Both codes over `duration` [s] on the track that turns at `turn_start` [s] (at least one
+    STEP in): the outputs (rows of TowsimRun.OUTPUTS) of towsim and of MoorDyn (at `moordyn_step`
+    [s]) at every STEP, and each one's seconds of computing the run (towsim's start, its steady
+    solve and settling run, apart: "towsim start"). MoorDyn starts from towsim's nodes at time 0
+    with their velocities over the first step (the ship's, and what is left of the settling
+    run's creep, some 0.3 mm/s)."""
     track = Track(turn_start)
     steps = round(duration / STEP)
+    assert turn_start >= STEP
     with tempfile.TemporaryDirectory() as directory:
         towsim = TowsimRun(fmu_path, directory)
         try:
-            nodes = towsim.start_nodes()
+            start = towsim.nodes()
             started = time.perf_counter()
-            ours = np.array([towsim.step(track.yaw_rate(k * STEP)) for k in range(steps)])
+            first = towsim.step(track.yaw_rate(0.0))
             towsim_seconds = time.perf_counter() - started
+            velocities = track.velocity(0.0) + (towsim.nodes() - start) / STEP
+            started = time.perf_counter()
+            ours = np.array([first] + [towsim.step(track.yaw_rate(k * STEP)) for k in range(1, steps)])
+            towsim_seconds += time.perf_counter() - started
             start_seconds = towsim.start_seconds
         finally:
             towsim.close()
-        peer = MoorDynRun(nodes, track, directory, moordyn_step)
+        peer = MoorDynRun(start, velocities, track, directory, moordyn_step)
         try:
             started = time.perf_counter()
             theirs = np.array([peer.step() for _ in range(steps)])
