@@ -9,7 +9,7 @@ at 1 ms with the fairlead prescribed every 0.1 s): in the straight tow the body'
 agree within 1.2 micrometres and the tow-point tension within 5e-7; in the turn, depth, trail and
 cross-trail within 0.15 mm (most of it MoorDyn's fairlead moved along chords of the circle: half
 as much at a 0.05 s coupling step), the heading difference within 7e-5 deg and the tension within
-0.02 %. The tolerances are some ten times that: 0.01 mm and 1e-5 straight; a millimetre, 0.001 deg
+0.02 %. The tolerances are five to twenty times that: 0.01 mm and 1e-5 straight; a millimetre, 0.001 deg
 and 0.1 % in the turn."""
 
 import math
