@@ -26,29 +26,6 @@ pub fn run(command: &mut Command) -> Result<()> {
     Ok(())
 }
 
-/// Runs `commands` at the same time, printing each first; an error naming every one that
-/// cannot start or exits non-zero, once all have ended.
-pub fn run_together(commands: &mut [Command]) -> Result<()> {
-    let mut children = Vec::new();
-    for command in commands.iter_mut() {
-        let shown = shown(command);
-        println!("xtask: $ {shown} &");
-        children.push((command.spawn(), shown));
-    }
-    let mut failed = Vec::new();
-    for (child, shown) in children {
-        match child.and_then(|mut child| child.wait()) {
-            Ok(status) if status.success() => {}
-            Ok(status) => failed.push(format!("`{shown}` failed ({status})")),
-            Err(error) => failed.push(format!("could not run `{shown}`: {error}")),
-        }
-    }
-    if !failed.is_empty() {
-        bail!("{}", failed.join("\n"));
-    }
-    Ok(())
-}
-
 /// Whether `command` runs and exits zero, with its output discarded.
 pub fn succeeds(command: &mut Command) -> bool {
     command

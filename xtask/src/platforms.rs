@@ -18,7 +18,7 @@ use std::process::Command;
 
 use anyhow::{Context, Result, bail};
 
-use crate::command::{cargo, run, run_together, succeeds};
+use crate::command::{cargo, run, succeeds};
 use crate::{apt, python};
 
 /// Which FMI version's C functions a binary exports, and how cargo builds it.
@@ -97,16 +97,6 @@ pub fn target_dir(root: &Path) -> PathBuf {
         .unwrap_or_else(|| root.join("target"))
 }
 
-/// The target directory of `platform`'s FMU builds: the workspace's for linux64, one of its
-/// own under it for the others.
-fn platform_target_dir(root: &Path, platform: &Platform) -> PathBuf {
-    if platform.fmi_name == LINUX64.fmi_name {
-        target_dir(root)
-    } else {
-        target_dir(root).join(format!("fmu-{}", platform.fmi_name))
-    }
-}
-
 impl Platform {
     /// The folder under `binaries/` in an FMU of `abi`'s FMI version.
     pub fn folder(&self, abi: &Abi) -> &'static str {
@@ -145,46 +135,34 @@ pub fn build(root: &Path, abi: &Abi) -> Result<Vec<(String, Vec<u8>)>> {
 pub fn build_library(root: &Path, abi: &Abi, library: &Library) -> Result<Vec<(String, Vec<u8>)>> {
     let (zig_python, cargo_zigbuild) = ensure_zig_tools(root)?;
     ensure_windows_target()?;
-    // The platforms build at the same time, each in a target directory of its own (cargo
-    // locks a target directory for one build at a time): the last crate of a build, the
-    // library itself, compiles on one core (one codegen unit), so two builds fill two.
-    let mut commands: Vec<Command> = PLATFORMS
-        .iter()
-        .map(|platform| {
-            let mut command;
-            if platform.fmi_name == LINUX64.fmi_name {
-                // cargo-zigbuild takes the glibc version as a suffix of the target triple; it
-                // runs the cargo that runs xtask.
-                command = Command::new(&cargo_zigbuild);
-                command
-                    .current_dir(root)
-                    .env("CARGO_ZIGBUILD_PYTHON_PATH", &zig_python)
-                    .arg("zigbuild")
-                    .arg(format!("--target={}.{LINUX_GLIBC}", platform.target));
-            } else {
-                command = cargo(root);
-                command
-                    .arg("build")
-                    .arg(format!("--target={}", platform.target));
-            }
-            command
-                .arg("--target-dir")
-                .arg(platform_target_dir(root, platform))
-                .args([
-                    "--profile",
-                    abi.profile,
-                    "--package",
-                    library.package,
-                    "--lib",
-                ])
-                .args(abi.features);
-            command
-        })
-        .collect();
-    run_together(&mut commands)?;
     let mut binaries = Vec::new();
     for platform in PLATFORMS {
-        let file = platform_target_dir(root, &platform)
+        let mut command;
+        if platform.fmi_name == LINUX64.fmi_name {
+            // cargo-zigbuild takes the glibc version as a suffix of the target triple; it runs
+            // the cargo that runs xtask.
+            command = Command::new(&cargo_zigbuild);
+            command
+                .current_dir(root)
+                .env("CARGO_ZIGBUILD_PYTHON_PATH", &zig_python)
+                .arg("zigbuild")
+                .arg(format!("--target={}.{LINUX_GLIBC}", platform.target));
+        } else {
+            command = cargo(root);
+            command
+                .arg("build")
+                .arg(format!("--target={}", platform.target));
+        }
+        run(command
+            .args([
+                "--profile",
+                abi.profile,
+                "--package",
+                library.package,
+                "--lib",
+            ])
+            .args(abi.features))?;
+        let file = target_dir(root)
             .join(platform.target)
             .join(abi.profile)
             .join((platform.library)(library.name));
