@@ -442,3 +442,28 @@ fn a_forged_scheme_memory_is_refused_or_costs_only_iterations() {
         );
     }
 }
+
+/// `x` in [0, 1] eased in and out (a half cosine) [-].
+fn eased(x: f64) -> f64 {
+    0.5 - 0.5 * (std::f64::consts::PI * x.clamp(0.0, 1.0)).cos()
+}
+
+#[test]
+fn turns_and_a_speed_change_a_ship_can_make_keep_the_tension_within_a_percent_of_the_reference() {
+    // A ship's yaw rate and speed change over seconds, not at once (its yaw and surge inertia):
+    // the yaw rate eased in over 15 s and out again, the speed from 10 to 20 kn over a minute.
+    // Such inputs ring no axial waves in the explicit reference, and the tow-point tension
+    // agrees within 1 % at every output (the steps of `turn_entries_and_exits_...` reach
+    // 21.7 %; docs/dynamic-model.md gives both).
+    for rate in [0.25, 0.5, 1.0] {
+        let worst = implicit_against_explicit(&condition(15.0, 0.0, 520.0), 240.0, |t| {
+            let r = rate * (eased((t - 10.0) / 15.0) - eased((t - 120.0) / 15.0));
+            inputs(15.0, r, 520.0)
+        });
+        within_targets(&format!("{rate} deg/s eased in and out"), worst, 0.01, 0.01);
+    }
+    let worst = implicit_against_explicit(&condition(10.0, 0.0, 400.0), 150.0, |t| {
+        inputs(10.0 + 10.0 * eased((t - 5.0) / 60.0), 0.0, 400.0)
+    });
+    within_targets("10 -> 20 kn over a minute", worst, 0.01, 0.01);
+}
