@@ -50,8 +50,6 @@ const SCHEMES: [(&str, TimeScheme); 2] = [
     ("implicit", TimeScheme::Sdirk2),
 ];
 
-/// One 0.2 s communication step of a steady 1 deg/s turn, the model running on from step to
-/// step (as an FMU's `fmi2DoStep` does).
 /// The inputs that hold `c`: its speed, yaw rate and cable.
 fn turning(c: &Condition) -> DynamicInputs {
     DynamicInputs {
@@ -62,6 +60,8 @@ fn turning(c: &Condition) -> DynamicInputs {
     }
 }
 
+/// One 0.2 s communication step of a steady 1 deg/s turn, the model running on from step to
+/// step (as an FMU's `fmi2DoStep` does).
 fn bench_step(
     c: &mut Criterion,
     group: &str,

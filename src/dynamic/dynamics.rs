@@ -63,8 +63,7 @@ fn body_yaw(q: &[f64], at: usize) -> f64 {
 
 /// The rotation by `angle` [rad] about the vertical (z down: north towards east).
 fn turn_about_vertical(angle: f64) -> Matrix3<f64> {
-    let (sin, cos) = angle.sin_cos();
-    Matrix3::new(cos, -sin, 0.0, sin, cos, 0.0, 0.0, 0.0, 1.0)
+    *Rotation3::from_axis_angle(&Vector3::z_axis(), angle).matrix()
 }
 
 /// The point `(t, q, v)` and winch of one evaluation of the loads, and the body's equations

@@ -149,9 +149,8 @@ fn test() -> Result<()> {
         failures.push(error);
     }
     // The Python tests compare the FMU with the steady solver called through the `towsim`
-    // binary that the workspace's test build made for the integration tests (a `cargo build`
-    // of the binary alone leaves out the test build's features and builds it again).
-    run(cargo(&root).args(["test", "--workspace", "--no-run"]))?;
+    // binary that the workspace's test build above made for the integration tests (a `cargo
+    // build` of the binary alone leaves out the test build's features and builds it again).
     let python = venv
         .join()
         .map_err(|_| anyhow::anyhow!("the Python environment's installation panicked"))??;
