@@ -9,12 +9,11 @@ use std::sync::{Arc, Mutex};
 
 use towsim::corrections::current_corrected;
 use towsim::fmi::Status;
-use towsim::fmi::fmu_state;
-use towsim::fmi::instance::{Instance, LogSink};
 use towsim::fmi::variables::{
     FAST_DH_PAPER_DEGREE2, FAST_DH_PAPER_DEGREE4, FAST_DH_TABLE, MODE_ACCURATE, MODE_FAST,
     OUTSIDE_ACCURATE, OUTSIDE_CLAMP, OUTSIDE_ERROR, SOURCE_YAW_RATE, VarId,
 };
+use towsim::fmi::{Fmi2Model, Instance, LogSink, Standard};
 use towsim::metamodel::Metamodel;
 use towsim::units::{FOOT, KNOT};
 
@@ -46,7 +45,7 @@ fn instance_with(resource_dir: Option<PathBuf>) -> (Instance, Messages) {
         sink.lock().unwrap().push((status, message.to_string()));
     });
     (
-        Instance::new("fast", resource_dir, Some(logger), false),
+        Instance::new(Standard::Fmi2, resource_dir, Some(logger), false),
         messages,
     )
 }
@@ -500,7 +499,7 @@ fn logging_instance() -> (Instance, Messages) {
         sink.lock().unwrap().push((status, message.to_string()));
     });
     (
-        Instance::new("fast", Some(resources()), Some(logger), true),
+        Instance::new(Standard::Fmi2, Some(resources()), Some(logger), true),
         messages,
     )
 }
@@ -832,7 +831,7 @@ fn fast_mode_state_restores_and_deserializes_bit_identically() {
         "{:?}",
         warnings(&messages)
     );
-    let bytes = fmu_state::serialize(&saved);
+    let bytes = Instance::serialize_state(&saved);
     let warned = warnings(&messages).len();
     let first = fly_bits(&mut inst, 100, heading);
     assert_eq!(warnings(&messages).len(), warned);
@@ -842,7 +841,7 @@ fn fast_mode_state_restores_and_deserializes_bit_identically() {
 
     let (mut other, other_messages) = instance();
     start(&mut other, MODE_ACCURATE, false, false);
-    let restored = fmu_state::deserialize(&bytes).unwrap();
+    let restored = other.deserialize_state(&bytes).unwrap();
     assert_eq!(other.set_state(&restored), Status::Ok);
     assert_eq!(fly_bits(&mut other, 100, heading), first);
     assert!(warnings(&other_messages).is_empty());

@@ -21,8 +21,14 @@ pub struct Instance<M: Model> {
     logger: Logger,
     /// FMI 3.0's Configuration Mode is open (not part of a saved state).
     configuring: bool,
+    /// The structural parameters: the number of points of each of the model's arrays (FMI
+    /// 3.0; fixed once configured, so not part of a saved state).
+    points: Vec<u64>,
     saved: Saved<M>,
 }
+
+/// Longest guid a saved state may name [bytes].
+const MAX_GUID_BYTES: usize = 64;
 
 /// What an FMU state of an instance holds: the layer's part and the model.
 #[derive(Clone)]
@@ -64,12 +70,14 @@ pub fn out_of_range<Id>(
 /// The checks `variable`'s declaration implies for `value`: its type, a finite Real within its
 /// bounds, an Integer among its choices and within its bounds.
 pub fn check_declared<Id>(variable: &Variable<Id>, value: &Value) -> Result<(), String> {
-    let bound = |x: Option<f64>, missing: &str| x.map_or(missing.to_string(), |x| x.to_string());
     let unit = variable.unit.map(|u| format!(" {u}")).unwrap_or_default();
+    // An infinite end is open: [0, inf), (-inf, inf).
     let range = format!(
-        "[{}, {}]{unit}",
-        bound(variable.min, "-inf"),
-        bound(variable.max, "inf")
+        "{}, {}{unit}",
+        variable
+            .min
+            .map_or("(-inf".to_string(), |x| format!("[{x}")),
+        variable.max.map_or("inf)".to_string(), |x| format!("{x}]"))
     );
     let outside = |x: f64| {
         !x.is_finite()
@@ -114,7 +122,31 @@ impl<M: Model> Instance<M> {
             resources,
             logger: Logger::new(logger, debug_logging).for_standard(standard),
             configuring: false,
+            points: start_points::<M>(),
         }
+    }
+
+    /// The number of points of array `index` of [`Model::ARRAYS`].
+    pub fn points(&self, index: usize) -> u64 {
+        self.points[index]
+    }
+
+    /// Sets the number of points of array `index` (range and calling state checked by the
+    /// caller).
+    pub fn set_points(&mut self, index: usize, points: u64) {
+        self.points[index] = points;
+    }
+
+    /// The values of every array at the outputs' time, with their structural parameters'
+    /// numbers of points, the outputs brought up to date first in initialization mode as for
+    /// any output.
+    pub fn arrays(&mut self) -> Result<Vec<Vec<f64>>, Status> {
+        self.bring_outputs_up_to_date()?;
+        let points: Vec<usize> = self.points.iter().map(|p| *p as usize).collect();
+        self.saved
+            .model
+            .arrays(&points)
+            .map_err(|message| self.error(&message))
     }
 
     /// The model (read only: values are set through the instance's checks).
@@ -243,6 +275,7 @@ impl<M: Model> Instance<M> {
     /// again).
     pub fn reset(&mut self) -> Status {
         self.configuring = false;
+        self.points = start_points::<M>();
         self.saved = Saved::start(M::new(self.resources.clone()));
         Status::Ok
     }
@@ -259,31 +292,42 @@ impl<M: Model> Instance<M> {
     /// The value of `variable`, the outputs brought up to date first when one is read in
     /// initialization mode.
     pub fn get(&mut self, variable: &Variable<M::Id>) -> Result<Value, Status> {
-        if variable.causality == Causality::Output
-            && self.saved.machine == MachineState::InitializationMode
-            && !self.saved.outputs_current
-        {
+        if variable.causality == Causality::Output {
+            self.bring_outputs_up_to_date()?;
+        }
+        Ok(self.saved.model.get(variable.id))
+    }
+
+    /// In initialization mode, the outputs for the inputs and parameters as they stand.
+    fn bring_outputs_up_to_date(&mut self) -> Result<(), Status> {
+        if self.saved.machine == MachineState::InitializationMode && !self.saved.outputs_current {
             let status = self.initialize_outputs();
             if status > Status::Warning {
                 return Err(status);
             }
         }
-        Ok(self.saved.model.get(variable.id))
+        Ok(())
     }
 
     /// Sets `variable` to `value` if it may be set now and its declaration and the model
     /// accept the value; otherwise logs why and leaves it.
     pub fn set(&mut self, variable: &Variable<M::Id>, value: Value) -> Status {
-        let checked = check_settable(variable, self.saved.machine)
-            .and_then(|()| check_declared(variable, &value))
-            .and_then(|()| self.saved.model.check(variable.id, &value))
-            .and_then(|()| self.saved.model.set(variable.id, value));
-        match checked {
+        if let Err(message) = check_settable(variable, self.saved.machine) {
+            return self.error(&message);
+        }
+        let checked = self.saved.model.check(variable.id, &value);
+        let status = self.conclude(checked);
+        if status > Status::Warning {
+            return status;
+        }
+        match check_declared(variable, &value)
+            .and_then(|()| self.saved.model.set(variable.id, value))
+        {
             Ok(()) => {
                 if self.saved.machine != MachineState::StepComplete {
                     self.saved.outputs_current = false;
                 }
-                Status::Ok
+                status
             }
             Err(message) => self.error(&message),
         }
@@ -314,11 +358,13 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// `state` as framed bytes: the layer's part, every variable's value but the outputs', then
-    /// the model's part.
+    /// `state` as framed bytes: the layer's part (the calling state, the guid of the variables
+    /// (FMI 2.0's, shared by both standards), the times), every variable's value but the
+    /// outputs', then the model's part.
     pub fn serialize_state(state: &Saved<M>) -> Vec<u8> {
         let mut writer = Writer::new();
         writer.u8(state.machine.code());
+        writer.str(M::instantiation_token(Standard::Fmi2));
         writer.f64(state.start_time);
         writer.f64(state.time);
         writer.bool(state.outputs_current);
@@ -347,6 +393,14 @@ impl<M: Model> Instance<M> {
         let machine = MachineState::from_code(code)
             .filter(|m| *m != MachineState::Fatal)
             .ok_or_else(|| format!("machine state code {code} is not one a state is saved in"))?;
+        let guid = reader.str("guid", MAX_GUID_BYTES).map_err(e)?;
+        let this = M::instantiation_token(Standard::Fmi2);
+        if guid != this {
+            return Err(format!(
+                "the FMU state was saved by an FMU of guid {guid}, this FMU's is {this}: a state \
+                 continues only in the FMU version that saved it"
+            ));
+        }
         let start_time =
             crate::snapshot::finite("start time", reader.f64().map_err(e)?).map_err(e)?;
         let time = crate::snapshot::finite("time", reader.f64().map_err(e)?).map_err(e)?;
@@ -366,9 +420,10 @@ impl<M: Model> Instance<M> {
                         .map_err(e)?,
                 ),
             };
-            check_declared(variable, &value)
-                .and_then(|()| model.check(variable.id, &value))
-                .and_then(|()| model.set(variable.id, value))?;
+            model
+                .check(variable.id, &value)
+                .map_err(|failure| failure.message)?;
+            check_declared(variable, &value).and_then(|()| model.set(variable.id, value))?;
         }
         model.read_state(&mut reader)?;
         reader.finish().map_err(e)?;
@@ -380,6 +435,11 @@ impl<M: Model> Instance<M> {
             model,
         })
     }
+}
+
+/// The structural parameters' start values.
+fn start_points<M: Model>() -> Vec<u64> {
+    M::ARRAYS.iter().map(|array| array.points_start).collect()
 }
 
 impl<M: Model> Saved<M> {

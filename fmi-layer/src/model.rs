@@ -7,7 +7,7 @@
 use crate::instance::Standard;
 use crate::snapshot::{Reader, Writer};
 use crate::state_format::Format;
-use crate::variables::{Value, Variable};
+use crate::variables::{ArrayOutput, Value, Variable};
 use std::path::PathBuf;
 
 /// The variables of a model, declared once: the table and the binding of each row to the
@@ -75,10 +75,21 @@ pub trait Model: Declared + Clone {
     /// A model with every variable at its start value, its files found in `resources`.
     fn new(resources: Option<PathBuf>) -> Self;
 
-    /// Checks a value about to be set beyond what its declaration says (range, type, choice:
-    /// the layer's); a message naming the value and the allowed range otherwise.
-    fn check(&mut self, _id: Self::Id, _value: &Value) -> Result<(), String> {
-        Ok(())
+    /// The array outputs (FMI 3.0 only), each sized by its structural parameter.
+    const ARRAYS: &'static [ArrayOutput<Self::Id>] = &[];
+
+    /// Checks a value of the variable's type about to be set, before the checks its
+    /// declaration implies (so that the model's message, which may say more, is the one
+    /// given): a failure naming the value and the allowed range, or the events of what the
+    /// check did (a file read to know the range).
+    fn check(&mut self, _id: Self::Id, _value: &Value) -> Outcome {
+        Ok(Vec::new())
+    }
+
+    /// The values of every array of [`Model::ARRAYS`] at the outputs' time, `points[k]` points
+    /// for the k-th, each flattened row by row (`points[k]` x its columns values).
+    fn arrays(&mut self, _points: &[usize]) -> Result<Vec<Vec<f64>>, String> {
+        Ok(Vec::new())
     }
 
     /// Brings the outputs to the start for the inputs and parameters as they stand, at
@@ -178,7 +189,6 @@ macro_rules! declare_variables {
             type Id = $id;
             const VARIABLES: &'static [$crate::variables::Variable<$id>] = $table;
 
-            #[allow(clippy::redundant_closure_call)]
             fn get(&self, id: $id) -> $crate::variables::Value {
                 match id {
                     $( $id::$name => {

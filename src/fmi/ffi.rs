@@ -1,5 +1,5 @@
 //! The 34 FMI 2.0 Co-Simulation functions of the towed system: the generic layer's
-//! ([`fmi_layer::fmi2::ffi`]) over [`Instance`], with their C names exported when the crate is
+//! ([`fmi_layer::fmi2::ffi`]) over the layer's [`Instance`] of the towed model, with their C names exported when the crate is
 //! built with the feature `fmi2-abi` (the default; the FMI 3.0 binary is built without it).
 //! The layer checks every pointer, turns C data into Rust data, and calls the safe
 //! [`Instance`]; every call goes through its `guarded`: null check, calling-sequence check,
@@ -7,7 +7,7 @@
 //! on the importer's logger only), and the move to the error
 //! state after `fmi2Error`. This module has no `unsafe` of its own.
 
-use super::instance::Instance;
+use super::Instance;
 
 /// The FMI 2.0 C types (FMI 2.0.4 `fmi2TypesPlatform.h`, `fmi2FunctionTypes.h`).
 pub use fmi_layer::fmi2::ffi::{

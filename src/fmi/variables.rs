@@ -5,7 +5,9 @@
 //! Value references are part of the released interface: never renumber one; add new variables
 //! with new numbers.
 
+use super::model::TowedModel;
 use crate::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE};
+use crate::simulation::inputs::MAXIMUM_CURRENT_SPEED_DIFFERENCE;
 use crate::simulation::parameters::HeadingDifferenceModel;
 use crate::simulation::parameters::defaults;
 use crate::simulation::{DriftAngleSource, Mode, OutputStatus, OutsideEnvelope, inputs};
@@ -13,78 +15,11 @@ use crate::turn_rate::TurnRateSource;
 use crate::units::FOOT;
 use fmi_layer::units::{METRES, METRES_PER_SECOND, RADIANS, RADIANS_PER_SECOND};
 
-/// Identifies a variable inside the crate; the discriminant is its position in [`VARIABLES`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum VarId {
-    Mode,
-    TurnRateSource,
-    SystemFile,
-    MetamodelFile,
-    StaticOffset,
-    CurrentCorrection,
-    TurnFilter,
-    ShipLength,
-    WaterTemperature,
-    FastHeadingDifference,
-    DriftAngleSource,
-    ShipSpeed,
-    ShipHeading,
-    ShipYawRate,
-    CablePayedOut,
-    CurrentDirection,
-    CurrentSpeedDifference,
-    ShipSwayVelocity,
-    HeadingDifference,
-    HeadingDifferenceSymmetric,
-    BodyHeading,
-    TurnRate,
-    BodyDepth,
-    BodyTrail,
-    BodyCrossTrail,
-    BodyRoll,
-    BodyPitch,
-    BodyYaw,
-    BodySpeed,
-    CableTowpointTension,
-    Status,
-    TowpointForceSurge,
-    TowpointForceSway,
-    TowpointForceHeave,
-    TowpointYawMoment,
-    TowpointPositionX,
-    TowpointPositionY,
-    TowpointPositionZ,
-    ArrayHeading,
-    ArrayCentreHeading,
-    ArrayHeadingDifference,
-    ArrayHeadDepth,
-    ArrayTailDepth,
-    ArrayHeadTrail,
-    ArrayHeadCrossTrail,
-    ArrayTailTrail,
-    ArrayTailCrossTrail,
-    FastOutsideEnvelope,
-}
-
-impl VarId {
-    /// Position in [`VARIABLES`] (0-based; the modelDescription index is this + 1).
-    pub fn index(self) -> usize {
-        self as usize
-    }
-
-    /// The variable's table entry.
-    pub fn variable(self) -> &'static Variable {
-        &VARIABLES[self.index()]
-    }
-}
-
 // The table's mechanics (the row type, kinds, units, choices) are the generic layer's.
+use fmi_layer::variables::Variable as Row;
 pub use fmi_layer::variables::{
     Causality, Choice, DisplayUnit, Initial, Start, Unit, ValueType, Variability,
 };
-
-/// One scalar variable of the towed system.
-pub type Variable = fmi_layer::variables::Variable<VarId>;
 
 /// Every unit the variables use.
 pub const UNITS: &[Unit] = &[
@@ -306,401 +241,232 @@ const CORRECTED_KNOWNS: &[VarId] = &[
     VarId::ShipSwayVelocity,
 ];
 
-const fn parameter(
-    id: VarId,
-    name: &'static str,
-    value_reference: u32,
-    value_type: ValueType,
-    variability: Variability,
-    start: Start,
-    description: &'static str,
-) -> Variable {
-    Variable::parameter(
-        id,
-        name,
-        value_reference,
-        value_type,
-        variability,
-        start,
-        description,
-    )
-}
-
-const fn with_unit(v: Variable, unit: &'static str, display: &'static str) -> Variable {
-    v.with_unit(unit, display)
-}
-
-/// `v` as the coded choice `choice`, its codes declared as `min`/`max`.
-const fn coded(v: Variable, choice: &'static Choice) -> Variable {
-    v.coded(choice)
-}
-
-/// `v` with the bounds the FMU checks when it is set.
-const fn bounded(v: Variable, min: Option<f64>, max: Option<f64>) -> Variable {
-    v.bounded(min, max)
-}
-
-const fn input(
-    id: VarId,
-    name: &'static str,
-    value_reference: u32,
-    unit: &'static str,
-    display: &'static str,
-    start: f64,
-    description: &'static str,
-) -> Variable {
-    Variable::input(id, name, value_reference, unit, display, start, description)
-}
-
-const fn output(
-    id: VarId,
-    name: &'static str,
-    value_reference: u32,
-    unit: &'static str,
-    display: &'static str,
-    initial_depends_on: &'static [VarId],
-    description: &'static str,
-) -> Variable {
-    Variable::output(
-        id,
-        name,
-        value_reference,
-        unit,
-        display,
-        initial_depends_on,
-        description,
-    )
-}
-
-/// Every variable, in modelDescription order (position = [`VarId`] discriminant).
-pub const VARIABLES: &[Variable] = &[
-    coded(
-        parameter(
-            VarId::Mode,
-            "mode",
-            1,
-            ValueType::Integer,
-            Variability::Fixed,
-            Start::Integer(defaults::MODE.code()),
-            TOW_MODE.summary,
-        ),
-        &TOW_MODE,
-    ),
-    coded(
-        parameter(
-            VarId::TurnRateSource,
-            "turnRateSource",
-            2,
-            ValueType::Integer,
-            Variability::Fixed,
-            Start::Integer(defaults::TURN_RATE_SOURCE.code()),
-            TURN_RATE_SOURCE.summary,
-        ),
-        &TURN_RATE_SOURCE,
-    ),
-    parameter(
-        VarId::SystemFile,
-        "systemFile",
-        3,
-        ValueType::String,
-        Variability::Fixed,
+fmi_layer::declare_variables! {
+    TowedModel, VarId, VARIABLES;
+    Mode: i32 = Row::parameter("mode", 1, ValueType::Integer, Variability::Fixed,
+        Start::Integer(defaults::MODE.code()), TOW_MODE.summary).coded(&TOW_MODE)
+        => get |m| m.parameters().mode.code(),
+        set |m, x| m.simulation.set_mode(coded(Mode::from_code(x))?);
+    TurnRateSource: i32 = Row::parameter("turnRateSource", 2, ValueType::Integer,
+        Variability::Fixed, Start::Integer(defaults::TURN_RATE_SOURCE.code()),
+        TURN_RATE_SOURCE.summary).coded(&TURN_RATE_SOURCE)
+        => get |m| m.parameters().turn_rate_source.code(),
+        set |m, x| m.parameters_mut().turn_rate_source = coded(TurnRateSource::from_code(x))?;
+    SystemFile: String = Row::parameter("systemFile", 3, ValueType::String, Variability::Fixed,
         Start::String(""),
         "path of a towed-system file (relative paths from the FMU's resources); \
-         \"\" = the built-in default system",
-    ),
-    parameter(
-        VarId::MetamodelFile,
-        "metamodelFile",
-        4,
-        ValueType::String,
-        Variability::Fixed,
-        Start::String(""),
-        "path of a fitted metamodel (fast mode); \"\" = the coefficients for the default system",
-    ),
-    with_unit(
-        parameter(
-            VarId::StaticOffset,
-            "staticOffset",
-            5,
-            ValueType::Real,
-            Variability::Tunable,
-            Start::Real(defaults::STATIC_OFFSET),
-            "Version B heading-difference offset; 0 gives Version A",
-        ),
-        "rad",
-        "deg",
-    ),
-    parameter(
-        VarId::CurrentCorrection,
-        "currentCorrection",
-        6,
-        ValueType::Boolean,
-        Variability::Tunable,
-        Start::Boolean(defaults::CURRENT_CORRECTION),
-        "apply the Version C ocean-current correction",
-    ),
-    parameter(
-        VarId::TurnFilter,
-        "turnFilter",
-        7,
-        ValueType::Boolean,
-        Variability::Fixed,
-        Start::Boolean(defaults::TURN_FILTER),
-        "two-stage turn-rate filter on/off",
-    ),
-    bounded(
-        with_unit(
-            parameter(
-                VarId::ShipLength,
-                "ship.length",
-                8,
-                ValueType::Real,
-                Variability::Fixed,
-                Start::Real(defaults::SHIP_LENGTH),
-                "ship length used by the drift-angle model (overrides the system file's); > 0",
-            ),
-            "m",
-            "ft",
-        ),
-        Some(0.0),
-        None,
-    ),
-    bounded(
-        with_unit(
-            parameter(
-                VarId::WaterTemperature,
-                "waterTemperature",
-                9,
-                ValueType::Real,
-                Variability::Fixed,
-                Start::Real(defaults::WATER_TEMPERATURE),
-                "seawater temperature (scales the water density; -2 to 40 deg C, the density \
-                 formula's range)",
-            ),
-            "K",
-            "degF",
-        ),
-        Some(MINIMUM_TEMPERATURE),
-        Some(MAXIMUM_TEMPERATURE),
-    ),
-    coded(
-        parameter(
-            VarId::FastHeadingDifference,
-            "fastHeadingDifference",
-            10,
-            ValueType::Integer,
-            Variability::Fixed,
-            Start::Integer(defaults::FAST_HEADING_DIFFERENCE.code()),
-            FAST_HEADING_DIFFERENCE.summary,
-        ),
-        &FAST_HEADING_DIFFERENCE,
-    ),
-    coded(
-        parameter(
-            VarId::DriftAngleSource,
-            "driftAngleSource",
-            11,
-            ValueType::Integer,
-            Variability::Fixed,
-            Start::Integer(defaults::DRIFT_ANGLE_SOURCE.code()),
-            DRIFT_ANGLE_SOURCE.summary,
-        ),
-        &DRIFT_ANGLE_SOURCE,
-    ),
-    bounded(
-        input(
-            VarId::ShipSpeed,
-            "ship.speed",
-            100,
-            "m/s",
-            "kn",
-            inputs::defaults::SHIP_SPEED,
-            "speed through the water",
-        ),
-        Some(0.0),
-        None,
-    ),
-    input(
-        VarId::ShipHeading,
-        "ship.heading",
-        101,
-        "rad",
-        "deg",
-        0.0,
-        "heading, clockwise from north; may be unwrapped (continuous) or wrapped",
-    ),
-    input(
-        VarId::ShipYawRate,
-        "ship.yawRate",
-        102,
-        "rad/s",
-        "deg/s",
-        0.0,
-        "yaw rate, positive to starboard; used when turnRateSource = yawRate",
-    ),
+         \"\" = the built-in default system")
+        => get |m| m.parameters().system_file.clone(),
+        set |m, x| m.parameters_mut().system_file = x;
+    MetamodelFile: String = Row::parameter("metamodelFile", 4, ValueType::String,
+        Variability::Fixed, Start::String(""),
+        "path of a fitted metamodel (fast mode); \"\" = the coefficients for the default system")
+        => get |m| m.parameters().metamodel_file.clone(),
+        set |m, x| m.parameters_mut().metamodel_file = x;
+    StaticOffset: f64 = Row::parameter("staticOffset", 5, ValueType::Real, Variability::Tunable,
+        Start::Real(defaults::STATIC_OFFSET),
+        "Version B heading-difference offset; 0 gives Version A").with_unit("rad", "deg")
+        => get |m| m.parameters().static_offset,
+        set |m, x| m.parameters_mut().static_offset = x;
+    CurrentCorrection: bool = Row::parameter("currentCorrection", 6, ValueType::Boolean,
+        Variability::Tunable, Start::Boolean(defaults::CURRENT_CORRECTION),
+        "apply the Version C ocean-current correction")
+        => get |m| m.parameters().current_correction,
+        set |m, x| m.parameters_mut().current_correction = x;
+    TurnFilter: bool = Row::parameter("turnFilter", 7, ValueType::Boolean, Variability::Fixed,
+        Start::Boolean(defaults::TURN_FILTER), "two-stage turn-rate filter on/off")
+        => get |m| m.parameters().turn_filter,
+        set |m, x| m.parameters_mut().turn_filter = x;
+    ShipLength: f64 = Row::parameter("ship.length", 8, ValueType::Real, Variability::Fixed,
+        Start::Real(defaults::SHIP_LENGTH),
+        "ship length used by the drift-angle model (overrides the system file's); > 0")
+        .with_unit("m", "ft").bounded(Some(0.0), None)
+        => get |m| m.parameters().ship_length,
+        set |m, x| m.parameters_mut().ship_length = x;
+    WaterTemperature: f64 = Row::parameter("waterTemperature", 9, ValueType::Real,
+        Variability::Fixed, Start::Real(defaults::WATER_TEMPERATURE),
+        "seawater temperature (scales the water density; -2 to 40 deg C, the density \
+                 formula's range)").with_unit("K", "degF")
+        .bounded(Some(MINIMUM_TEMPERATURE), Some(MAXIMUM_TEMPERATURE))
+        => get |m| m.parameters().water_temperature,
+        set |m, x| m.parameters_mut().water_temperature = x;
+    FastHeadingDifference: i32 = Row::parameter("fastHeadingDifference", 10, ValueType::Integer,
+        Variability::Fixed, Start::Integer(defaults::FAST_HEADING_DIFFERENCE.code()),
+        FAST_HEADING_DIFFERENCE.summary).coded(&FAST_HEADING_DIFFERENCE)
+        => get |m| m.parameters().fast_heading_difference.code(),
+        set |m, x| {
+            m.parameters_mut().fast_heading_difference =
+                coded(HeadingDifferenceModel::from_code(x))?
+        };
+    DriftAngleSource: i32 = Row::parameter("driftAngleSource", 11, ValueType::Integer,
+        Variability::Fixed, Start::Integer(defaults::DRIFT_ANGLE_SOURCE.code()),
+        DRIFT_ANGLE_SOURCE.summary).coded(&DRIFT_ANGLE_SOURCE)
+        => get |m| m.parameters().drift_angle_source.code(),
+        set |m, x| m.parameters_mut().drift_angle_source = coded(DriftAngleSource::from_code(x))?;
+    ShipSpeed: f64 = Row::input("ship.speed", 100, "m/s", "kn", inputs::defaults::SHIP_SPEED,
+        "speed through the water").bounded(Some(0.0), None)
+        => get |m| m.inputs().ship_speed,
+        set |m, x| m.inputs_mut().ship_speed = x;
+    ShipHeading: f64 = Row::input("ship.heading", 101, "rad", "deg", 0.0,
+        "heading, clockwise from north; may be unwrapped (continuous) or wrapped")
+        => get |m| m.inputs().ship_heading,
+        set |m, x| m.inputs_mut().ship_heading = x;
+    ShipYawRate: f64 = Row::input("ship.yawRate", 102, "rad/s", "deg/s", 0.0,
+        "yaw rate, positive to starboard; used when turnRateSource = yawRate")
+        => get |m| m.inputs().ship_yaw_rate,
+        set |m, x| m.inputs_mut().ship_yaw_rate = x;
     // The upper bound (and the real lower one, the drum-to-water length) belong to the
     // towed-system file, which can change them: only the bound that holds for every system is
     // declared.
-    bounded(
-        input(
-            VarId::CablePayedOut,
-            "cablePayedOut",
-            103,
-            "m",
-            "ft",
-            inputs::defaults::CABLE_PAYED_OUT,
-            "cable payed out from the drum; immersed scope = this - the drum-to-water length; \
+    CablePayedOut: f64 = Row::input("cablePayedOut", 103, "m", "ft",
+        inputs::defaults::CABLE_PAYED_OUT,
+        "cable payed out from the drum; immersed scope = this - the drum-to-water length; \
              allowed: more than the drum-to-water length and at most that plus the cable's \
-             length, of the towed system in use",
-        ),
-        Some(0.0),
-        None,
-    ),
-    input(
-        VarId::CurrentDirection,
-        "current.direction",
-        104,
-        "rad",
-        "deg",
-        0.0,
-        "direction toward which the current sets",
-    ),
-    bounded(
-        input(
-            VarId::CurrentSpeedDifference,
-            "current.speedDifference",
-            105,
-            "m/s",
-            "kn",
-            0.0,
-            "current speed at the surface minus at the body's depth",
-        ),
-        Some(-inputs::MAXIMUM_CURRENT_SPEED_DIFFERENCE),
-        Some(inputs::MAXIMUM_CURRENT_SPEED_DIFFERENCE),
-    ),
-    input(
-        VarId::ShipSwayVelocity,
-        "ship.swayVelocity",
-        106,
-        "m/s",
-        "kn",
-        0.0,
+             length, of the towed system in use").bounded(Some(0.0), None)
+        => get |m| m.inputs().cable_payed_out,
+        set |m, x| m.inputs_mut().cable_payed_out = x;
+    CurrentDirection: f64 = Row::input("current.direction", 104, "rad", "deg", 0.0,
+        "direction toward which the current sets")
+        => get |m| m.inputs().current_direction,
+        set |m, x| m.inputs_mut().current_direction = x;
+    CurrentSpeedDifference: f64 = Row::input("current.speedDifference", 105, "m/s", "kn", 0.0,
+        "current speed at the surface minus at the body's depth")
+        .bounded(Some(-MAXIMUM_CURRENT_SPEED_DIFFERENCE), Some(MAXIMUM_CURRENT_SPEED_DIFFERENCE))
+        => get |m| m.inputs().current_speed_difference,
+        set |m, x| m.inputs_mut().current_speed_difference = x;
+    ShipSwayVelocity: f64 = Row::input("ship.swayVelocity", 106, "m/s", "kn", 0.0,
         "the centre of gravity's velocity to starboard (a coupled ship model's); used when \
-         driftAngleSource = swayVelocity",
-    ),
-    output(
-        VarId::HeadingDifference,
-        "headingDifference",
-        200,
-        "rad",
-        "deg",
-        CORRECTED_KNOWNS,
-        "ship heading minus body heading, with the corrections that are on",
-    ),
-    output(
-        VarId::HeadingDifferenceSymmetric,
-        "headingDifferenceSymmetric",
-        201,
-        "rad",
-        "deg",
-        SOLVE_KNOWNS,
-        "Version A heading difference (no offset, no current)",
-    ),
-    output(
-        VarId::BodyHeading,
-        "body.heading",
-        202,
-        "rad",
-        "deg",
-        CORRECTED_KNOWNS,
+         driftAngleSource = swayVelocity")
+        => get |m| m.inputs().ship_sway_velocity,
+        set |m, x| m.inputs_mut().ship_sway_velocity = x;
+    HeadingDifference: f64 = Row::output("headingDifference", 200, "rad", "deg", CORRECTED_KNOWNS,
+        "ship heading minus body heading, with the corrections that are on")
+        => get |m| m.outputs().heading_difference;
+    HeadingDifferenceSymmetric: f64 = Row::output("headingDifferenceSymmetric", 201, "rad", "deg",
+        SOLVE_KNOWNS, "Version A heading difference (no offset, no current)")
+        => get |m| m.outputs().heading_difference_symmetric;
+    BodyHeading: f64 = Row::output("body.heading", 202, "rad", "deg", CORRECTED_KNOWNS,
         "ship.heading - headingDifference: continuous wherever ship.heading is (not \
-         wrapped, so it jumps only where a wrapped ship.heading does)",
-    ),
-    output(
-        VarId::TurnRate,
-        "turnRate",
-        203,
-        "rad/s",
-        "deg/s",
+         wrapped, so it jumps only where a wrapped ship.heading does)")
+        => get |m| m.outputs().body_heading;
+    TurnRate: f64 = Row::output("turnRate", 203, "rad/s", "deg/s", SOLVE_KNOWNS,
+        "the (filtered) turn rate the model used")
+        => get |m| m.outputs().turn_rate;
+    BodyDepth: f64 = Row::output("body.depth", 204, "m", "ft", SOLVE_KNOWNS,
+        "depth of the body's tow point below the surface")
+        => get |m| m.outputs().body_depth;
+    BodyTrail: f64 = Row::output("body.trail", 205, "m", "ft", SOLVE_KNOWNS,
+        "distance aft of the ship's tow point, ship axes")
+        => get |m| m.outputs().body_trail;
+    BodyCrossTrail: f64 = Row::output("body.crossTrail", 206, "m", "ft", SOLVE_KNOWNS,
+        "distance to starboard of the ship's centreline, ship axes")
+        => get |m| m.outputs().body_cross_trail;
+    BodyRoll: f64 = Row::output("body.roll", 207, "rad", "deg", SOLVE_KNOWNS,
+        "body roll, starboard side down positive")
+        => get |m| m.outputs().body_roll;
+    BodyPitch: f64 = Row::output("body.pitch", 208, "rad", "deg", SOLVE_KNOWNS,
+        "body pitch, nose up positive")
+        => get |m| m.outputs().body_pitch;
+    BodyYaw: f64 = Row::output("body.yaw", 209, "rad", "deg", SOLVE_KNOWNS,
+        "body yaw relative to its own velocity, bow to starboard positive")
+        => get |m| m.outputs().body_yaw;
+    BodySpeed: f64 = Row::output("body.speed", 210, "m/s", "kn", SOLVE_KNOWNS,
+        "body speed through the water")
+        => get |m| m.outputs().body_speed;
+    CableTowpointTension: f64 = Row::output("cable.towpointTension", 211, "N", "lbf", SOLVE_KNOWNS,
+        "tension at the ship's tow point")
+        => get |m| m.outputs().towpoint_tension;
+    Status: i32 = discrete_output("status", 212, SOLVE_KNOWNS,
+        "0 ok; 1 an input is outside the model's valid range and was clamped; \
+         2 the steady solve did not converge and the last good values are held")
+        => get |m| m.outputs().status.code();
+    TowpointForceSurge: f64 = Row::output("towpoint.force.surge", 213, "N", "lbf", SOLVE_KNOWNS,
+        "force of the cable on the ship at the tow point, ship axes: forward (surge) component; \
+         negative: the tow holds the ship back")
+        => get |m| m.outputs().towpoint_force[0];
+    TowpointForceSway: f64 = Row::output("towpoint.force.sway", 214, "N", "lbf", SOLVE_KNOWNS,
+        "force of the cable on the ship at the tow point, ship axes: starboard (sway) component")
+        => get |m| m.outputs().towpoint_force[1];
+    TowpointForceHeave: f64 = Row::output("towpoint.force.heave", 215, "N", "lbf", SOLVE_KNOWNS,
+        "force of the cable on the ship at the tow point, ship axes: downward (heave) component")
+        => get |m| m.outputs().towpoint_force[2];
+    TowpointYawMoment: f64 = Row::output("towpoint.moment.yaw", 216, "N.m", "lbf.ft", SOLVE_KNOWNS,
+        "yaw moment of the tow point's force about the ship's centre of gravity, bow to \
+         starboard positive")
+        => get |m| m.outputs().towpoint_yaw_moment;
+    TowpointPositionX: f64 = Row::output("towpoint.position.x", 217, "m", "ft", GEOMETRY_KNOWNS,
+        "the tow point relative to the ship's centre of gravity, ship axes: forward (negative: \
+         aft)")
+        => get |m| m.outputs().towpoint_position[0];
+    TowpointPositionY: f64 = Row::output("towpoint.position.y", 218, "m", "ft", GEOMETRY_KNOWNS,
+        "the tow point relative to the ship's centre of gravity, ship axes: to starboard (0, \
+         on the centreline)")
+        => get |m| m.outputs().towpoint_position[1];
+    TowpointPositionZ: f64 = Row::output("towpoint.position.z", 219, "m", "ft", GEOMETRY_KNOWNS,
+        "the tow point relative to the ship's centre of gravity, ship axes: down (0: the model \
+         has no heights)")
+        => get |m| m.outputs().towpoint_position[2];
+    // The hydrophone array: the trailing line the system file names (`array_line`; the line
+    // named "array" by default), the model's values without the sea-trial corrections.
+    ArrayHeading: f64 = Row::output("array.heading", 220, "rad", "deg", SOLVE_KNOWNS,
+        "heading of the hydrophone array's chord, from its tail to its head: ship.heading - \
+         array.headingDifference, not wrapped")
+        => get |m| m.outputs().array_heading;
+    ArrayCentreHeading: f64 = Row::output("array.centreHeading", 221, "rad", "deg", SOLVE_KNOWNS,
+        "heading of the hydrophone array at its centre (its tangent half way along it, \
+         pointing forward), not wrapped")
+        => get |m| m.outputs().array_centre_heading;
+    ArrayHeadingDifference: f64 = Row::output("array.headingDifference", 222, "rad", "deg",
         SOLVE_KNOWNS,
-        "the (filtered) turn rate the model used",
-    ),
-    output(
-        VarId::BodyDepth,
-        "body.depth",
-        204,
-        "m",
-        "ft",
-        SOLVE_KNOWNS,
-        "depth of the body's tow point below the surface",
-    ),
-    output(
-        VarId::BodyTrail,
-        "body.trail",
-        205,
-        "m",
-        "ft",
-        SOLVE_KNOWNS,
-        "distance aft of the ship's tow point, ship axes",
-    ),
-    output(
-        VarId::BodyCrossTrail,
-        "body.crossTrail",
-        206,
-        "m",
-        "ft",
-        SOLVE_KNOWNS,
-        "distance to starboard of the ship's centreline, ship axes",
-    ),
-    output(
-        VarId::BodyRoll,
-        "body.roll",
-        207,
-        "rad",
-        "deg",
-        SOLVE_KNOWNS,
-        "body roll, starboard side down positive",
-    ),
-    output(
-        VarId::BodyPitch,
-        "body.pitch",
-        208,
-        "rad",
-        "deg",
-        SOLVE_KNOWNS,
-        "body pitch, nose up positive",
-    ),
-    output(
-        VarId::BodyYaw,
-        "body.yaw",
-        209,
-        "rad",
-        "deg",
-        SOLVE_KNOWNS,
-        "body yaw relative to its own velocity, bow to starboard positive",
-    ),
-    output(
-        VarId::BodySpeed,
-        "body.speed",
-        210,
-        "m/s",
-        "kn",
-        SOLVE_KNOWNS,
-        "body speed through the water",
-    ),
-    output(
-        VarId::CableTowpointTension,
-        "cable.towpointTension",
-        211,
-        "N",
-        "lbf",
-        SOLVE_KNOWNS,
-        "tension at the ship's tow point",
-    ),
-    Variable {
-        id: VarId::Status,
-        name: "status",
-        value_reference: 212,
+        "ship heading minus array.heading (no sea-trial corrections); positive: the array \
+         points to port of the ship, as it lags in a starboard turn")
+        => get |m| m.outputs().array.heading_difference;
+    ArrayHeadDepth: f64 = Row::output("array.head.depth", 223, "m", "ft", SOLVE_KNOWNS,
+        "depth of the array's forward end (head) below the surface")
+        => get |m| m.outputs().array.head.z;
+    ArrayTailDepth: f64 = Row::output("array.tail.depth", 224, "m", "ft", SOLVE_KNOWNS,
+        "depth of the array's aft end (tail) below the surface")
+        => get |m| m.outputs().array.tail.z;
+    ArrayHeadTrail: f64 = Row::output("array.head.trail", 225, "m", "ft", SOLVE_KNOWNS,
+        "the array's head: distance aft of the ship's tow point, ship axes")
+        => get |m| m.outputs().array.head.x;
+    ArrayHeadCrossTrail: f64 = Row::output("array.head.crossTrail", 226, "m", "ft", SOLVE_KNOWNS,
+        "the array's head: distance to starboard of the ship's centreline, ship axes")
+        => get |m| m.outputs().array.head.y;
+    ArrayTailTrail: f64 = Row::output("array.tail.trail", 227, "m", "ft", SOLVE_KNOWNS,
+        "the array's tail: distance aft of the ship's tow point, ship axes")
+        => get |m| m.outputs().array.tail.x;
+    ArrayTailCrossTrail: f64 = Row::output("array.tail.crossTrail", 228, "m", "ft", SOLVE_KNOWNS,
+        "the array's tail: distance to starboard of the ship's centreline, ship axes")
+        => get |m| m.outputs().array.tail.y;
+    FastOutsideEnvelope: i32 = Row::parameter("fastOutsideEnvelope", 12, ValueType::Integer,
+        Variability::Fixed, Start::Integer(defaults::FAST_OUTSIDE_ENVELOPE.code()),
+        FAST_OUTSIDE_ENVELOPE.summary).coded(&FAST_OUTSIDE_ENVELOPE)
+        => get |m| m.parameters().fast_outside_envelope.code(),
+        set |m, x| m.parameters_mut().fast_outside_envelope = coded(OutsideEnvelope::from_code(x))?;
+
+}
+
+/// One scalar variable of the towed system.
+pub type Variable = Row<VarId>;
+
+/// `code`'s choice, which the layer has checked is one of the variable's.
+fn coded<T>(choice: Option<T>) -> Result<T, String> {
+    choice.ok_or_else(|| "internal: a code the variable's choices do not hold".to_string())
+}
+
+/// An Integer output that changes only at steps, without a unit or a start.
+const fn discrete_output(
+    id: VarId,
+    name: &'static str,
+    value_reference: u32,
+    initial_depends_on: &'static [VarId],
+    description: &'static str,
+) -> Variable {
+    Row {
+        id,
+        name,
+        value_reference,
         value_type: ValueType::Integer,
         choice: None,
         causality: Causality::Output,
@@ -711,177 +477,10 @@ pub const VARIABLES: &[Variable] = &[
         start: None,
         min: None,
         max: None,
-        description: "0 ok; 1 an input is outside the model's valid range and was clamped; \
-                      2 the steady solve did not converge and the last good values are held",
-        initial_depends_on: SOLVE_KNOWNS,
-    },
-    output(
-        VarId::TowpointForceSurge,
-        "towpoint.force.surge",
-        213,
-        "N",
-        "lbf",
-        SOLVE_KNOWNS,
-        "force of the cable on the ship at the tow point, ship axes: forward (surge) component; \
-         negative: the tow holds the ship back",
-    ),
-    output(
-        VarId::TowpointForceSway,
-        "towpoint.force.sway",
-        214,
-        "N",
-        "lbf",
-        SOLVE_KNOWNS,
-        "force of the cable on the ship at the tow point, ship axes: starboard (sway) component",
-    ),
-    output(
-        VarId::TowpointForceHeave,
-        "towpoint.force.heave",
-        215,
-        "N",
-        "lbf",
-        SOLVE_KNOWNS,
-        "force of the cable on the ship at the tow point, ship axes: downward (heave) component",
-    ),
-    output(
-        VarId::TowpointYawMoment,
-        "towpoint.moment.yaw",
-        216,
-        "N.m",
-        "lbf.ft",
-        SOLVE_KNOWNS,
-        "yaw moment of the tow point's force about the ship's centre of gravity, bow to \
-         starboard positive",
-    ),
-    output(
-        VarId::TowpointPositionX,
-        "towpoint.position.x",
-        217,
-        "m",
-        "ft",
-        GEOMETRY_KNOWNS,
-        "the tow point relative to the ship's centre of gravity, ship axes: forward (negative: \
-         aft)",
-    ),
-    output(
-        VarId::TowpointPositionY,
-        "towpoint.position.y",
-        218,
-        "m",
-        "ft",
-        GEOMETRY_KNOWNS,
-        "the tow point relative to the ship's centre of gravity, ship axes: to starboard (0, \
-         on the centreline)",
-    ),
-    output(
-        VarId::TowpointPositionZ,
-        "towpoint.position.z",
-        219,
-        "m",
-        "ft",
-        GEOMETRY_KNOWNS,
-        "the tow point relative to the ship's centre of gravity, ship axes: down (0: the model \
-         has no heights)",
-    ),
-    // The hydrophone array: the trailing line the system file names (`array_line`; the line
-    // named "array" by default), the model's values without the sea-trial corrections.
-    output(
-        VarId::ArrayHeading,
-        "array.heading",
-        220,
-        "rad",
-        "deg",
-        SOLVE_KNOWNS,
-        "heading of the hydrophone array's chord, from its tail to its head: ship.heading - \
-         array.headingDifference, not wrapped",
-    ),
-    output(
-        VarId::ArrayCentreHeading,
-        "array.centreHeading",
-        221,
-        "rad",
-        "deg",
-        SOLVE_KNOWNS,
-        "heading of the hydrophone array at its centre (its tangent half way along it, \
-         pointing forward), not wrapped",
-    ),
-    output(
-        VarId::ArrayHeadingDifference,
-        "array.headingDifference",
-        222,
-        "rad",
-        "deg",
-        SOLVE_KNOWNS,
-        "ship heading minus array.heading (no sea-trial corrections); positive: the array \
-         points to port of the ship, as it lags in a starboard turn",
-    ),
-    output(
-        VarId::ArrayHeadDepth,
-        "array.head.depth",
-        223,
-        "m",
-        "ft",
-        SOLVE_KNOWNS,
-        "depth of the array's forward end (head) below the surface",
-    ),
-    output(
-        VarId::ArrayTailDepth,
-        "array.tail.depth",
-        224,
-        "m",
-        "ft",
-        SOLVE_KNOWNS,
-        "depth of the array's aft end (tail) below the surface",
-    ),
-    output(
-        VarId::ArrayHeadTrail,
-        "array.head.trail",
-        225,
-        "m",
-        "ft",
-        SOLVE_KNOWNS,
-        "the array's head: distance aft of the ship's tow point, ship axes",
-    ),
-    output(
-        VarId::ArrayHeadCrossTrail,
-        "array.head.crossTrail",
-        226,
-        "m",
-        "ft",
-        SOLVE_KNOWNS,
-        "the array's head: distance to starboard of the ship's centreline, ship axes",
-    ),
-    output(
-        VarId::ArrayTailTrail,
-        "array.tail.trail",
-        227,
-        "m",
-        "ft",
-        SOLVE_KNOWNS,
-        "the array's tail: distance aft of the ship's tow point, ship axes",
-    ),
-    output(
-        VarId::ArrayTailCrossTrail,
-        "array.tail.crossTrail",
-        228,
-        "m",
-        "ft",
-        SOLVE_KNOWNS,
-        "the array's tail: distance to starboard of the ship's centreline, ship axes",
-    ),
-    coded(
-        parameter(
-            VarId::FastOutsideEnvelope,
-            "fastOutsideEnvelope",
-            12,
-            ValueType::Integer,
-            Variability::Fixed,
-            Start::Integer(defaults::FAST_OUTSIDE_ENVELOPE.code()),
-            FAST_OUTSIDE_ENVELOPE.summary,
-        ),
-        &FAST_OUTSIDE_ENVELOPE,
-    ),
-];
+        description,
+        initial_depends_on,
+    }
+}
 
 /// The lines whose shape the FMI 3.0 FMU gives as array outputs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

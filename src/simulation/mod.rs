@@ -175,33 +175,33 @@ impl Snapshot {
         matches!(&self.engine, ModeEngine::Dynamic(e) if e.started())
     }
 
-    /// Writes everything but the variables, which the caller writes in its own order: the
-    /// time f64, the turn-rate front end ([`TurnRateFrontEnd::write_snapshot`]), the speed
-    /// warning flag u8, the array's centre heading difference f64 (an output's part that is no
-    /// variable: `array.centreHeading` follows the ship's heading from it while outputs are
-    /// held), and the engine: its mode's code i32, then its own part (fast: the
+    /// Writes everything but the parameters and inputs, which the caller writes in its own
+    /// order: the outputs ([`Outputs::write_state`], with the array's centre heading
+    /// difference, which `array.centreHeading` follows while outputs are held), the time f64,
+    /// the turn-rate front end ([`TurnRateFrontEnd::write_snapshot`]), the speed warning flag
+    /// u8, and the engine: its mode's code i32, then its own part (fast: the
     /// envelope warnings given 3 x u8, the metamodel digest u64, whether the last step was
     /// solved by the accurate solver u8 and that solver's warm start; accurate: the warm start
     /// ([`crate::steady::WarmStart::write_snapshot`]); dynamic: the model's state, an option
     /// of its flat state (u32 count + f64s) and internal step f64).
     pub fn write_state(&self, w: &mut Writer) {
+        self.variables.outputs.write_state(w);
         w.f64(self.time);
         self.front_end.write_snapshot(w);
         w.bool(self.speed_excursion);
-        w.f64(self.variables.outputs.array.centre_heading_difference);
         self.engine.write(w);
     }
 
-    /// Reads what [`Snapshot::write_state`] wrote, for `variables` (read by the caller).
+    /// Reads what [`Snapshot::write_state`] wrote, for the parameters and inputs of
+    /// `variables` (read by the caller).
     pub fn read_state(
         r: &mut Reader<'_>,
         mut variables: Variables,
     ) -> Result<Snapshot, SnapshotError> {
+        variables.outputs = Outputs::read_state(r)?;
         let time = crate::snapshot::finite("time", r.f64()?)?;
         let front_end = TurnRateFrontEnd::read_snapshot(r)?;
         let speed_excursion = r.bool()?;
-        variables.outputs.array.centre_heading_difference =
-            crate::snapshot::finite("the array's centre heading difference", r.f64()?)?;
         Ok(Snapshot {
             variables,
             time,
@@ -225,7 +225,7 @@ fn front_end_for(
 }
 
 /// One simulation of the towed system.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Simulation {
     state: Snapshot,
     models: Models,
@@ -286,6 +286,15 @@ impl Simulation {
     /// Sets the time the next initialization is at [s].
     pub fn set_time(&mut self, time: f64) {
         self.state.time = time;
+    }
+
+    /// Sets the mode (before initialization: it is fixed), with a new engine for it, so that
+    /// the engine is always the mode's.
+    pub fn set_mode(&mut self, mode: Mode) {
+        self.state.variables.parameters.mode = mode;
+        if self.state.engine.get_ref().mode() != mode {
+            self.state.engine = ModeEngine::new(mode);
+        }
     }
 
     /// Builds the system of the parameters now if it can be (for range checks that need it);
@@ -496,6 +505,11 @@ impl Simulation {
         }
     }
 
+    /// Writes the whole state but the parameters and inputs ([`Snapshot::write_state`]).
+    pub fn write_state(&self, w: &mut Writer) {
+        self.state.write_state(w);
+    }
+
     /// The whole state, to restore later.
     pub fn snapshot(&self) -> Snapshot {
         self.state.clone()
@@ -506,6 +520,13 @@ impl Simulation {
     /// a snapshot that is refused leaves this simulation as it was.
     pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), SimulationError> {
         let mut engine = snapshot.engine.clone();
+        let mode = snapshot.variables.parameters.mode;
+        if engine.get_ref().mode() != mode {
+            return Err(SimulationError::EngineMismatch {
+                engine: engine.get_ref().mode(),
+                mode,
+            });
+        }
         engine
             .get()
             .restored(&snapshot.variables.parameters, &mut self.models)?;

@@ -45,7 +45,7 @@ impl SystemKey {
 }
 
 /// A metamodel read for the system in use.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct LoadedMetamodel {
     /// `metamodelFile` as set ("" for the shipped one).
     file_parameter: String,
@@ -57,8 +57,9 @@ pub struct LoadedMetamodel {
     pub digest: u64,
 }
 
-/// The built models, rebuilt when the parameters they depend on change.
-#[derive(Debug)]
+/// The built models, rebuilt when the parameters they depend on change. A clone shares the
+/// metamodel, which is never changed once read.
+#[derive(Debug, Clone)]
 pub struct Models {
     /// Where relative file names are found (the FMU's resources), if anywhere.
     base_dir: Option<PathBuf>,
@@ -71,7 +72,7 @@ pub struct Models {
     system_file_digest: u64,
     /// Fast mode's metamodel, checked against the solver's system (dropped when that is
     /// rebuilt).
-    metamodel: Option<LoadedMetamodel>,
+    metamodel: Option<std::sync::Arc<LoadedMetamodel>>,
 }
 
 impl Models {
@@ -211,7 +212,7 @@ impl Models {
 
     /// The metamodel read, if any.
     pub fn metamodel(&self) -> Option<&LoadedMetamodel> {
-        self.metamodel.as_ref()
+        self.metamodel.as_deref()
     }
 
     /// Reads the metamodel `metamodelFile` names (the shipped one for "") and checks it was
@@ -283,12 +284,12 @@ impl Models {
             turn_rate_deg_per_s: envelope.turn_rate_deg_per_s,
             cable_payed_out_ft: envelope.cable_payed_out_ft,
         });
-        self.metamodel = Some(LoadedMetamodel {
+        self.metamodel = Some(std::sync::Arc::new(LoadedMetamodel {
             file_parameter: p.metamodel_file.clone(),
             path: shown,
             model,
             digest,
-        });
+        }));
         Ok(digest)
     }
 }

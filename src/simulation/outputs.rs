@@ -5,6 +5,7 @@
 //! positive bow to starboard.
 
 use crate::array::ArrayPlacement;
+use crate::snapshot::{Reader, SnapshotError, Writer, finite};
 use nalgebra::Vector3;
 
 /// How good the outputs are.
@@ -68,6 +69,128 @@ pub struct Outputs {
     pub array: ArrayPlacement,
     /// `status`.
     pub status: OutputStatus,
+}
+
+impl Outputs {
+    /// The Real outputs in their serialized order (the table's, then the array's centre
+    /// heading difference, which is no variable).
+    fn values(&self) -> [f64; 29] {
+        let (f, p, a) = (&self.towpoint_force, &self.towpoint_position, &self.array);
+        [
+            self.heading_difference,
+            self.heading_difference_symmetric,
+            self.body_heading,
+            self.turn_rate,
+            self.body_depth,
+            self.body_trail,
+            self.body_cross_trail,
+            self.body_roll,
+            self.body_pitch,
+            self.body_yaw,
+            self.body_speed,
+            self.towpoint_tension,
+            f[0],
+            f[1],
+            f[2],
+            self.towpoint_yaw_moment,
+            p[0],
+            p[1],
+            p[2],
+            self.array_heading,
+            self.array_centre_heading,
+            a.heading_difference,
+            a.head.x,
+            a.head.y,
+            a.head.z,
+            a.tail.x,
+            a.tail.y,
+            a.tail.z,
+            a.centre_heading_difference,
+        ]
+    }
+
+    /// Writes the outputs: 29 f64s (by their bits, so a restored state continues
+    /// bit-identically) behind their count, then the status code i32.
+    pub fn write_state(&self, w: &mut Writer) {
+        w.f64s(&self.values());
+        w.i32(self.status.code());
+    }
+
+    /// Reads what [`Outputs::write_state`] wrote; every value must be finite and the status
+    /// one of its codes.
+    pub fn read_state(r: &mut Reader<'_>) -> Result<Outputs, SnapshotError> {
+        let values = r.f64s("outputs")?;
+        let [
+            heading_difference,
+            heading_difference_symmetric,
+            body_heading,
+            turn_rate,
+            body_depth,
+            body_trail,
+            body_cross_trail,
+            body_roll,
+            body_pitch,
+            body_yaw,
+            body_speed,
+            towpoint_tension,
+            f0,
+            f1,
+            f2,
+            towpoint_yaw_moment,
+            p0,
+            p1,
+            p2,
+            array_heading,
+            array_centre_heading,
+            chord,
+            hx,
+            hy,
+            hz,
+            tx,
+            ty,
+            tz,
+            centre,
+        ] = values[..]
+        else {
+            return Err(SnapshotError::Invalid(format!(
+                "the state has {} outputs, this FMU 29",
+                values.len()
+            )));
+        };
+        for x in &values {
+            finite("an output", *x)?;
+        }
+        let code = r.i32()?;
+        let status = OutputStatus::from_code(code).ok_or_else(|| {
+            SnapshotError::Invalid(format!("output status code {code} is unknown"))
+        })?;
+        Ok(Outputs {
+            heading_difference,
+            heading_difference_symmetric,
+            body_heading,
+            turn_rate,
+            body_depth,
+            body_trail,
+            body_cross_trail,
+            body_roll,
+            body_pitch,
+            body_yaw,
+            body_speed,
+            towpoint_tension,
+            towpoint_force: [f0, f1, f2],
+            towpoint_yaw_moment,
+            towpoint_position: [p0, p1, p2],
+            array_heading,
+            array_centre_heading,
+            array: ArrayPlacement {
+                head: Vector3::new(hx, hy, hz),
+                tail: Vector3::new(tx, ty, tz),
+                heading_difference: chord,
+                centre_heading_difference: centre,
+            },
+            status,
+        })
+    }
 }
 
 /// What a mode's model gives for one evaluation (SI), before the sea-trial corrections.

@@ -3,9 +3,11 @@
 
 use proptest::prelude::*;
 use towsim::digest::fnv1a;
+use towsim::fmi::Instance;
 use towsim::fmi::Status;
-use towsim::fmi::fmu_state::{deserialize, serialize};
-use towsim::fmi::variables::{MODE_DYNAMIC, SOURCE_YAW_RATE, VarId};
+use towsim::fmi::variables::{
+    Causality, MODE_DYNAMIC, SOURCE_YAW_RATE, VARIABLES, ValueType, VarId,
+};
 
 use crate::support::{MODES, Probe, bounded, call_limit, cases};
 use crate::system_files::hostile_value;
@@ -27,7 +29,7 @@ fn saved_state(mode: i32) -> Vec<u8> {
     for _ in 0..3 {
         assert_eq!(probe.step(0.2), Status::Ok, "{}", probe.last_message());
     }
-    serialize(&probe.instance.get_state())
+    Instance::serialize_state(&probe.instance.get_state())
 }
 
 fn saved_states() -> &'static [Vec<u8>; 3] {
@@ -44,22 +46,24 @@ fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
 }
 
 /// `bytes` with the value of variable `id` replaced by `value` (its little-endian bytes) and
-/// the checksum recomputed: the values follow the 20-byte header, the machine state, the
-/// origin (two strings with their lengths and a digest) and the count, each behind a type tag
-/// (0 Real, 1 Integer, 2 Boolean, 3 String with its length).
+/// the checksum recomputed: the values of every variable but the outputs follow, in table
+/// order, the 20-byte header and the layer's part (the machine state, the guid with its
+/// length, the start time, the time and the outputs-current flag).
 fn with_value(bytes: &[u8], id: VarId, value: &[u8]) -> Vec<u8> {
-    let string_end =
-        |at: usize| at + 4 + u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
-    let mut at = string_end(string_end(20 + 1)) + 8 + 4;
-    for index in 0..=id.index() {
-        let size = match bytes[at] {
-            0 => 8,
-            1 => 4,
-            2 => 1,
-            _ => 4 + u32::from_le_bytes(bytes[at + 1..at + 5].try_into().unwrap()) as usize,
+    let length = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+    let mut at = 20 + 1;
+    at += 4 + length(at) + 8 + 8 + 1;
+    for variable in VARIABLES
+        .iter()
+        .filter(|v| v.causality != Causality::Output)
+    {
+        let size = match variable.value_type {
+            ValueType::Real => 8,
+            ValueType::Integer => 4,
+            ValueType::Boolean => 1,
+            ValueType::String => 4 + length(at),
         };
-        at += 1;
-        if index == id.index() {
+        if variable.id == id {
             assert_eq!(size, value.len(), "{id:?}");
             let mut forged = bytes.to_vec();
             forged[at..at + size].copy_from_slice(value);
@@ -67,7 +71,7 @@ fn with_value(bytes: &[u8], id: VarId, value: &[u8]) -> Vec<u8> {
         }
         at += size;
     }
-    unreachable!("{id:?} is in the table")
+    unreachable!("{id:?} is a parameter or input of the table")
 }
 
 /// What a restored state does: refused at fmi2DeSerializeFMUstate or fmi2SetFMUstate with a
@@ -79,10 +83,7 @@ fn restore_and_run(bytes: Vec<u8>, what: String) -> Result<(), String> {
             probe.initialize(towsim::fmi::variables::MODE_FAST, |_| {}),
             Status::Ok
         );
-        let state = match deserialize(&bytes).and_then(|s| {
-            probe.instance.check_state(&s)?;
-            Ok(s)
-        }) {
+        let state = match probe.instance.deserialize_state(&bytes) {
             Ok(state) => state,
             Err(message) => return Err(message),
         };
@@ -91,8 +92,7 @@ fn restore_and_run(bytes: Vec<u8>, what: String) -> Result<(), String> {
         if status >= Status::Error {
             return Err(probe.last_message());
         }
-        if probe.instance.machine_state() == towsim::fmi::state_machine::MachineState::StepComplete
-        {
+        if probe.instance.machine() == towsim::fmi::state_machine::MachineState::StepComplete {
             for _ in 0..3 {
                 if probe.step(0.2) > Status::Warning {
                     break;

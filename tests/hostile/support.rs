@@ -7,9 +7,9 @@ use std::sync::{Arc, Mutex, mpsc};
 use std::time::{Duration, Instant};
 
 use towsim::fmi::Status;
-use towsim::fmi::instance::{Instance, LogSink};
 use towsim::fmi::variables::{Causality, ValueType};
 use towsim::fmi::variables::{MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST, VARIABLES, VarId};
+use towsim::fmi::{Fmi2Model, Instance, LogSink, Standard};
 
 /// The modes, by their `mode` values.
 pub const MODES: [i32; 3] = [MODE_FAST, MODE_ACCURATE, MODE_DYNAMIC];
@@ -143,7 +143,7 @@ pub struct Probe {
 }
 
 impl Probe {
-    pub fn new(name: &str) -> Probe {
+    pub fn new(_name: &str) -> Probe {
         inject_fault_from_environment();
         let messages: Arc<Mutex<Vec<(Status, String)>>> = Arc::default();
         let sink = messages.clone();
@@ -151,7 +151,7 @@ impl Probe {
             sink.lock().unwrap().push((status, message.to_string()));
         });
         Probe {
-            instance: Instance::new(name, Some(resources()), Some(logger), false),
+            instance: Instance::new(Standard::Fmi2, Some(resources()), Some(logger), false),
             messages,
         }
     }
