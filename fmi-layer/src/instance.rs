@@ -404,6 +404,11 @@ impl<M: Model> Instance<M> {
         let start_time =
             crate::snapshot::finite("start time", reader.f64().map_err(e)?).map_err(e)?;
         let time = crate::snapshot::finite("time", reader.f64().map_err(e)?).map_err(e)?;
+        if time < start_time {
+            return Err(format!(
+                "time = {time} s is before startTime = {start_time} s"
+            ));
+        }
         let outputs_current = reader.bool().map_err(e)?;
         let mut model = M::new(self.resources.clone());
         for variable in M::VARIABLES
@@ -454,3 +459,6 @@ impl<M: Model> Saved<M> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests;

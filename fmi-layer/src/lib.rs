@@ -40,6 +40,8 @@ pub mod resource;
 pub mod saved_states;
 pub mod snapshot;
 pub mod state_format;
+#[cfg(test)]
+pub(crate) mod test_model;
 pub mod units;
 pub mod variables;
 pub mod xml;

@@ -115,3 +115,99 @@ impl Logger {
         status
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::{Arc, Mutex};
+
+    type Messages = Arc<Mutex<Vec<(Status, String, String)>>>;
+
+    /// A logger whose messages are collected, with `loggingOn` = `debug`.
+    fn logger(debug: bool) -> (Logger, Messages) {
+        let messages: Messages = Arc::default();
+        let sink = messages.clone();
+        let sink: LogSink = Box::new(move |status, category, message| {
+            let message = (status, category.to_string(), message.to_string());
+            sink.lock().unwrap().push(message);
+        });
+        (Logger::new(Some(sink), debug), messages)
+    }
+
+    /// The categories `logger` lets through, one probe message each.
+    fn categories_logged(logger: &Logger, messages: &Messages) -> Vec<String> {
+        messages.lock().unwrap().clear();
+        for category in LogCategory::ALL {
+            logger.log(Status::Ok, category, "probe");
+        }
+        let logged = messages
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|m| m.1.clone())
+            .collect();
+        messages.lock().unwrap().clear();
+        logged
+    }
+
+    #[test]
+    fn debug_categories_follow_logging_on_and_set_debug_logging() {
+        let (mut logger, messages) = logger(false);
+        logger.log(Status::Ok, LogCategory::Events, "hidden");
+        assert!(messages.lock().unwrap().is_empty());
+        assert_eq!(logger.set_debug_logging(true, &["logEvents"]), Status::Ok);
+        assert_eq!(categories_logged(&logger, &messages), ["logEvents"]);
+        assert_eq!(logger.set_debug_logging(false, &[]), Status::Ok);
+        assert!(categories_logged(&logger, &messages).is_empty());
+    }
+
+    #[test]
+    fn debug_logging_on_for_named_categories_lets_only_those_through() {
+        // FMI 2.0 Sec. 2.1.5: "only debug messages according to the categories argument shall
+        // be output".
+        let (mut logger, messages) = logger(true);
+        assert!(categories_logged(&logger, &messages).contains(&"logSolver".to_string()));
+        assert_eq!(logger.set_debug_logging(true, &["logEvents"]), Status::Ok);
+        assert_eq!(categories_logged(&logger, &messages), ["logEvents"]);
+        let both = ["logSolver", "logStatusError"];
+        assert_eq!(logger.set_debug_logging(true, &both), Status::Ok);
+        assert_eq!(
+            categories_logged(&logger, &messages),
+            ["logStatusError", "logSolver"]
+        );
+        // Off for named categories: those go off, the others stay.
+        assert_eq!(logger.set_debug_logging(false, &["logSolver"]), Status::Ok);
+        assert_eq!(categories_logged(&logger, &messages), ["logStatusError"]);
+        assert_eq!(logger.set_debug_logging(true, &["logAll"]), Status::Ok);
+        assert_eq!(categories_logged(&logger, &messages).len(), 6);
+    }
+
+    #[test]
+    fn an_unknown_category_is_named_in_a_warning_and_the_known_ones_still_apply() {
+        // fmi2SetDebugLogging(fmi2False, {"logStatusError", "<unknown>"}) once returned
+        // fmi2Error with no message and left logStatusError as it was.
+        let (mut logger, messages) = logger(false);
+        let named = ["logStatusError", "<unknown>"];
+        assert_eq!(logger.set_debug_logging(false, &named), Status::Warning);
+        let all = messages.lock().unwrap().clone();
+        assert_eq!(all.len(), 1, "{all:?}");
+        let (status, category, message) = &all[0];
+        assert_eq!(
+            (*status, category.as_str()),
+            (Status::Warning, "logStatusWarning")
+        );
+        assert!(message.contains("'<unknown>'"), "{message}");
+        assert!(
+            message.contains("logStatusError, logStatusFatal"),
+            "{message}"
+        );
+        let logged = categories_logged(&logger, &messages);
+        assert!(!logged.contains(&"logStatusError".to_string()));
+        // A call naming only unknown categories changes nothing.
+        assert_eq!(
+            logger.set_debug_logging(true, &["logEvent"]),
+            Status::Warning
+        );
+        assert_eq!(categories_logged(&logger, &messages), logged);
+    }
+}

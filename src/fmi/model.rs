@@ -240,3 +240,6 @@ impl Model for TowedModel {
             .map_err(|e| e.to_string())
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -388,6 +388,21 @@ impl Engine for FastEngine {
         Ok(())
     }
 
+    /// A restored state's metamodel must be the file it ran on: read (and checked) now, not
+    /// at the next step.
+    fn restored(
+        &mut self,
+        parameters: &super::Parameters,
+        models: &mut Models,
+    ) -> Result<(), SimulationError> {
+        if self.metamodel_digest == 0 {
+            return Ok(());
+        }
+        models.ensure_system(parameters, &mut Vec::new())?;
+        models.ensure_metamodel(parameters, self.metamodel_digest, &mut Vec::new())?;
+        Ok(())
+    }
+
     /// Fast mode filters with the constants its metamodel file carries.
     fn filter_constants(&self, models: &super::models::Models) -> TurnFilterConstants {
         models

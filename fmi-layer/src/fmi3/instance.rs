@@ -512,3 +512,6 @@ impl<M: Model> Fmi3Model for Instance<M> {
         Instance::deserialize_state(self, bytes)
     }
 }
+
+#[cfg(test)]
+mod tests;

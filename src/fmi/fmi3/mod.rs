@@ -12,3 +12,6 @@ pub mod model_description;
 pub mod state_machine;
 
 fmi_layer::export_fmi3!(super::Instance, feature = "fmi3-abi");
+
+#[cfg(test)]
+mod tests;
