@@ -8,6 +8,7 @@
 //! - [`instance`]: the FMU instance of any model, owned by the layer;
 //! - [`variables`]: the variable table's mechanics (the [`variables::Variable`] row, kinds,
 //!   units, coded choices, values, lookup by value reference);
+//! - [`model_description`]: a model's modelDescription.xml of each standard, generated once;
 //! - [`units`]: the unit definitions the FMUs share (SI with knots, feet, degrees);
 //! - [`logger`]: the importer's logger with FMI's debug-logging categories;
 //! - [`fmi2`]: the FMI 2.0 calling sequence, the 34 C functions' bodies over any
@@ -34,6 +35,7 @@ pub mod fmi3;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod model_description;
 pub mod osp;
 pub mod quiet_panic;
 pub mod resource;

@@ -5,6 +5,7 @@
 //! layer's [`crate::instance::Instance`].
 
 use crate::instance::Standard;
+use crate::model_description::Generated;
 use crate::snapshot::{Reader, Writer};
 use crate::state_format::Format;
 use crate::variables::{ArrayOutput, Value, Variable};
@@ -68,9 +69,14 @@ pub trait Model: Declared + Clone {
     /// What an instance cannot do when its resource location is unusable (the tail of the
     /// warning instantiation logs).
     const WITHOUT_RESOURCES: &'static str;
+    /// Its modelDescription.xml files (a `static` of the model's).
+    fn model_descriptions() -> &'static Generated<Self::Id>;
+
     /// The guid (FMI 2.0) or instantiation token (FMI 3.0) of its modelDescription.xml for
     /// `standard`.
-    fn instantiation_token(standard: Standard) -> &'static str;
+    fn instantiation_token(standard: Standard) -> &'static str {
+        Self::model_descriptions().token(standard)
+    }
 
     /// A model with every variable at its start value, its files found in `resources`.
     fn new(resources: Option<PathBuf>) -> Self;

@@ -4,8 +4,11 @@
 // The generated id methods are not all used here.
 #![allow(dead_code)]
 
+use crate::fmi2::model_description::Description;
+use crate::fmi3::model_description::Description3;
 use crate::instance::Standard;
 use crate::model::{Event, EventKind, Failure, Model, Outcome, with_start_values};
+use crate::model_description::Generated;
 use crate::snapshot::{Reader, Writer, finite};
 use crate::state_format::Format;
 use crate::variables::{
@@ -67,6 +70,25 @@ pub const PROFILE: [ArrayOutput<TankId>; 1] = [ArrayOutput {
     initial_depends_on: &[],
 }];
 
+fn description(_standard: Standard) -> Description3<TankId> {
+    Description3 {
+        base: Description {
+            model_identifier: "Tank",
+            description: "a test tank",
+            version: "0",
+            license: "MIT",
+            generation_tool: "fmi-layer tests".into(),
+            units: &[],
+            log_categories: &[],
+            default_experiment: (0.0, 1.0, 0.5),
+            variables: TANK,
+        },
+        arrays: &PROFILE,
+    }
+}
+
+static GENERATED: Generated<TankId> = Generated::new(description);
+
 impl Model for Tank {
     const STATE_FORMAT: Format = Format {
         magic: b"TANKTEST",
@@ -75,6 +97,10 @@ impl Model for Tank {
     };
     const WITHOUT_RESOURCES: &'static str = "no resources";
     const ARRAYS: &'static [ArrayOutput<TankId>] = &PROFILE;
+
+    fn model_descriptions() -> &'static Generated<TankId> {
+        &GENERATED
+    }
 
     fn instantiation_token(standard: Standard) -> &'static str {
         match standard {

@@ -19,8 +19,9 @@ use super::variables::{SHAPES, VarId};
 use crate::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE};
 use crate::simulation::inputs::MAXIMUM_CURRENT_SPEED_DIFFERENCE;
 use crate::simulation::{self, Inputs, Outputs, Parameters, Simulation, Snapshot};
-use fmi_layer::instance::{Standard, out_of_range};
+use fmi_layer::instance::out_of_range;
 use fmi_layer::model::{Event, EventKind, Failure, Model, Outcome, with_start_values};
+use fmi_layer::model_description::Generated;
 use fmi_layer::snapshot::{Reader, Writer};
 use fmi_layer::state_format::Format;
 use fmi_layer::variables::{ArrayOutput, Value};
@@ -160,11 +161,8 @@ impl Model for TowedModel {
 
     const ARRAYS: &'static [ArrayOutput<VarId>] = &SHAPES;
 
-    fn instantiation_token(standard: Standard) -> &'static str {
-        match standard {
-            Standard::Fmi2 => super::model_description::guid(),
-            Standard::Fmi3 => super::fmi3::model_description::instantiation_token(),
-        }
+    fn model_descriptions() -> &'static Generated<VarId> {
+        &super::model_description::GENERATED
     }
 
     fn new(resources: Option<PathBuf>) -> Self {

@@ -12,41 +12,54 @@
 //! interface does, and the same sources always give the same file.
 
 use super::MODEL_IDENTIFIER;
-use super::variables::{LOG_CATEGORIES, UNITS, VARIABLES, VarId};
-use fmi_layer::fmi2::model_description::{Description, Generated};
+use super::variables::{LOG_CATEGORIES, SHAPES, UNITS, VARIABLES, VarId};
+use fmi_layer::Standard;
+use fmi_layer::fmi2::model_description::Description;
+use fmi_layer::fmi3::model_description::Description3;
+use fmi_layer::model_description::Generated;
 
 /// Where the committed copy lives, relative to the crate root.
 pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
 
 /// DefaultExperiment: start, stop, step [s] (the production system's 0.2 s data rate).
-pub(super) const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 600.0, 0.2);
+const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 600.0, 0.2);
 
-/// What the towed system's modelDescription is written from: the variable table.
-pub(super) fn description() -> Description<VarId> {
+/// What the towed system's modelDescription of `standard` is written from: the variables, and
+/// in FMI 3.0 the shape arrays.
+fn description(standard: Standard) -> Description3<VarId> {
     let version = env!("CARGO_PKG_VERSION");
-    Description {
+    let source = match standard {
+        Standard::Fmi2 => "src/fmi/model_description.rs",
+        Standard::Fmi3 => "src/fmi/fmi3/model_description.rs",
+    };
+    let base = Description {
         model_identifier: MODEL_IDENTIFIER,
         description: env!("CARGO_PKG_DESCRIPTION"),
         version,
         license: env!("CARGO_PKG_LICENSE"),
-        generation_tool: format!("towsim {version} (src/fmi/model_description.rs)"),
+        generation_tool: format!("towsim {version} ({source})"),
         units: UNITS,
         log_categories: LOG_CATEGORIES,
         default_experiment: DEFAULT_EXPERIMENT,
         variables: VARIABLES,
+    };
+    Description3 {
+        base,
+        arrays: &SHAPES,
     }
 }
 
-static GENERATED: Generated<VarId> = Generated::new(description);
+/// Both generated modelDescription.xml files.
+pub static GENERATED: Generated<VarId> = Generated::new(description);
 
-/// The generated modelDescription.xml.
+/// The generated FMI 2.0 modelDescription.xml.
 pub fn model_description() -> &'static str {
-    GENERATED.xml()
+    GENERATED.xml(Standard::Fmi2)
 }
 
 /// Its guid, which fmi2Instantiate checks.
 pub fn guid() -> &'static str {
-    GENERATED.guid()
+    GENERATED.token(Standard::Fmi2)
 }
 
 #[cfg(test)]

@@ -11,7 +11,6 @@ use crate::xml::{
 };
 use quick_xml::Writer;
 use std::io;
-use std::sync::OnceLock;
 
 /// What a model's FMI 2.0 modelDescription is written from.
 #[derive(Debug, Clone)]
@@ -28,38 +27,6 @@ pub struct Description<Id: 'static> {
     /// DefaultExperiment: start, stop, step [s].
     pub default_experiment: (f64, f64, f64),
     pub variables: &'static [Variable<Id>],
-}
-
-/// A model's modelDescription.xml and its guid, written from its [`Description`] on first use
-/// and kept for the process (a `static` of the model's shell: fmi2Instantiate checks the guid,
-/// the tests compare the XML with the committed copy).
-pub struct Generated<Id: 'static> {
-    description: fn() -> Description<Id>,
-    generated: OnceLock<(String, String)>,
-}
-
-impl<Id: PartialEq + 'static> Generated<Id> {
-    pub const fn new(description: fn() -> Description<Id>) -> Generated<Id> {
-        Generated {
-            description,
-            generated: OnceLock::new(),
-        }
-    }
-
-    fn get(&self) -> &(String, String) {
-        self.generated
-            .get_or_init(|| guid_and_xml(&(self.description)()))
-    }
-
-    /// The generated modelDescription.xml.
-    pub fn xml(&self) -> &str {
-        &self.get().1
-    }
-
-    /// The guid in [`Generated::xml`].
-    pub fn guid(&self) -> &str {
-        &self.get().0
-    }
 }
 
 /// The guid and the modelDescription.xml that carries it.

@@ -20,7 +20,6 @@ use crate::xml::{
 };
 use quick_xml::Writer;
 use std::io;
-use std::sync::OnceLock;
 
 /// Value reference of `time`, the independent variable every FMI 3.0 FMU of the layer declares
 /// (the models' tables start at 1).
@@ -46,39 +45,12 @@ pub struct Description3<Id: 'static> {
     pub arrays: &'static [ArrayOutput<Id>],
 }
 
-/// A model's FMI 3.0 XML and instantiation token, generated once when first asked for.
-pub struct Generated3<Id: 'static> {
-    description: fn() -> Description3<Id>,
-    generated: OnceLock<(String, String)>,
-}
-
-impl<Id: Copy + PartialEq + 'static> Generated3<Id> {
-    pub const fn new(description: fn() -> Description3<Id>) -> Generated3<Id> {
-        Generated3 {
-            description,
-            generated: OnceLock::new(),
-        }
-    }
-
-    fn get(&self) -> &(String, String) {
-        self.generated.get_or_init(|| {
-            let d = (self.description)();
-            let unsigned = write_xml(&d, "").expect("writing XML to memory cannot fail");
-            let token = guid_of(&unsigned);
-            let xml = write_xml(&d, &token).expect("writing XML to memory cannot fail");
-            (token, xml)
-        })
-    }
-
-    /// The generated modelDescription.xml.
-    pub fn xml(&self) -> &str {
-        &self.get().1
-    }
-
-    /// Its `instantiationToken`, which fmi3InstantiateCoSimulation checks.
-    pub fn instantiation_token(&self) -> &str {
-        &self.get().0
-    }
+/// The instantiation token and the FMI 3.0 modelDescription.xml that carries it.
+pub fn token_and_xml<Id: Copy + PartialEq>(description: &Description3<Id>) -> (String, String) {
+    let unsigned = write_xml(description, "").expect("writing XML to memory cannot fail");
+    let token = guid_of(&unsigned);
+    let xml = write_xml(description, &token).expect("writing XML to memory cannot fail");
+    (token, xml)
 }
 
 /// The FMI 3.0 element name of a variable of `value_type`.

@@ -10,8 +10,8 @@
 //! variables' values): the motion's u, v, r, heading, north, east and rudder (f64 each).
 
 use crate::manoeuvring::{Inputs, Parameters, Ship, State};
-use fmi_layer::instance::Standard;
 use fmi_layer::model::{Model, Outcome, with_start_values};
+use fmi_layer::model_description::Generated;
 use fmi_layer::snapshot::{Reader, Writer, finite};
 use fmi_layer::state_format::Format;
 use std::path::PathBuf;
@@ -45,11 +45,8 @@ impl Model for ShipModel {
 
     const WITHOUT_RESOURCES: &'static str = "the ship model reads no resources";
 
-    fn instantiation_token(standard: Standard) -> &'static str {
-        match standard {
-            Standard::Fmi2 => super::model_description::guid(),
-            Standard::Fmi3 => super::model_description::instantiation_token(),
-        }
+    fn model_descriptions() -> &'static Generated<super::variables::VarId> {
+        &super::model_description::GENERATED
     }
 
     fn new(_resources: Option<PathBuf>) -> Self {

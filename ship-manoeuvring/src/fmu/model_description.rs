@@ -10,8 +10,10 @@
 use super::MODEL_IDENTIFIER;
 use super::variables::{LOG_CATEGORIES, UNITS, VARIABLES, VarId};
 use VarId as V;
-use fmi_layer::fmi2::model_description::{Description, Generated};
-use fmi_layer::fmi3::model_description::{Description3, Generated3};
+use fmi_layer::Standard;
+use fmi_layer::fmi2::model_description::Description;
+use fmi_layer::fmi3::model_description::Description3;
+use fmi_layer::model_description::Generated;
 use fmi_layer::osp::{Group, group};
 
 /// Where the committed copies live, relative to the crate root.
@@ -19,9 +21,10 @@ pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
 pub const OSP_COMMITTED_PATH: &str = "modelDescription/OspModelDescription.xml";
 pub const FMI3_COMMITTED_PATH: &str = "modelDescription/modelDescription-fmi3.xml";
 
-fn description() -> Description<VarId> {
+/// What both files are written from: the same variables (the ship has no arrays).
+fn description(_standard: Standard) -> Description3<VarId> {
     let version = env!("CARGO_PKG_VERSION");
-    Description {
+    let base = Description {
         model_identifier: MODEL_IDENTIFIER,
         description: env!("CARGO_PKG_DESCRIPTION"),
         version,
@@ -34,40 +37,12 @@ fn description() -> Description<VarId> {
         // Ten minutes at the towed system's 0.2 s step.
         default_experiment: (0.0, 600.0, 0.2),
         variables: VARIABLES,
-    }
+    };
+    Description3 { base, arrays: &[] }
 }
 
-static GENERATED: Generated<VarId> = Generated::new(description);
-
-/// The generated modelDescription.xml.
-pub fn model_description() -> &'static str {
-    GENERATED.xml()
-}
-
-/// Its guid, which fmi2Instantiate checks.
-pub fn guid() -> &'static str {
-    GENERATED.guid()
-}
-
-/// The FMI 3.0 file: the same variables (the ship has no arrays).
-fn description3() -> Description3<VarId> {
-    Description3 {
-        base: description(),
-        arrays: &[],
-    }
-}
-
-static GENERATED3: Generated3<VarId> = Generated3::new(description3);
-
-/// The generated FMI 3.0 modelDescription.xml.
-pub fn model_description_fmi3() -> &'static str {
-    GENERATED3.xml()
-}
-
-/// Its instantiationToken, which fmi3InstantiateCoSimulation checks.
-pub fn instantiation_token() -> &'static str {
-    GENERATED3.instantiation_token()
-}
+/// Both generated modelDescription.xml files.
+pub static GENERATED: Generated<VarId> = Generated::new(description);
 
 /// The OSP-IS variable groups: the external force and its point (a tow's loads), the motion
 /// a tow reads.
@@ -123,17 +98,24 @@ mod tests {
 
     #[test]
     fn committed_model_description_is_current() {
-        check_committed(COMMITTED_PATH, model_description());
-        assert!(model_description().contains(&format!("guid=\"{}\"", guid())));
-        assert!(model_description().contains("modelIdentifier=\"ShipManoeuvring\""));
+        check_committed(COMMITTED_PATH, GENERATED.xml(Standard::Fmi2));
+        let (xml, guid) = (
+            GENERATED.xml(Standard::Fmi2),
+            GENERATED.token(Standard::Fmi2),
+        );
+        assert!(xml.contains(&format!("guid=\"{guid}\"")));
+        assert!(xml.contains("modelIdentifier=\"ShipManoeuvring\""));
     }
 
     #[test]
     fn committed_fmi3_model_description_is_current() {
-        check_committed(FMI3_COMMITTED_PATH, model_description_fmi3());
-        let token = format!("instantiationToken=\"{}\"", instantiation_token());
-        assert!(model_description_fmi3().contains(&token));
-        assert_ne!(instantiation_token(), guid());
+        let (xml, token) = (
+            GENERATED.xml(Standard::Fmi3),
+            GENERATED.token(Standard::Fmi3),
+        );
+        check_committed(FMI3_COMMITTED_PATH, xml);
+        assert!(xml.contains(&format!("instantiationToken=\"{token}\"")));
+        assert_ne!(token, GENERATED.token(Standard::Fmi2));
     }
 
     #[test]

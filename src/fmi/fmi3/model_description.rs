@@ -10,40 +10,26 @@
 //! TOWSIM_BLESS=1 cargo test -p towsim --lib model_description
 //! ```
 
-use super::super::variables::{SHAPES, VarId};
-use fmi_layer::fmi3::model_description::{Description3, Generated3};
+use super::super::model_description::GENERATED;
+use fmi_layer::Standard;
 
 /// Where the committed copy lives, relative to the crate root.
 pub const COMMITTED_PATH: &str = "modelDescription/modelDescription-fmi3.xml";
 
-fn description() -> Description3<VarId> {
-    let mut base = super::super::model_description::description();
-    base.generation_tool = format!(
-        "towsim {} (src/fmi/fmi3/model_description.rs)",
-        env!("CARGO_PKG_VERSION")
-    );
-    Description3 {
-        base,
-        arrays: &SHAPES,
-    }
-}
-
-static GENERATED: Generated3<VarId> = Generated3::new(description);
-
 /// The generated FMI 3.0 modelDescription.xml.
 pub fn model_description() -> &'static str {
-    GENERATED.xml()
+    GENERATED.xml(Standard::Fmi3)
 }
 
 /// The `instantiationToken` in [`model_description`], which fmi3InstantiateCoSimulation checks.
 pub fn instantiation_token() -> &'static str {
-    GENERATED.instantiation_token()
+    GENERATED.token(Standard::Fmi3)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::variables::{Causality, TIME_VALUE_REFERENCE, UNITS, VARIABLES};
+    use crate::fmi::variables::{Causality, SHAPES, TIME_VALUE_REFERENCE, UNITS, VARIABLES, VarId};
     use fmi_layer::fmi3::model_description::{type_name, type_of_unit};
     use quick_xml::events::Event;
     use std::collections::HashMap;

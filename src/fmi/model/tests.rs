@@ -8,7 +8,7 @@ use crate::fmi::variables::{
     Causality, MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST, SOURCE_HEADING, SOURCE_YAW_RATE, Start,
     VARIABLES, ValueType,
 };
-use crate::fmi::{LogSink, Status};
+use crate::fmi::{LogSink, Standard, Status};
 use fmi_layer::fmi2::Fmi2Model;
 use fmi_layer::fmi2::state_machine::MachineState;
 use fmi_layer::model::Declared;
