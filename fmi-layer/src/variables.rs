@@ -117,6 +117,26 @@ impl<Id: Copy> Variable<Id> {
         }
     }
 
+    /// A fixed Real parameter starting at `start`.
+    pub const fn real_parameter(
+        id: Id,
+        name: &'static str,
+        value_reference: u32,
+        start: f64,
+        description: &'static str,
+    ) -> Self {
+        let real = Start::Real(start);
+        Self::parameter(
+            id,
+            name,
+            value_reference,
+            ValueType::Real,
+            Variability::Fixed,
+            real,
+            description,
+        )
+    }
+
     /// A continuous Real input in `unit`, shown in `display`, starting at `start`.
     pub const fn input(
         id: Id,

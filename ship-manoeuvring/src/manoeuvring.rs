@@ -19,6 +19,7 @@
 //! `N_ext = x F_y - y F_x`. The rudder follows its command at the steering gear's rate.
 
 use crate::hull::{Derivatives, Hull, SEAWATER_DENSITY};
+use fmi_layer::snapshot::{Reader, SnapshotError, Writer, finite};
 
 /// The model's parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -148,6 +149,41 @@ pub struct State {
 }
 
 impl State {
+    /// Writes the motion: u, v, r, heading, north, east, rudder (f64 each, by their bits).
+    pub fn write_snapshot(&self, w: &mut Writer) {
+        w.f64s(&[
+            self.u,
+            self.v,
+            self.r,
+            self.heading,
+            self.north,
+            self.east,
+            self.rudder,
+        ]);
+    }
+
+    /// Reads what [`State::write_snapshot`] wrote; every value must be finite.
+    pub fn read_snapshot(r: &mut Reader<'_>) -> Result<State, SnapshotError> {
+        let values = r.f64s("the motion")?;
+        let n = values.len();
+        let motion: [f64; 7] = values.try_into().map_err(|_| {
+            SnapshotError::Invalid(format!("the state's motion has {n} values, this FMU's 7"))
+        })?;
+        for x in motion {
+            finite("the motion", x)?;
+        }
+        let [u, v, r, heading, north, east, rudder] = motion;
+        Ok(State {
+            u,
+            v,
+            r,
+            heading,
+            north,
+            east,
+            rudder,
+        })
+    }
+
     /// Straight ahead at `speed` [m/s] on `heading` [rad].
     pub fn straight(speed: f64, heading: f64) -> State {
         State {

@@ -1,7 +1,6 @@
-//! The ship's FMUs (FMI 2.0 and 3.0) on the generic layer ([`fmi_layer`]): its variables
-//! bound to the manoeuvring model, the model's hooks, and its XML. The instance, the calling sequence, the
-//! checks, the FMU state and the C functions are the layer's, exported here for
-//! [`Instance`]`<`[`model::ShipModel`]`>`.
+//! The ship's FMUs (FMI 2.0 and 3.0) on the generic layer ([`fmi_layer`]), which owns the
+//! instance, the calling sequence, the checks, the FMU state and the C functions, exported
+//! here for [`Instance`]`<`[`model::ShipModel`]`>`.
 //!
 //! - [`variables`]: the variables, each declared once with its binding;
 //! - [`model`]: the manoeuvring model as the layer's [`fmi_layer::model::Model`];

@@ -6,13 +6,14 @@
 //! initialization mode the outputs are those of the start: straight ahead at `initial.speed`
 //! on `initial.heading`, the rudder at its command.
 //!
-//! Its part of an FMU state, after the layer's (the calling state, the times and the
-//! variables' values): the motion's u, v, r, heading, north, east and rudder (f64 each).
+//! Its part of an FMU state, after the layer's (the calling state, the guid, the times and the
+//! variables' values), is the motion ([`State::write_snapshot`]). Format 3: the layer's part
+//! names the guid.
 
 use crate::manoeuvring::{Inputs, Parameters, Ship, State};
 use fmi_layer::model::{Model, Outcome, with_start_values};
 use fmi_layer::model_description::Generated;
-use fmi_layer::snapshot::{Reader, Writer, finite};
+use fmi_layer::snapshot::{Reader, Writer};
 use fmi_layer::state_format::Format;
 use std::path::PathBuf;
 
@@ -29,17 +30,10 @@ pub struct ShipModel {
     pub(super) motion: State,
 }
 
-impl ShipModel {
-    fn motion_values(&self) -> [f64; 7] {
-        let m = &self.motion;
-        [m.u, m.v, m.r, m.heading, m.north, m.east, m.rudder]
-    }
-}
-
 impl Model for ShipModel {
     const STATE_FORMAT: Format = Format {
         magic: b"SHIPMNFS",
-        version: 2,
+        version: 3,
         product: "ShipManoeuvring",
     };
 
@@ -84,32 +78,11 @@ impl Model for ShipModel {
     }
 
     fn write_state(&self, writer: &mut Writer) {
-        writer.f64s(&self.motion_values());
+        self.motion.write_snapshot(writer);
     }
 
     fn read_state(&mut self, reader: &mut Reader) -> Result<(), String> {
-        let values = reader.f64s("motion").map_err(|e| e.to_string())?;
-        let [u, v, r, heading, north, east, rudder] = values[..] else {
-            return Err(format!(
-                "the state's motion has {} values, this FMU's 7",
-                values.len()
-            ));
-        };
-        for (name, x) in [("u", u), ("v", v), ("r", r), ("heading", heading)]
-            .into_iter()
-            .chain([("north", north), ("east", east), ("rudder", rudder)])
-        {
-            finite(name, x).map_err(|e| e.to_string())?;
-        }
-        self.motion = State {
-            u,
-            v,
-            r,
-            heading,
-            north,
-            east,
-            rudder,
-        };
+        self.motion = State::read_snapshot(reader).map_err(|e| e.to_string())?;
         Ok(())
     }
 }

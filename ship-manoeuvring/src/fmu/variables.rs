@@ -13,7 +13,7 @@ use fmi_layer::units::{
     METRES, METRES_PER_SECOND, NEWTON_METRES_IN_KILONEWTON_METRES, NEWTONS_IN_KILONEWTONS, RADIANS,
     RADIANS_PER_SECOND,
 };
-use fmi_layer::variables::{Start, Unit, ValueType, Variability, Variable as Row};
+use fmi_layer::variables::{Unit, Variable as Row};
 
 const KNOT: f64 = 1852.0 / 3600.0;
 const DEGREES_PER_RADIAN: f64 = 180.0 / std::f64::consts::PI;
@@ -43,7 +43,7 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 
 fmi_layer::declare_variables! {
     ShipModel, VarId, VARIABLES;
-    HullLength: f64 = parameter("hull.length", 1, KNOX.length,
+    HullLength: f64 = Row::real_parameter("hull.length", 1, KNOX.length,
         "length between perpendiculars (Knox class: 414.5 ft)")
         .with_unit("m", "ft").bounded(Some(1.0), None)
         => get |m| m.parameters.hull.length,
@@ -51,53 +51,53 @@ fmi_layer::declare_variables! {
             m.parameters.hull.length = x;
             m.parameters.yaw_radius_of_gyration = 0.25 * x
         };
-    HullBeam: f64 = parameter("hull.beam", 2, KNOX.beam,
+    HullBeam: f64 = Row::real_parameter("hull.beam", 2, KNOX.beam,
         "beam at the waterline (Knox class: 46 ft 9 in)")
         .with_unit("m", "ft").bounded(Some(0.1), None)
         => get |m| m.parameters.hull.beam, set |m, x| m.parameters.hull.beam = x;
-    HullDraught: f64 = parameter("hull.draught", 3, KNOX.draught,
+    HullDraught: f64 = Row::real_parameter("hull.draught", 3, KNOX.draught,
         "mean draught of the hull (Knox class: from its 4130 t full-load displacement with \
          the block coefficient)")
         .with_unit("m", "ft").bounded(Some(0.1), None)
         => get |m| m.parameters.hull.draught, set |m, x| m.parameters.hull.draught = x;
-    HullBlockCoefficient: f64 = parameter("hull.blockCoefficient", 4, KNOX.block_coefficient,
+    HullBlockCoefficient: f64 = Row::real_parameter("hull.blockCoefficient", 4, KNOX.block_coefficient,
         "block coefficient: displaced volume / (length beam draught); mass = seawater \
          density (1025 kg/m3) x volume")
         .bounded(Some(0.3), Some(0.9))
         => get |m| m.parameters.hull.block_coefficient,
         set |m, x| m.parameters.hull.block_coefficient = x;
-    HullResistanceCoefficient: f64 = parameter("hull.resistanceCoefficient", 5, 0.0030,
+    HullResistanceCoefficient: f64 = Row::real_parameter("hull.resistanceCoefficient", 5, 0.0030,
         "total resistance coefficient C_T on the wetted surface (Denny-Mumford): resistance \
          = 1/2 rho S C_T u^2")
         .bounded(Some(1e-4), Some(0.02))
         => get |m| m.parameters.resistance_coefficient,
         set |m, x| m.parameters.resistance_coefficient = x;
-    RudderForceDerivative: f64 = parameter("rudder.forceDerivative", 6, RUDDER_FORCE_DERIVATIVE,
+    RudderForceDerivative: f64 = Row::real_parameter("rudder.forceDerivative", 6, RUDDER_FORCE_DERIVATIVE,
         "non-dimensional rudder side-force derivative Y'delta (per rad, by 1/2 rho L^2 U^2; \
          negative: a positive rudder pushes the stern to port), acting half a length aft of \
          the centre of gravity; calibrated to the Table 8 turn rates with the tow coupled")
         .bounded(Some(-0.01), Some(0.0))
         => get |m| m.parameters.rudder_force_derivative,
         set |m, x| m.parameters.rudder_force_derivative = x;
-    RudderBias: f64 = parameter("rudder.bias", 7, RUDDER_BIAS_DEG / DEGREES_PER_RADIAN,
+    RudderBias: f64 = Row::real_parameter("rudder.bias", 7, RUDDER_BIAS_DEG / DEGREES_PER_RADIAN,
         "the rudder angle the hull and propeller behave as if the rudder had at zero: a \
          single-screw ship's turning tendency (it steers straight at a standing rudder of \
          -bias); carries the port/starboard difference of the Table 8 turns")
         .with_unit("rad", "deg").bounded(Some(-0.2), Some(0.2))
         => get |m| m.parameters.rudder_bias, set |m, x| m.parameters.rudder_bias = x;
-    RudderMaxAngle: f64 = parameter("rudder.maxAngle", 8, 35.0 / DEGREES_PER_RADIAN,
+    RudderMaxAngle: f64 = Row::real_parameter("rudder.maxAngle", 8, 35.0 / DEGREES_PER_RADIAN,
         "largest rudder angle either side; rudder.angleCommand is limited to it")
         .with_unit("rad", "deg").bounded(Some(0.0), Some(1.5))
         => get |m| m.parameters.rudder_limit, set |m, x| m.parameters.rudder_limit = x;
-    RudderMaxRate: f64 = parameter("rudder.maxRate", 9, 65.0 / 28.0 / DEGREES_PER_RADIAN,
+    RudderMaxRate: f64 = Row::real_parameter("rudder.maxRate", 9, 65.0 / 28.0 / DEGREES_PER_RADIAN,
         "the steering gear's rate (SOLAS II-1/29: 35 deg one side to 30 deg the other in 28 s)")
         .with_unit("rad/s", "deg/s").bounded(Some(1e-3), Some(1.0))
         => get |m| m.parameters.rudder_rate, set |m, x| m.parameters.rudder_rate = x;
-    InitialSpeed: f64 = parameter("initial.speed", 10, 15.0 * KNOT,
+    InitialSpeed: f64 = Row::real_parameter("initial.speed", 10, 15.0 * KNOT,
         "surge velocity at the start, straight ahead")
         .with_unit("m/s", "kn").bounded(Some(0.0), Some(20.0))
         => get |m| m.initial_speed, set |m, x| m.initial_speed = x;
-    InitialHeading: f64 = parameter("initial.heading", 11, 0.0,
+    InitialHeading: f64 = Row::real_parameter("initial.heading", 11, 0.0,
         "heading at the start, clockwise from north")
         .with_unit("rad", "deg")
         => get |m| m.initial_heading, set |m, x| m.initial_heading = x;
@@ -173,25 +173,6 @@ fmi_layer::declare_variables! {
 
 /// One scalar variable of the ship.
 pub type Variable = Row<VarId>;
-
-/// A fixed Real parameter.
-const fn parameter(
-    id: VarId,
-    name: &'static str,
-    value_reference: u32,
-    start: f64,
-    description: &'static str,
-) -> Variable {
-    Row::parameter(
-        id,
-        name,
-        value_reference,
-        ValueType::Real,
-        Variability::Fixed,
-        Start::Real(start),
-        description,
-    )
-}
 
 /// What the initial motion depends on.
 const INITIAL_MOTION: &[VarId] = &[VarId::InitialSpeed, VarId::InitialHeading];
