@@ -212,6 +212,10 @@ pub struct Ship {
 /// Longest internal integration step [s].
 const MAX_STEP: f64 = 0.05;
 
+/// Longest step [s] one [`Ship::step`] is asked to take: a million internal steps (about a
+/// quarter of a second's computing), so that no step size can make it loop without end.
+pub const LONGEST_STEP: f64 = 1e6 * MAX_STEP;
+
 impl Ship {
     pub fn new(parameters: Parameters) -> Ship {
         let mass = parameters.mass();
@@ -282,7 +286,8 @@ impl Ship {
     }
 
     /// `s` advanced by `h` [s] under `inputs` (held over the step): classical Runge-Kutta in
-    /// equal steps of at most [`MAX_STEP`].
+    /// equal steps of at most [`MAX_STEP`]; `h` at most [`LONGEST_STEP`] (the caller's to
+    /// check).
     pub fn step(&self, s: &State, inputs: &Inputs, h: f64) -> State {
         let n = (h / MAX_STEP).ceil().max(1.0) as usize;
         let dt = h / n as f64;

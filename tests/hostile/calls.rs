@@ -41,7 +41,7 @@ enum Call {
 }
 
 /// Strings a `systemFile` or `metamodelFile` may be set to.
-fn strings() -> Vec<String> {
+pub fn strings() -> Vec<String> {
     let bad = scratch().join("calls-bad.toml");
     std::fs::write(&bad, "[water]\ndensity = 1e308\n").unwrap();
     vec![
@@ -488,8 +488,11 @@ fn a_panic_inside_a_call_reaches_the_logger_only() {
 /// output uncaptured, then a panic inside a call; the child's standard error stays empty.
 #[test]
 fn nothing_reaches_standard_error_on_any_error_path() {
-    const ERROR_PATHS: [&str; 14] = [
+    const ERROR_PATHS: [&str; 17] = [
         "calls::any_call_sequence_is_answered_within_the_rules",
+        "calls3::any_fmi3_call_sequence_to_the_towed_system_is_answered_within_the_rules",
+        "calls3::any_fmi3_call_sequence_to_the_ship_is_answered_within_the_rules",
+        "calls3::valgrind_fmi3_random_sequence",
         "calls::valgrind_random_sequence",
         "calls::valgrind_states_left_to_free_instance",
         "calls::a_dynamic_step_beyond_the_node_step_bound_is_refused_in_bounded_time",

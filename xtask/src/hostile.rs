@@ -91,7 +91,8 @@ fn under_valgrind(
     command
 }
 
-/// The three valgrind runs, then the leak check shown able to fail; installs valgrind if it
+/// The four valgrind runs (FMI 2.0 states, random sequences through both standards' functions,
+/// the soak), then the leak check shown able to fail; installs valgrind if it
 /// is missing.
 pub fn valgrind(root: &Path, campaign: &Campaign) -> Result<()> {
     apt::ensure_installed(&["valgrind"])?;
@@ -100,6 +101,7 @@ pub fn valgrind(root: &Path, campaign: &Campaign) -> Result<()> {
     for test in [
         states,
         "calls::valgrind_random_sequence",
+        "calls3::valgrind_fmi3_random_sequence",
         "calls::valgrind_soak",
     ] {
         run(&mut under_valgrind(root, &executable, campaign, test, None))

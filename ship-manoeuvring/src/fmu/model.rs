@@ -10,7 +10,7 @@
 //! variables' values), is the motion ([`State::write_snapshot`]). Format 3: the layer's part
 //! names the guid.
 
-use crate::manoeuvring::{Inputs, Parameters, Ship, State};
+use crate::manoeuvring::{Inputs, LONGEST_STEP, Parameters, Ship, State};
 use fmi_layer::model::{Model, Outcome, with_start_values};
 use fmi_layer::model_description::Generated;
 use fmi_layer::snapshot::{Reader, Writer};
@@ -63,6 +63,14 @@ impl Model for ShipModel {
     }
 
     fn step(&mut self, time: f64, step: f64) -> Outcome {
+        if step > LONGEST_STEP {
+            // A step of 1e308 s once ran without end (the hostile suite's FMI 3.0 sequences).
+            return Err(format!(
+                "communicationStepSize = {step:e} s is outside the allowed range (0, \
+                 {LONGEST_STEP}] s: the longest step one call integrates"
+            )
+            .into());
+        }
         let next = Ship::new(self.parameters).step(&self.motion, &self.inputs, step);
         let finite = [next.u, next.v, next.r, next.heading, next.north, next.east];
         if !finite.iter().all(|x| x.is_finite()) {
@@ -139,6 +147,22 @@ mod tests {
         assert!(last().contains("fixed parameter"), "{}", last());
         assert_eq!(ship.set_real(vr(VarId::Heading), 1.0), Status::Error);
         assert_eq!(ship.get_integer(vr(VarId::Heading)), Err(Status::Error));
+    }
+
+    #[test]
+    fn a_step_beyond_the_longest_is_refused_at_once_naming_the_range() {
+        let messages = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
+        let sink = messages.clone();
+        let logger: LogSink = Box::new(move |_, _, m| sink.lock().unwrap().push(m.to_string()));
+        let mut ship = ship(Some(logger));
+        ship.enter_initialization_mode();
+        ship.exit_initialization_mode();
+        assert_eq!(ship.do_step(0.0, 1e308), Status::Error);
+        let last = messages.lock().unwrap().last().cloned().unwrap_or_default();
+        assert!(
+            last.contains("1e308 s") && last.contains("(0, 50000] s"),
+            "{last}"
+        );
     }
 
     #[test]
