@@ -97,6 +97,9 @@
     <LinearDisplacement name="cablePayedOut">
       <Variable ref="cablePayedOut" unit="m"/>
     </LinearDisplacement>
+    <LinearDisplacement name="cable.payedOut">
+      <Variable ref="cable.payedOut" unit="m"/>
+    </LinearDisplacement>
     <LinearDisplacement name="towpoint.position">
       <Variable ref="towpoint.position.x" unit="m"/>
       <Variable ref="towpoint.position.y" unit="m"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TowedSystem" instantiationToken="{ec0f1e8b-042e-ae8f-f9e0-81a24058bf76}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/fmi3/model_description.rs)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TowedSystem" instantiationToken="{3c637909-b2b8-7e98-801e-b7c3ba219593}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/fmi3/model_description.rs)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -107,6 +107,7 @@
     <Float64 name="array.tail.trail" valueReference="227" description="the array&apos;s tail: distance aft of the ship&apos;s tow point, ship axes" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
     <Float64 name="array.tail.crossTrail" valueReference="228" description="the array&apos;s tail: distance to starboard of the ship&apos;s centreline, ship axes" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
     <Int32 name="fastOutsideEnvelope" valueReference="12" description="what fast mode does at a step with ship.speed, turnRate or cablePayedOut outside its metamodel&apos;s envelope: 1 = accurate (solve that step with the accurate solver (status 0; a warning once per excursion)); 2 = clamp (clamp the inputs into the envelope (status 1; a warning once per excursion)); 3 = error (refuse the step with an error)" causality="parameter" variability="fixed" initial="exact" min="1" max="3" start="1"/>
+    <Float64 name="cable.payedOut" valueReference="229" description="cable out from the drum now: cablePayedOut as soon as it is set in fast and accurate mode; in dynamic mode the winch&apos;s progress towards it, at the winch&apos;s speed" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
     <UInt64 name="cable.shapePoints" valueReference="300" description="number of points of cable.shape: its two ends and equally spaced points between" causality="structuralParameter" variability="fixed" initial="exact" min="2" max="10000" start="21"/>
     <Float64 name="cable.shape" valueReference="310" description="the faired cable&apos;s shape: points from the ship&apos;s tow point on the water surface (first) to the body&apos;s tow point (last), equally spaced along the cable, each (x aft, y to starboard, z down) in the axes of body.trail, body.crossTrail, body.depth; fast mode gives the straight chord (an approximation: the metamodel solves no line)" causality="output" variability="continuous" initial="calculated" declaredType="Length">
       <Dimension valueReference="300"/>
@@ -148,6 +149,7 @@
     <Output valueReference="226" dependencies=""/>
     <Output valueReference="227" dependencies=""/>
     <Output valueReference="228" dependencies=""/>
+    <Output valueReference="229" dependencies=""/>
     <Output valueReference="310" dependencies=""/>
     <Output valueReference="311" dependencies=""/>
     <InitialUnknown valueReference="200" dependencies="1 2 3 4 5 6 8 9 10 11 12 100 101 102 103 104 105 106"/>
@@ -179,6 +181,7 @@
     <InitialUnknown valueReference="226" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
     <InitialUnknown valueReference="227" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
     <InitialUnknown valueReference="228" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
+    <InitialUnknown valueReference="229" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
     <InitialUnknown valueReference="310" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106 300"/>
     <InitialUnknown valueReference="311" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106 301"/>
   </ModelStructure>

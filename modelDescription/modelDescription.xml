@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{29db167d-09f8-8f30-1186-85728429719f}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{980b4710-0fc6-00f1-1760-004a99c8c1db}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -185,6 +185,9 @@
     <ScalarVariable name="fastOutsideEnvelope" valueReference="12" description="what fast mode does at a step with ship.speed, turnRate or cablePayedOut outside its metamodel&apos;s envelope: 1 = accurate (solve that step with the accurate solver (status 0; a warning once per excursion)); 2 = clamp (clamp the inputs into the envelope (status 1; a warning once per excursion)); 3 = error (refuse the step with an error)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
+    <ScalarVariable name="cable.payedOut" valueReference="229" description="cable out from the drum now: cablePayedOut as soon as it is set in fast and accurate mode; in dynamic mode the winch&apos;s progress towards it, at the winch&apos;s speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="ft"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -217,6 +220,7 @@
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="19" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16 17 18 48"/>
@@ -248,6 +252,7 @@
       <Unknown index="45" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
       <Unknown index="46" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
       <Unknown index="47" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
+      <Unknown index="49" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -147,6 +147,11 @@ pub const GROUPS: &[Group] = &[
     ),
     group(
         "LinearDisplacement",
+        "cable.payedOut",
+        &[VarId::CableActuallyPayedOut],
+    ),
+    group(
+        "LinearDisplacement",
         "towpoint.position",
         &[
             VarId::TowpointPositionX,

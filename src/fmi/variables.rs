@@ -444,7 +444,10 @@ fmi_layer::declare_variables! {
         FAST_OUTSIDE_ENVELOPE.summary).coded(&FAST_OUTSIDE_ENVELOPE)
         => get |m| m.parameters().fast_outside_envelope.code(),
         set |m, x| m.parameters_mut().fast_outside_envelope = coded(OutsideEnvelope::from_code(x))?;
-
+    CableActuallyPayedOut: f64 = Row::output("cable.payedOut", 229, "m", "ft", SOLVE_KNOWNS,
+        "cable out from the drum now: cablePayedOut as soon as it is set in fast and accurate \
+         mode; in dynamic mode the winch's progress towards it, at the winch's speed")
+        => get |m| m.outputs().cable_payed_out;
 }
 
 /// One scalar variable of the towed system.

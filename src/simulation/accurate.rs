@@ -54,6 +54,7 @@ impl From<&SteadySolution> for ModelOutputs {
             towpoint_tension: s.towpoint_tension,
             towpoint_force: s.towpoint_force,
             array: s.array,
+            winch_payed_out: None,
         }
     }
 }

@@ -59,6 +59,7 @@ impl From<&DynamicOutputs> for ModelOutputs {
             towpoint_tension: o.towpoint_tension,
             towpoint_force: o.towpoint_force,
             array: o.array,
+            winch_payed_out: Some(o.cable_payed_out),
         }
     }
 }

@@ -72,6 +72,8 @@ impl Epilogue<'_> {
                     o.towpoint_yaw_moment =
                         yaw_moment(&self.towpoint_position, &model.towpoint_force);
                     o.array = model.array;
+                    o.cable_payed_out =
+                        model.winch_payed_out.unwrap_or(self.inputs.cable_payed_out);
                     o.status = if clamped {
                         OutputStatus::InputOutOfRange
                     } else {

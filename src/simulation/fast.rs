@@ -148,6 +148,7 @@ impl<'a> FastModel<'a> {
                 v[AZIMUTH].to_radians(),
             ),
             array: array_placement(&v),
+            winch_payed_out: None,
         }
     }
 

@@ -67,6 +67,9 @@ pub struct Outputs {
     /// cross trail, depth: ship axes from the ship's tow point) and the centre's heading
     /// difference: the model's, without the sea-trial corrections ([`crate::array`]) [rad, m].
     pub array: ArrayPlacement,
+    /// `cable.payedOut`: the cable out from the drum, the winch's progress towards
+    /// `cablePayedOut` [m].
+    pub cable_payed_out: f64,
     /// `status`.
     pub status: OutputStatus,
 }
@@ -74,7 +77,7 @@ pub struct Outputs {
 impl Outputs {
     /// The Real outputs in their serialized order (the table's, then the array's centre
     /// heading difference, which is no variable).
-    fn values(&self) -> [f64; 29] {
+    fn values(&self) -> [f64; 30] {
         let (f, p, a) = (&self.towpoint_force, &self.towpoint_position, &self.array);
         [
             self.heading_difference,
@@ -106,10 +109,11 @@ impl Outputs {
             a.tail.y,
             a.tail.z,
             a.centre_heading_difference,
+            self.cable_payed_out,
         ]
     }
 
-    /// Writes the outputs: 29 f64s (by their bits, so a restored state continues
+    /// Writes the outputs: 30 f64s (by their bits, so a restored state continues
     /// bit-identically) behind their count, then the status code i32.
     pub fn write_state(&self, w: &mut Writer) {
         w.f64s(&self.values());
@@ -150,10 +154,11 @@ impl Outputs {
             ty,
             tz,
             centre,
+            cable_payed_out,
         ] = values[..]
         else {
             return Err(SnapshotError::Invalid(format!(
-                "the state has {} outputs, this FMU 29",
+                "the state has {} outputs, this FMU 30",
                 values.len()
             )));
         };
@@ -188,6 +193,7 @@ impl Outputs {
                 heading_difference: chord,
                 centre_heading_difference: centre,
             },
+            cable_payed_out,
             status,
         })
     }
@@ -218,6 +224,9 @@ pub struct ModelOutputs {
     pub towpoint_force: Vector3<f64>,
     /// The hydrophone array's place ([`crate::array`]) [m, rad].
     pub array: ArrayPlacement,
+    /// The cable out from the drum where the model runs a winch (dynamic mode); `None` where
+    /// the cable is `cablePayedOut` at once (the steady modes) [m].
+    pub winch_payed_out: Option<f64>,
 }
 
 /// Yaw moment about the ship's centre of gravity of `force` [N] acting at `position` [m]

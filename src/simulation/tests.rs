@@ -302,6 +302,7 @@ fn non_finite_outputs_are_refused_and_the_last_good_ones_held() {
             tail: nalgebra::Vector3::new(300.0, f64::NAN, 60.0),
             ..Default::default()
         },
+        winch_payed_out: None,
     };
     let result = Epilogue {
         parameters: &parameters,
@@ -596,6 +597,35 @@ fn every_mode_gives_the_same_run_however_the_importer_adds_up_time() {
                     );
                 }
             }
+        }
+    }
+}
+
+#[test]
+fn the_cable_out_is_the_input_at_once_in_the_steady_modes_and_follows_the_winch_in_dynamic_mode() {
+    // docs/interface.md Sec. 2.4, cable.payedOut: the dynamic model's winch pays out at most its
+    // speed, 1 m/s (src/dynamic/options.rs), so 10 m more takes 10 s.
+    for mode in [Mode::Fast, Mode::Accurate, Mode::Dynamic] {
+        let mut sim = initialized(mode, TurnRateSource::Heading, 0.0);
+        let start = sim.variables().inputs.cable_payed_out;
+        assert_eq!(sim.outputs().cable_payed_out, start, "{mode:?}");
+        sim.inputs_mut().cable_payed_out = start + 10.0;
+        let mut out = Vec::new();
+        for _ in 0..60 {
+            let report = sim
+                .step(sim.time(), 0.2)
+                .unwrap_or_else(|f| panic!("{}", f.error));
+            out.push(report.outputs.cable_payed_out - start);
+        }
+        if mode == Mode::Dynamic {
+            assert!(
+                (out[0] - 0.2).abs() < 1e-9,
+                "one step at the winch's speed: {out:?}"
+            );
+            assert!((out[24] - 5.0).abs() < 1e-9, "5 s: {out:?}");
+            assert!((out[59] - 10.0).abs() < 1e-9, "there after 10 s: {out:?}");
+        } else {
+            assert!(out.iter().all(|x| *x == 10.0), "{mode:?}: {out:?}");
         }
     }
 }

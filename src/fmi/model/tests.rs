@@ -342,9 +342,9 @@ fn resealed_state_with_an_impossible_value_is_refused_naming_it() {
     // internal step is the body's last f64.
     let message = refused(forged(&bytes, bytes.len() - CHECKSUM_LEN - 8, 2.9e-297));
     assert!(message.contains("internal step 2.9e-297 s"), "{message}");
-    // After the system digest, the 29 outputs with their count and the status, the time, the
+    // After the system digest, the 30 outputs with their count and the status, the time, the
     // front end's source and filter flag, its stage 1 and attack constants: the release.
-    let release = model_part(&bytes) + 8 + 4 + 29 * 8 + 4 + 8 + 4 + 1 + 8 + 8;
+    let release = model_part(&bytes) + 8 + 4 + 30 * 8 + 4 + 8 + 4 + 1 + 8 + 8;
     let message = refused(forged(&bytes, release, 1e308));
     assert!(message.contains("release = 1e308"), "{message}");
     let time = HEADER_LEN + 1 + 4 + 38 + 8;
