@@ -12,6 +12,15 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
     hash
 }
 
+/// A file that carries its own hash: `write` with an empty guid, hashed ([`guid_of`]), then
+/// written again with that guid; the guid and the file.
+pub fn signed(write: impl Fn(&str) -> std::io::Result<String>) -> (String, String) {
+    let unsigned = write("").expect("writing XML to memory cannot fail");
+    let guid = guid_of(&unsigned);
+    let signed = write(&guid).expect("writing XML to memory cannot fail");
+    (guid, signed)
+}
+
 /// FNV-1a 128-bit hash of `text`, written as a guid, `{8-4-4-4-12}` hex digits. (The `fnv`
 /// crate has only the 64-bit variant.)
 pub fn guid_of(text: &str) -> String {

@@ -1,7 +1,8 @@
 //! The model-independent FMI Co-Simulation layer: what every FMU of the workspace shares, as
 //! Reference-FMUs keep `fmi2Functions.c` apart from each model's `model.c`. A model crate
-//! brings its variable table, its instance (the [`fmi2::Fmi2Model`] trait) and one
-//! `export_fmi2!` line; everything here is generic over the model.
+//! brings its variables (declared once with [`declare_variables!`]), its [`model::Model`]
+//! hooks and one `export_fmi2!` and `export_fmi3!` line each; everything here is generic over
+//! the model, and the layer's [`instance::Instance`] is what both standards' functions drive.
 //!
 //! - [`model`]: what a model is to the layer ([`model::Model`]: its declared variables,
 //!   bound to its values by [`declare_variables!`], and its physics' hooks);
@@ -13,7 +14,8 @@
 //! - [`logger`]: the importer's logger with FMI's debug-logging categories;
 //! - [`fmi2`]: the FMI 2.0 calling sequence, the 34 C functions' bodies over any
 //!   [`fmi2::Fmi2Model`] and the macro that exports them, the `modelDescription.xml` writer;
-//! - [`fmi3`]: the FMI 3.0 calling sequence;
+//! - [`fmi3`]: the FMI 3.0 calling sequence, the 75 C functions' bodies and their export macro,
+//!   the `modelDescription.xml` writer;
 //! - [`ffi`]: the pointer helpers and [`ffi::guarded`] every C function goes through;
 //! - [`saved_states`]: the FMU states an instance handed out;
 //! - [`snapshot`]: the little-endian Writer and bounded Reader every saved state is written

@@ -11,14 +11,9 @@ use towsim::fmi::ffi::*;
 use towsim::fmi::variables::{Causality, VARIABLES, ValueType};
 
 use crate::support::{
-    bounded, call_limit, cases, inject_fault_from_environment, instantiate, scratch,
-    this_suite_in_a_child,
+    ERROR, FATAL, OK, WARNING, bounded, call_limit, cases, fixed_sequences,
+    inject_fault_from_environment, instantiate, scratch, this_suite_in_a_child,
 };
-
-const OK: fmi2Status = 0;
-const WARNING: fmi2Status = 1;
-const ERROR: fmi2Status = 3;
-const FATAL: fmi2Status = 4;
 
 /// One call an importer (or a fuzzer) can make.
 #[derive(Debug, Clone)]
@@ -80,11 +75,9 @@ fn string_references() -> Vec<u32> {
         .collect()
 }
 
-fn call() -> impl Strategy<Value = Call> {
-    let reals = real_references();
-    let integers = integer_references();
-    let texts = string_references();
-    let value = prop_oneof![
+/// A Real an importer may set: hostile ones among the ordinary.
+pub fn value() -> impl Strategy<Value = f64> {
+    prop_oneof![
         Just(f64::NAN),
         Just(f64::INFINITY),
         Just(-1.0),
@@ -92,8 +85,12 @@ fn call() -> impl Strategy<Value = Call> {
         Just(1e308),
         0.0..200.0f64,
         -0.2..0.2f64,
-    ];
-    let step = prop_oneof![
+    ]
+}
+
+/// A communication step size [s] an importer may ask for.
+pub fn step() -> impl Strategy<Value = f64> {
+    prop_oneof![
         Just(0.2),
         Just(1e308),
         Just(-1.0),
@@ -101,7 +98,14 @@ fn call() -> impl Strategy<Value = Call> {
         Just(5e-324),
         Just(f64::NAN),
         0.001..5.0f64,
-    ];
+    ]
+}
+
+fn call() -> impl Strategy<Value = Call> {
+    let reals = real_references();
+    let integers = integer_references();
+    let texts = string_references();
+    let (value, step) = (value(), step());
     prop_oneof![
         1 => (-1e3..1e3f64).prop_map(Call::Setup),
         1 => Just(Call::Enter),
@@ -362,23 +366,12 @@ proptest! {
 #[test]
 #[ignore = "run under valgrind by cargo xtask test"]
 fn valgrind_random_sequence() {
-    use proptest::strategy::ValueTree;
-    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
-    let mut runner = TestRunner::new_with_rng(
-        Config::default(),
-        TestRng::from_seed(RngAlgorithm::ChaCha, &[11; 32]),
-    );
-    let calls: usize = std::env::var("TOWSIM_VALGRIND_CALLS")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(120);
+    let mut sequence = fixed_sequences(call(), 11);
     for mode in 1..=3 {
-        let mut sequence: Vec<Call> = (0..calls)
-            .map(|_| call().new_tree(&mut runner).unwrap().current())
-            .collect();
+        let mut calls = sequence();
         // Keep states alive to the end.
-        sequence.extend([Call::GetState, Call::GetState, Call::Serialize(0, None)]);
-        run(mode, sequence);
+        calls.extend([Call::GetState, Call::GetState, Call::Serialize(0, None)]);
+        run(mode, calls);
     }
 }
 

@@ -16,13 +16,11 @@ use proptest::prelude::*;
 use ship_manoeuvring::fmu::model::ShipModel;
 use towsim::fmi::TowedModel;
 
-use crate::calls::strings;
-use crate::support::{bounded, call_limit, cases, inject_fault_from_environment, resources};
-
-const OK: fmi3Status = 0;
-const WARNING: fmi3Status = 1;
-const ERROR: fmi3Status = 3;
-const FATAL: fmi3Status = 4;
+use crate::calls::{step, strings, value};
+use crate::support::{
+    ERROR, FATAL, OK, WARNING, bounded, call_limit, cases, fixed_sequences,
+    inject_fault_from_environment, resources,
+};
 
 /// One call an importer (or a fuzzer) can make; indices pick among the model's variables.
 #[derive(Debug, Clone)]
@@ -62,23 +60,7 @@ fn references<M: Model>(value_type: ValueType) -> Vec<u32> {
 }
 
 fn call() -> impl Strategy<Value = Call> {
-    let value = prop_oneof![
-        Just(f64::NAN),
-        Just(f64::INFINITY),
-        Just(-1.0),
-        Just(0.0),
-        Just(1e308),
-        0.0..200.0f64,
-        -0.2..0.2f64,
-    ];
-    let step = prop_oneof![
-        Just(0.2),
-        Just(1e308),
-        Just(-1.0),
-        Just(0.0),
-        Just(f64::NAN),
-        0.001..5.0f64,
-    ];
+    let (value, step) = (value(), step());
     let points = prop_oneof![Just(0u64), Just(1), Just(u64::MAX), 2..40u64, Just(10_001)];
     prop_oneof![
         1 => (0..3usize, points).prop_map(|(k, n)| Call::Configure(k, n)),
@@ -418,23 +400,12 @@ proptest! {
 #[test]
 #[ignore = "run under valgrind by cargo xtask test"]
 fn valgrind_fmi3_random_sequence() {
-    use proptest::strategy::ValueTree;
-    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
-    let mut runner = TestRunner::new_with_rng(
-        Config::default(),
-        TestRng::from_seed(RngAlgorithm::ChaCha, &[13; 32]),
-    );
-    let calls: usize = std::env::var("TOWSIM_VALGRIND_CALLS")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(120);
-    let mut sequence = || {
-        let mut sequence: Vec<Call> = (0..calls)
-            .map(|_| call().new_tree(&mut runner).unwrap().current())
-            .collect();
+    let mut sequence = fixed_sequences(call(), 13);
+    let mut sequence = move || {
+        let mut calls = sequence();
         // Keep states alive to the end.
-        sequence.extend([Call::GetState, Call::GetState, Call::Serialize(0, None)]);
-        sequence
+        calls.extend([Call::GetState, Call::GetState, Call::Serialize(0, None)]);
+        calls
     };
     for mode in 1..=3 {
         run::<TowedModel>(towed_mode(mode).to_vec(), sequence());

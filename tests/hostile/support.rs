@@ -11,6 +11,12 @@ use towsim::fmi::variables::{Causality, ValueType};
 use towsim::fmi::variables::{MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST, VARIABLES, VarId};
 use towsim::fmi::{Fmi2Model, Instance, LogSink, Standard};
 
+/// The statuses the C functions return, the same codes in FMI 2.0 and 3.0.
+pub const OK: std::ffi::c_int = 0;
+pub const WARNING: std::ffi::c_int = 1;
+pub const ERROR: std::ffi::c_int = 3;
+pub const FATAL: std::ffi::c_int = 4;
+
 /// The modes, by their `mode` values.
 pub const MODES: [i32; 3] = [MODE_FAST, MODE_ACCURATE, MODE_DYNAMIC];
 
@@ -91,6 +97,30 @@ pub fn bounded<T: Send + 'static>(
             "{what}: no answer after {:.0} s: a hang",
             started.elapsed().as_secs_f64()
         ),
+    }
+}
+
+/// A maker of fixed random sequences for the valgrind runs: each call gives
+/// `TOWSIM_VALGRIND_CALLS` (default 120) values of `strategy`, from seed `seed`, so that every
+/// run sees the same sequences.
+pub fn fixed_sequences<S: proptest::strategy::Strategy>(
+    strategy: S,
+    seed: u8,
+) -> impl FnMut() -> Vec<S::Value> {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]),
+    );
+    let count: usize = std::env::var("TOWSIM_VALGRIND_CALLS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(120);
+    move || {
+        (0..count)
+            .map(|_| strategy.new_tree(&mut runner).unwrap().current())
+            .collect()
     }
 }
 

@@ -1,7 +1,8 @@
 //! FMI 2.0 Co-Simulation for any model: the calling sequence ([`state_machine`]), the 34 C
 //! functions' bodies and their export macro ([`ffi`], [`export_fmi2!`](crate::export_fmi2)),
-//! and the `modelDescription.xml` writer ([`model_description`]). A model plugs in by
-//! implementing [`Fmi2Model`] for its instance.
+//! and the `modelDescription.xml` writer ([`model_description`]). The functions drive any
+//! [`Fmi2Model`]; the layer's [`crate::instance::Instance`] of a [`crate::model::Model`] is the
+//! one every model of the workspace uses ([`instance`]).
 
 pub mod ffi;
 pub mod instance;

@@ -3,7 +3,7 @@
 //! guid ([`guid_and_xml`]), so it changes exactly when the interface does, and the same sources
 //! always give the same file.
 
-use crate::digest::guid_of;
+use crate::digest::signed;
 use crate::variables::{Causality, Initial, Start, Unit, ValueType, Variable, index_of};
 use crate::xml::{
     causality, finish, variability, write_default_experiment, write_log_categories, write_units,
@@ -31,10 +31,7 @@ pub struct Description<Id: 'static> {
 
 /// The guid and the modelDescription.xml that carries it.
 pub fn guid_and_xml<Id: PartialEq>(description: &Description<Id>) -> (String, String) {
-    let unsigned = write_xml(description, "").expect("writing XML to memory cannot fail");
-    let guid = guid_of(&unsigned);
-    let xml = write_xml(description, &guid).expect("writing XML to memory cannot fail");
-    (guid, xml)
+    signed(|guid| write_xml(description, guid))
 }
 
 fn indices<Id: PartialEq>(table: &[Variable<Id>], ids: &[Id]) -> String {

@@ -11,7 +11,7 @@
 //! fmi3InstantiateCoSimulation, is a hash of the file with an empty token, as the FMI 2.0 guid
 //! is.
 
-use crate::digest::guid_of;
+use crate::digest::signed;
 use crate::fmi2::model_description::Description;
 use crate::variables::{ArrayOutput, Causality, Initial, Start, Unit, ValueType, Variable};
 use crate::xml::{
@@ -47,10 +47,7 @@ pub struct Description3<Id: 'static> {
 
 /// The instantiation token and the FMI 3.0 modelDescription.xml that carries it.
 pub fn token_and_xml<Id: Copy + PartialEq>(description: &Description3<Id>) -> (String, String) {
-    let unsigned = write_xml(description, "").expect("writing XML to memory cannot fail");
-    let token = guid_of(&unsigned);
-    let xml = write_xml(description, &token).expect("writing XML to memory cannot fail");
-    (token, xml)
+    signed(|token| write_xml(description, token))
 }
 
 /// The FMI 3.0 element name of a variable of `value_type`.
