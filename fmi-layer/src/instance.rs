@@ -70,15 +70,18 @@ pub fn out_of_range<Id>(
 /// The checks `variable`'s declaration implies for `value`: its type, a finite Real within its
 /// bounds, an Integer among its choices and within its bounds.
 pub fn check_declared<Id>(variable: &Variable<Id>, value: &Value) -> Result<(), String> {
-    let unit = variable.unit.map(|u| format!(" {u}")).unwrap_or_default();
-    // An infinite end is open: [0, inf), (-inf, inf).
-    let range = format!(
-        "{}, {}{unit}",
-        variable
-            .min
-            .map_or("(-inf".to_string(), |x| format!("[{x}")),
-        variable.max.map_or("inf)".to_string(), |x| format!("{x}]"))
-    );
+    // Written only for a message: setting a value is on every step's path.
+    let range = || {
+        let unit = variable.unit.map(|u| format!(" {u}")).unwrap_or_default();
+        // An infinite end is open: [0, inf), (-inf, inf).
+        format!(
+            "{}, {}{unit}",
+            variable
+                .min
+                .map_or("(-inf".to_string(), |x| format!("[{x}")),
+            variable.max.map_or("inf)".to_string(), |x| format!("{x}]"))
+        )
+    };
     let outside = |x: f64| {
         !x.is_finite()
             || variable.min.is_some_and(|min| x < min)
@@ -88,13 +91,13 @@ pub fn check_declared<Id>(variable: &Variable<Id>, value: &Value) -> Result<(), 
         (ValueType::Real, Value::Real(x)) if outside(*x) => Err(out_of_range(
             variable,
             x,
-            &format!("{range}; the value was not taken"),
+            &format!("{}; the value was not taken", range()),
         )),
         (ValueType::Integer, Value::Integer(code)) => match variable.choice {
             Some(choice) if !choice.contains(*code) => {
                 Err(out_of_range(variable, code, &choice.allowed()))
             }
-            None if outside(*code as f64) => Err(out_of_range(variable, code, &range)),
+            None if outside(*code as f64) => Err(out_of_range(variable, code, &range())),
             _ => Ok(()),
         },
         (ValueType::Real, Value::Real(_))
@@ -335,8 +338,12 @@ impl<M: Model> Instance<M> {
 
     /// The step from `time` by `step` [s]: it must continue the last one.
     pub fn do_step(&mut self, time: f64, step: f64) -> Status {
-        let function = self.standard.function("DoStep");
-        if let Err(message) = check_step(&function, time, step, self.saved.time) {
+        // Named without an allocation: this is every step's path.
+        let function = match self.standard {
+            Standard::Fmi2 => "fmi2DoStep",
+            Standard::Fmi3 => "fmi3DoStep",
+        };
+        if let Err(message) = check_step(function, time, step, self.saved.time) {
             return self.error(&message);
         }
         let outcome = self.saved.model.step(self.saved.time, step);
