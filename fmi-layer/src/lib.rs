@@ -7,6 +7,7 @@
 //! - [`model`]: what a model is to the layer ([`model::Model`]: its declared variables,
 //!   bound to its values by [`declare_variables!`], and its physics' hooks);
 //! - [`instance`]: the FMU instance of any model, owned by the layer;
+//! - [`fmu`]: what both standards' C functions ask of an instance alike;
 //! - [`variables`]: the variable table's mechanics (the [`variables::Variable`] row, kinds,
 //!   units, coded choices, values, lookup by value reference);
 //! - [`model_description`]: a model's modelDescription.xml of each standard, generated once;
@@ -34,6 +35,7 @@ pub mod fault_injection;
 pub mod ffi;
 pub mod fmi2;
 pub mod fmi3;
+pub mod fmu;
 pub mod instance;
 pub mod logger;
 pub mod model;

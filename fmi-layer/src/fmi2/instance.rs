@@ -2,11 +2,11 @@
 
 use super::Fmi2Model;
 use super::state_machine::{Call, check_call};
-use crate::instance::{Instance, Saved, Standard};
+use crate::Status;
+use crate::instance::{Instance, Standard};
 use crate::logger::LogSink;
 use crate::model::Model;
 use crate::variables::{Value, ValueType};
-use crate::{LogCategory, Status};
 use std::path::PathBuf;
 
 impl<M: Model> Instance<M> {
@@ -26,10 +26,6 @@ impl<M: Model> Instance<M> {
 }
 
 impl<M: Model> Fmi2Model for Instance<M> {
-    type State = Saved<M>;
-
-    const WITHOUT_RESOURCES: &'static str = M::WITHOUT_RESOURCES;
-
     fn guid() -> &'static str {
         M::instantiation_token(Standard::Fmi2)
     }
@@ -51,32 +47,12 @@ impl<M: Model> Fmi2Model for Instance<M> {
         self.set_machine(self.machine().after(status));
     }
 
-    fn log(&self, status: Status, category: LogCategory, message: &str) {
-        self.logger().log(status, category, message);
-    }
-
-    fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
-        self.logger_mut().set_debug_logging(logging_on, categories)
-    }
-
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
         Instance::setup_experiment(self, start_time, stop_time)
     }
 
     fn enter_initialization_mode(&mut self) -> Status {
         Instance::enter_initialization_mode(self)
-    }
-
-    fn exit_initialization_mode(&mut self) -> Status {
-        Instance::exit_initialization_mode(self)
-    }
-
-    fn terminate(&mut self) -> Status {
-        Instance::terminate(self)
-    }
-
-    fn reset(&mut self) -> Status {
-        Instance::reset(self)
     }
 
     fn get_real(&mut self, value_reference: u32) -> Result<f64, Status> {
@@ -125,29 +101,5 @@ impl<M: Model> Fmi2Model for Instance<M> {
             ValueType::String,
             Value::String(value.to_string()),
         )
-    }
-
-    fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
-        Instance::do_step(self, current_communication_point, step_size)
-    }
-
-    fn time(&self) -> f64 {
-        Instance::time(self)
-    }
-
-    fn get_state(&self) -> Saved<M> {
-        Instance::get_state(self)
-    }
-
-    fn set_state(&mut self, state: &Saved<M>) -> Status {
-        Instance::set_state(self, state)
-    }
-
-    fn serialize_state(state: &Saved<M>) -> Vec<u8> {
-        Instance::serialize_state(state)
-    }
-
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<Saved<M>, String> {
-        Instance::deserialize_state(self, bytes)
     }
 }

@@ -7,7 +7,8 @@
 use super::Fmi3Model;
 use super::model_description::{TIME_VALUE_REFERENCE, type_name};
 use super::state_machine::{Call, Fmi3State, is_allowed};
-use crate::instance::{Instance, Saved, Standard};
+use crate::fmu::Fmu;
+use crate::instance::{Instance, Standard};
 use crate::logger::LogSink;
 use crate::model::Model;
 use crate::variables::{ArrayOutput, Value, ValueType, Variable, by_value_reference};
@@ -190,10 +191,6 @@ impl<M: Model> Instance<M> {
 }
 
 impl<M: Model> Fmi3Model for Instance<M> {
-    type State = Saved<M>;
-
-    const WITHOUT_RESOURCES: &'static str = M::WITHOUT_RESOURCES;
-
     fn instantiation_token() -> &'static str {
         M::instantiation_token(Standard::Fmi3)
     }
@@ -233,14 +230,6 @@ impl<M: Model> Fmi3Model for Instance<M> {
         }
     }
 
-    fn log(&self, status: Status, category: LogCategory, message: &str) {
-        self.logger().log(status, category, message);
-    }
-
-    fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
-        self.logger_mut().set_debug_logging(logging_on, categories)
-    }
-
     fn enter_configuration_mode(&mut self) -> Status {
         self.set_configuring(true);
         Status::Ok
@@ -257,18 +246,6 @@ impl<M: Model> Fmi3Model for Instance<M> {
             return status;
         }
         Instance::enter_initialization_mode(self).max(status)
-    }
-
-    fn exit_initialization_mode(&mut self) -> Status {
-        Instance::exit_initialization_mode(self)
-    }
-
-    fn terminate(&mut self) -> Status {
-        Instance::terminate(self)
-    }
-
-    fn reset(&mut self) -> Status {
-        Instance::reset(self)
     }
 
     fn get_float64(&mut self, value_references: &[u32], values: &mut [f64]) -> Status {
@@ -486,30 +463,6 @@ impl<M: Model> Fmi3Model for Instance<M> {
             Some(v) => named(v.name, super::model_description::type_name(v.value_type)),
             None => self.unknown(function, *r),
         }
-    }
-
-    fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
-        Instance::do_step(self, current_communication_point, step_size)
-    }
-
-    fn time(&self) -> f64 {
-        Instance::time(self)
-    }
-
-    fn get_state(&self) -> Saved<M> {
-        Instance::get_state(self)
-    }
-
-    fn set_state(&mut self, state: &Saved<M>) -> Status {
-        Instance::set_state(self, state)
-    }
-
-    fn serialize_state(state: &Saved<M>) -> Vec<u8> {
-        Instance::serialize_state(state)
-    }
-
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<Saved<M>, String> {
-        Instance::deserialize_state(self, bytes)
     }
 }
 

@@ -10,22 +10,15 @@ pub mod instance;
 pub mod model_description;
 pub mod state_machine;
 
+use crate::Status;
 use crate::logger::LogSink;
-use crate::{LogCategory, Status};
 use state_machine::Call;
 use std::path::PathBuf;
 
 /// One FMU instance as the FMI 3.0 C functions drive it, after the pointers are checked and
 /// the C data read: every getter and setter takes the value references and the values (an
 /// array variable counts each of its elements).
-pub trait Fmi3Model: Sized {
-    /// What fmi3GetFMUState saves.
-    type State;
-
-    /// What an instance cannot do when its resource path is unusable (the tail of the warning
-    /// fmi3InstantiateCoSimulation logs).
-    const WITHOUT_RESOURCES: &'static str;
-
+pub trait Fmi3Model: crate::fmu::Fmu {
     /// The instantiation token of the model's modelDescription.xml, which
     /// fmi3InstantiateCoSimulation checks.
     fn instantiation_token() -> &'static str;
@@ -43,21 +36,10 @@ pub trait Fmi3Model: Sized {
     fn check_call(&self, call: Call, function: &str) -> Result<(), Status>;
     /// Moves to the error or fatal state after a call returned `status`.
     fn after_call(&mut self, status: Status);
-    /// Logs `message` under `category` if that category is enabled.
-    fn log(&self, status: Status, category: LogCategory, message: &str);
-    /// Logs `message` as an error and returns [`Status::Error`].
-    fn error(&self, message: &str) -> Status {
-        self.log(Status::Error, LogCategory::StatusError, message);
-        Status::Error
-    }
 
-    fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status;
     fn enter_configuration_mode(&mut self) -> Status;
     fn exit_configuration_mode(&mut self) -> Status;
     fn enter_initialization_mode(&mut self, start_time: f64, stop_time: Option<f64>) -> Status;
-    fn exit_initialization_mode(&mut self) -> Status;
-    fn terminate(&mut self) -> Status;
-    fn reset(&mut self) -> Status;
 
     fn get_float64(&mut self, value_references: &[u32], values: &mut [f64]) -> Status;
     fn get_int32(&mut self, value_references: &[u32], values: &mut [i32]) -> Status;
@@ -81,20 +63,4 @@ pub trait Fmi3Model: Sized {
     fn not_provided(&self, function: &str, why: &str) -> Status {
         self.error(&format!("{function} is not provided: {why}"))
     }
-
-    /// fmi3DoStep(t, h): the inputs as set hold over [t, t + h]; the outputs are at t + h.
-    fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status;
-    /// Time the outputs are at [s].
-    fn time(&self) -> f64;
-
-    /// A copy of the state (fmi3GetFMUState).
-    fn get_state(&self) -> Self::State;
-    /// Restores a state (fmi3SetFMUState); a state that is refused leaves the instance as it
-    /// was.
-    fn set_state(&mut self, state: &Self::State) -> Status;
-    /// The state as bytes (fmi3SerializeFMUState).
-    fn serialize_state(state: &Self::State) -> Vec<u8>;
-    /// The state from bytes (fmi3DeserializeFMUState), checked as fmi3SetFMUState would check
-    /// it, leaving this instance as it is; a message saying what is wrong otherwise.
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<Self::State, String>;
 }

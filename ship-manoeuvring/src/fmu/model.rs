@@ -218,10 +218,10 @@ mod tests {
             ship.no_variables_of_type("fmi3GetInt8", "Int8", &[]),
             Status::Ok
         );
-        assert_eq!(Fmi3Model::exit_initialization_mode(&mut ship), Status::Ok);
-        assert_eq!(Fmi3Model::do_step(&mut ship, 10.0, 2.0), Status::Ok);
-        assert_eq!(Fmi3Model::time(&ship), 12.0);
-        assert_eq!(Fmi3Model::do_step(&mut ship, 11.0, 2.0), Status::Error);
+        assert_eq!(ship.exit_initialization_mode(), Status::Ok);
+        assert_eq!(ship.do_step(10.0, 2.0), Status::Ok);
+        assert_eq!(ship.time(), 12.0);
+        assert_eq!(ship.do_step(11.0, 2.0), Status::Error);
         assert!(last().starts_with("fmi3DoStep:"), "{}", last());
     }
 }

@@ -40,7 +40,7 @@ fn fmi3_initialized(
     assert_eq!(fmu.set_uint64(&sizes, &points), Status::Ok);
     fmu.exit_configuration_mode();
     let status = Fmi3Model::enter_initialization_mode(&mut fmu, 0.0, None);
-    let status = status.max(Fmi3Model::exit_initialization_mode(&mut fmu));
+    let status = status.max(fmu.exit_initialization_mode());
     (fmu, messages, status)
 }
 

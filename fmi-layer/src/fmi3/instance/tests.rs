@@ -102,7 +102,7 @@ fn structural_parameters_are_set_before_initialization_within_their_range() {
     Fmi3Model::enter_initialization_mode(&mut fmu, 0.0, None);
     assert_eq!(fmu.set_uint64(&[points], &[4]), Status::Error);
     assert!(log(&messages).contains("fixed structural parameter"));
-    Fmi3Model::reset(&mut fmu);
+    fmu.reset();
     assert_eq!(fmu.points(0), PROFILE[0].points_start);
 }
 
@@ -111,8 +111,8 @@ fn an_array_counts_its_points_times_its_columns_beside_the_scalars() {
     let (mut fmu, messages) = instance();
     assert_eq!(fmu.set_float64(&[vr(TankId::Inflow)], &[2.0]), Status::Ok);
     Fmi3Model::enter_initialization_mode(&mut fmu, 0.0, None);
-    Fmi3Model::exit_initialization_mode(&mut fmu);
-    assert_eq!(Fmi3Model::do_step(&mut fmu, 0.0, 0.5), Status::Ok);
+    fmu.exit_initialization_mode();
+    assert_eq!(fmu.do_step(0.0, 0.5), Status::Ok);
     let references = [
         vr(TankId::Level),
         PROFILE[0].shape_value_reference,
@@ -154,8 +154,8 @@ fn messages_name_the_fmi3_functions_of_the_call() {
     let (mut fmu, messages) = instance();
     let last = || messages.lock().unwrap().last().cloned().unwrap_or_default();
     Fmi3Model::enter_initialization_mode(&mut fmu, 0.0, None);
-    Fmi3Model::exit_initialization_mode(&mut fmu);
-    assert_eq!(Fmi3Model::do_step(&mut fmu, 1.0, 0.2), Status::Error);
+    fmu.exit_initialization_mode();
+    assert_eq!(fmu.do_step(1.0, 0.2), Status::Error);
     assert!(last().starts_with("fmi3DoStep:"), "{}", last());
 }
 
