@@ -2,9 +2,12 @@
 //! layer's [`Instance`] of any [`Model`] answering it, once for both: each standard's own
 //! trait ([`crate::fmi2::Fmi2Model`], [`crate::fmi3::Fmi3Model`]) adds only what differs.
 
+use crate::Standard;
 use crate::instance::{Instance, Saved};
+use crate::logger::LogSink;
 use crate::model::Model;
 use crate::{LogCategory, Status};
+use std::path::PathBuf;
 
 /// One FMU instance, in safe Rust, as either standard's C functions drive it after the
 /// pointers are checked and the C data read.
@@ -15,6 +18,17 @@ pub trait Fmu: Sized {
     /// What an instance cannot do when its resource location is unusable (the tail of the
     /// warning instantiation logs).
     const WITHOUT_RESOURCES: &'static str;
+
+    /// A new instance driven by the C functions of `standard`, named `name`, with the
+    /// resources in `resource_dir`, logging through `logger`; debug categories on when
+    /// `debug_logging` (`loggingOn`).
+    fn instantiate(
+        standard: Standard,
+        name: &str,
+        resource_dir: Option<PathBuf>,
+        logger: Option<LogSink>,
+        debug_logging: bool,
+    ) -> Self;
 
     /// Logs `message` under `category` if that category is enabled.
     fn log(&self, status: Status, category: LogCategory, message: &str);
@@ -49,6 +63,16 @@ impl<M: Model> Fmu for Instance<M> {
     type State = Saved<M>;
 
     const WITHOUT_RESOURCES: &'static str = M::WITHOUT_RESOURCES;
+
+    fn instantiate(
+        standard: Standard,
+        _name: &str,
+        resource_dir: Option<PathBuf>,
+        logger: Option<LogSink>,
+        debug_logging: bool,
+    ) -> Self {
+        Instance::new(standard, resource_dir, logger, debug_logging)
+    }
 
     fn log(&self, status: Status, category: LogCategory, message: &str) {
         self.logger().log(status, category, message);

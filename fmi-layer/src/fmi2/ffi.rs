@@ -18,7 +18,7 @@ use crate::ffi::{Guard, c_string, guarded, input_slice, null_argument_message, o
 use crate::logger::LogSink;
 use crate::resource::resource_directory;
 use crate::saved_states::SavedStates;
-use crate::{LogCategory, Status};
+use crate::{LogCategory, Standard, Status};
 use crate::{fault_injection, quiet_panic};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 
@@ -286,7 +286,13 @@ pub fn instantiate<M: Fmi2Model>(
                 }) as LogSink,
             )
         });
-        let instance = M::instantiate(name, resource_dir, logger, loggingOn == FMI2_TRUE);
+        let instance = M::instantiate(
+            Standard::Fmi2,
+            name,
+            resource_dir,
+            logger,
+            loggingOn == FMI2_TRUE,
+        );
         let component = Box::new(Component::<M> {
             instance,
             strings: Vec::new(),

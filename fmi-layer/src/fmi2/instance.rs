@@ -4,10 +4,8 @@ use super::Fmi2Model;
 use super::state_machine::{Call, check_call};
 use crate::Status;
 use crate::instance::{Instance, Standard};
-use crate::logger::LogSink;
 use crate::model::Model;
 use crate::variables::{Value, ValueType};
-use std::path::PathBuf;
 
 impl<M: Model> Instance<M> {
     /// The value of `value_reference`, of `value_type`.
@@ -28,15 +26,6 @@ impl<M: Model> Instance<M> {
 impl<M: Model> Fmi2Model for Instance<M> {
     fn guid() -> &'static str {
         M::instantiation_token(Standard::Fmi2)
-    }
-
-    fn instantiate(
-        _name: &str,
-        resource_dir: Option<PathBuf>,
-        logger: Option<LogSink>,
-        debug_logging: bool,
-    ) -> Self {
-        Instance::new(Standard::Fmi2, resource_dir, logger, debug_logging)
     }
 
     fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {

@@ -10,9 +10,7 @@ pub mod model_description;
 pub mod state_machine;
 
 use crate::Status;
-use crate::logger::LogSink;
 use state_machine::Call;
-use std::path::PathBuf;
 
 /// One FMU instance of a model, in safe Rust, as the FMI 2.0 C functions drive it: every
 /// method is one C function's meaning after the pointers are checked and the C data read.
@@ -20,15 +18,6 @@ use std::path::PathBuf;
 pub trait Fmi2Model: crate::fmu::Fmu {
     /// The guid of the model's modelDescription.xml, which fmi2Instantiate checks.
     fn guid() -> &'static str;
-
-    /// A new instance named `name`, with the resources in `resource_dir`, logging through
-    /// `logger`; debug categories on when `debug_logging` (`loggingOn`).
-    fn instantiate(
-        name: &str,
-        resource_dir: Option<PathBuf>,
-        logger: Option<LogSink>,
-        debug_logging: bool,
-    ) -> Self;
 
     /// Checks that `call` is allowed now; logs and gives the status to return if not.
     fn check_call(&self, call: Call, function: &str) -> Result<(), Status>;

@@ -25,7 +25,7 @@ use crate::ffi::{Guard, c_string, guarded, input_slice, output_slice, read_strin
 use crate::logger::LogSink;
 use crate::resource::resource_directory;
 use crate::saved_states::SavedStates;
-use crate::{LogCategory, Status};
+use crate::{LogCategory, Standard, Status};
 use crate::{fault_injection, quiet_panic};
 use std::ffi::{CString, c_char, c_int, c_void};
 use std::path::PathBuf;
@@ -331,7 +331,13 @@ pub fn fmi3InstantiateCoSimulation<M: Fmi3Model>(
                 call_logger(logger, environment.0, status, category, message)
             }) as LogSink
         });
-        let fmu = M::instantiate(name, resource_dir, logger, loggingOn != FMI3_FALSE);
+        let fmu = M::instantiate(
+            Standard::Fmi3,
+            name,
+            resource_dir,
+            logger,
+            loggingOn != FMI3_FALSE,
+        );
         let component = Box::new(Component {
             fmu,
             strings: Vec::new(),

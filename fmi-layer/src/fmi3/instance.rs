@@ -9,11 +9,9 @@ use super::model_description::{TIME_VALUE_REFERENCE, type_name};
 use super::state_machine::{Call, Fmi3State, is_allowed};
 use crate::fmu::Fmu;
 use crate::instance::{Instance, Standard};
-use crate::logger::LogSink;
 use crate::model::Model;
 use crate::variables::{ArrayOutput, Value, ValueType, Variable, by_value_reference};
 use crate::{LogCategory, Status};
-use std::path::PathBuf;
 
 /// What a value reference names, for the FMI 3.0 getters and setters.
 #[derive(Clone, Copy)]
@@ -193,15 +191,6 @@ impl<M: Model> Instance<M> {
 impl<M: Model> Fmi3Model for Instance<M> {
     fn instantiation_token() -> &'static str {
         M::instantiation_token(Standard::Fmi3)
-    }
-
-    fn instantiate(
-        _name: &str,
-        resource_dir: Option<PathBuf>,
-        logger: Option<LogSink>,
-        debug_logging: bool,
-    ) -> Self {
-        Instance::new(Standard::Fmi3, resource_dir, logger, debug_logging)
     }
 
     fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {

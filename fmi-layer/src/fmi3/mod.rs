@@ -11,9 +11,7 @@ pub mod model_description;
 pub mod state_machine;
 
 use crate::Status;
-use crate::logger::LogSink;
 use state_machine::Call;
-use std::path::PathBuf;
 
 /// One FMU instance as the FMI 3.0 C functions drive it, after the pointers are checked and
 /// the C data read: every getter and setter takes the value references and the values (an
@@ -22,15 +20,6 @@ pub trait Fmi3Model: crate::fmu::Fmu {
     /// The instantiation token of the model's modelDescription.xml, which
     /// fmi3InstantiateCoSimulation checks.
     fn instantiation_token() -> &'static str;
-
-    /// A new instance named `name`, with the resources in `resource_dir`, logging through
-    /// `logger`; debug categories on when `debug_logging` (`loggingOn`).
-    fn instantiate(
-        name: &str,
-        resource_dir: Option<PathBuf>,
-        logger: Option<LogSink>,
-        debug_logging: bool,
-    ) -> Self;
 
     /// Checks that `call` is allowed now; logs and gives the status to return if not.
     fn check_call(&self, call: Call, function: &str) -> Result<(), Status>;

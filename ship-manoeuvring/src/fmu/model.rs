@@ -99,16 +99,16 @@ impl Model for ShipModel {
 mod tests {
     use super::super::ShipInstance;
     use super::super::variables::VarId;
-    use fmi_layer::Status;
     use fmi_layer::fmi2::Fmi2Model;
     use fmi_layer::logger::LogSink;
+    use fmi_layer::{Standard, Status};
 
     fn vr(id: VarId) -> u32 {
         id.variable().value_reference
     }
 
     fn ship(logger: Option<LogSink>) -> ShipInstance {
-        ShipInstance::instantiate("ship", None, logger, false)
+        ShipInstance::new(Standard::Fmi2, None, logger, false)
     }
 
     #[test]
@@ -191,7 +191,7 @@ mod tests {
         let sink = messages.clone();
         let logger: LogSink = Box::new(move |_, _, m| sink.lock().unwrap().push(m.to_string()));
         let last = || messages.lock().unwrap().last().cloned().unwrap_or_default();
-        let mut ship = <ShipInstance as Fmi3Model>::instantiate("ship", None, Some(logger), false);
+        let mut ship = ShipInstance::new(Standard::Fmi3, None, Some(logger), false);
         assert_eq!(ship.enter_configuration_mode(), Status::Ok);
         let heading = vr(VarId::InitialHeading);
         assert_eq!(ship.set_float64(&[heading], &[0.5]), Status::Error);

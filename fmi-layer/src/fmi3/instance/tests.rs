@@ -1,6 +1,7 @@
 //! The instance every model gets, through FMI 3.0's face, on the layer's test tank.
 
 use super::*;
+use crate::logger::LogSink;
 use crate::test_model::{PROFILE, Tank, TankId};
 use std::sync::{Arc, Mutex};
 
@@ -15,7 +16,7 @@ fn instance() -> (Instance<Tank>, Arc<Mutex<Vec<String>>>) {
     let logger: LogSink =
         Box::new(move |_, _, message: &str| sink.lock().expect("log").push(message.to_string()));
     (
-        Fmi3Model::instantiate("test", None, Some(logger), false),
+        Instance::new(Standard::Fmi3, None, Some(logger), false),
         messages,
     )
 }
