@@ -31,6 +31,7 @@ pub mod steady;
 pub mod system;
 pub mod text_location;
 pub mod tow_shape;
+#[cfg(feature = "tools")]
 pub mod tuning;
 pub mod turn_rate;
 pub mod units;

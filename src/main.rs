@@ -686,8 +686,9 @@ fn tune_filter(
     use rayon::prelude::*;
     use towsim::dynamic::DynamicOptions;
     use towsim::metamodel::HeadingDifferenceModel;
+    use towsim::tuning::DelayLagConstants;
     use towsim::tuning::{self, FilterStructure};
-    use towsim::turn_rate::{DelayLagConstants, TurnFilterConstants};
+    use towsim::turn_rate::TurnFilterConstants;
     let system = match system {
         Some(path) => TowedSystem::from_file(&path).map_err(|e| e.to_string())?,
         None => TowedSystem::default_system(),

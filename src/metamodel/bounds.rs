@@ -23,8 +23,8 @@ pub const MAX_DEGREE: usize = 8;
 /// Largest paper-form coefficient (in deg per power of hundreds of feet; a real fit's are
 /// below 1e3).
 pub const MAX_COEFFICIENT: f64 = 1e6;
-/// Turn-rate filter constants, multiples of the transit time.
-pub const FILTER_CONSTANT: (f64, f64) = (0.0, 100.0);
+/// Each turn-rate filter constant, in transit times: the filter's own range.
+pub use crate::turn_rate::FILTER_CONSTANT;
 /// Largest recorded error, in any output's unit.
 pub const MAX_ERROR: f64 = 1e9;
 /// The tables' value ranges and units, in [`super::OUTPUTS`] order.

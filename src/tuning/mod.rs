@@ -5,16 +5,20 @@
 //!
 //! No FMI and no I/O. SI inside: speeds [m/s], lengths [m], rates [rad/s], angles [rad],
 //! times [s]; the metamodel is evaluated in its file's units (kn, deg/s, ft) at the edge.
+//!
+//! - [`delay_lag`]: the delay-and-lag filter, the structure the tuner compares with the
+//!   paper's (only the tuner uses it, so it is built with the `tools` feature alone).
+
+pub mod delay_lag;
 
 use crate::dynamic::{DynamicError, DynamicInputs, DynamicModel, DynamicOptions, Steering};
 use crate::metamodel::{HeadingDifferenceModel, Metamodel};
 use crate::numerics::nelder_mead;
 use crate::simulation::fast::FastModel;
-use crate::turn_rate::{
-    DelayLagConstants, DelayLagFilter, TurnFilterConstants, TurnRateFrontEnd, TurnRateSource,
-};
+use crate::turn_rate::{TurnFilterConstants, TurnRateFrontEnd, TurnRateSource};
 use crate::units::{FOOT, KNOT};
 use crate::{Condition, TowedSystem};
+pub use delay_lag::{DelayLagConstants, DelayLagFilter};
 
 /// Interval of the ship-heading samples, as at sea [s].
 pub const SAMPLE_INTERVAL: f64 = 0.2;
@@ -435,7 +439,7 @@ mod tests {
     fn tuned_two_stage_constants_beat_the_provisional_ones_on_a_short_maneuver() {
         let system = TowedSystem::default_system();
         let metamodel = Metamodel::from_json(
-            include_str!("../fmu-build/resources/default-metamodel.json"),
+            include_str!("../../fmu-build/resources/default-metamodel.json"),
             "default-metamodel.json",
         )
         .unwrap();
