@@ -16,43 +16,12 @@ use super::options::{
 };
 use super::scheme::{ImplicitRightHandSide, SemiImplicitEuler, SplitRightHandSide};
 use super::ship::{ShipMotion, ShipPose};
-use super::state::{Layout, put_quaternion, put3, quaternion_at, rotation_of, vec3};
+use super::state::{Layout, WinchInStep, put_quaternion, put3, quaternion_at, rotation_of, vec3};
 use crate::numerics::chains_at_hub::{Arm, ChainsAtHub, ChainsAtHubFactors};
 use crate::system::{LineProperties, LineSpec, TowedSystem};
 use nalgebra::{
     Matrix3, Matrix3x6, Matrix6, Matrix6x3, Rotation3, UnitQuaternion, Vector3, Vector6,
 };
-
-/// The winch running through one implicit step: the cable's top segment lengthens (or
-/// shortens) at a constant rate over the step, so that every stage sees its own length.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct WinchInStep {
-    /// Start of the step [s].
-    pub start: f64,
-    /// Unstretched length of the top segment at the start [m].
-    pub top_length: f64,
-    /// Rate of payout, positive paying out [m/s].
-    pub rate: f64,
-}
-
-impl WinchInStep {
-    /// Number of reals in [`WinchInStep::to_reals`].
-    pub const LEN: usize = 3;
-
-    /// The winch's step as reals: start, top segment's length, rate.
-    pub fn to_reals(self) -> [f64; Self::LEN] {
-        [self.start, self.top_length, self.rate]
-    }
-
-    /// The winch's step from the reals of [`WinchInStep::to_reals`].
-    pub fn from_reals(&[start, top_length, rate]: &[f64; Self::LEN]) -> WinchInStep {
-        WinchInStep {
-            start,
-            top_length,
-            rate,
-        }
-    }
-}
 
 /// Scratch of the implicit scheme's Newton matrix: both chains' node loads and their
 /// derivatives, the block system and its factors.

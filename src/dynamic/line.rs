@@ -8,10 +8,20 @@
 //! order.
 
 use super::options::DynamicOptions;
-use super::outputs::Energy;
 use crate::line::hydrodynamic_load_in_flow;
 use crate::system::LineProperties;
 use nalgebra::{Matrix3, Vector3};
+
+/// Mechanical energy of the system in earth axes [J].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Energy {
+    /// Kinetic energy of the nodes and the body, structural mass only [J].
+    pub kinetic: f64,
+    /// Strain energy of the taut segments [J].
+    pub elastic: f64,
+    /// Potential of the wet weight, zero at the surface [J].
+    pub potential: f64,
+}
 
 /// One segment: which line it belongs to, its unstretched length, EA and BA.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -27,12 +27,13 @@ mod state;
 mod winch;
 
 pub use inputs::{DynamicInputs, Steering};
+pub use line::Energy;
 pub use model::DynamicModel;
 pub use options::{
     DynamicOptions, MAX_CHAIN_SEGMENTS, MAX_NODE_STEPS_PER_CALL, MIN_INTERNAL_STEP, TimeScheme,
     dynamic_system,
 };
-pub use outputs::{DynamicOutputs, Energy};
+pub use outputs::DynamicOutputs;
 pub use state::SavedModel;
 
 use crate::error::SolveError;

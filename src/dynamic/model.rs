@@ -3,9 +3,10 @@
 //! [`super::scheme`]; starting, the winch, the outputs and the serialized state have their own
 //! modules.
 
-use super::dynamics::{Dynamics, WinchInStep};
+use super::dynamics::Dynamics;
 use super::options::{MAX_NODE_STEPS_PER_CALL, TimeScheme};
 use super::scheme::{Sdirk2, SemiImplicitEuler};
+use super::state::WinchInStep;
 use super::winch::WinchRun;
 use super::{DynamicError, DynamicInputs};
 use crate::fault_injection::Fault;

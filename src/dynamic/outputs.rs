@@ -1,7 +1,7 @@
 //! What the time-domain model reports: its outputs, its energy and its nodes.
 
 use super::DynamicModel;
-use super::line::{ChainNodes, add_chain_energy};
+use super::line::{ChainNodes, Energy, add_chain_energy};
 use super::state::{rotation_of, vec3};
 use crate::array::ArrayPlacement;
 use crate::system::BodySpec;
@@ -51,17 +51,6 @@ pub struct DynamicOutputs {
     /// The hydrophone array's place from its nodes ([`crate::array`]); the body's place and
     /// heading difference for a system without an array.
     pub array: ArrayPlacement,
-}
-
-/// Mechanical energy of the system in earth axes [J].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Energy {
-    /// Kinetic energy of the nodes and the body, structural mass only [J].
-    pub kinetic: f64,
-    /// Strain energy of the taut segments [J].
-    pub elastic: f64,
-    /// Potential of the wet weight, zero at the surface [J].
-    pub potential: f64,
 }
 
 impl DynamicModel {

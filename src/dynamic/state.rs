@@ -2,13 +2,43 @@
 //! body's coordinates sit in the positions `q` and velocities `v`, and the named header that
 //! precedes them in [`super::DynamicModel::state_to_vec`].
 
-use super::dynamics::WinchInStep;
 use super::options::TimeScheme;
 use super::scheme::{ImplicitRightHandSide, Sdirk2Memory};
 use super::ship::{ShipMotion, ShipState};
 use super::{DynamicError, DynamicModel};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+
+/// The winch running through one implicit step: the cable's top segment lengthens (or
+/// shortens) at a constant rate over the step, so that every stage sees its own length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct WinchInStep {
+    /// Start of the step [s].
+    pub start: f64,
+    /// Unstretched length of the top segment at the start [m].
+    pub top_length: f64,
+    /// Rate of payout, positive paying out [m/s].
+    pub rate: f64,
+}
+
+impl WinchInStep {
+    /// Number of reals in [`WinchInStep::to_reals`].
+    pub const LEN: usize = 3;
+
+    /// The winch's step as reals: start, top segment's length, rate.
+    pub fn to_reals(self) -> [f64; Self::LEN] {
+        [self.start, self.top_length, self.rate]
+    }
+
+    /// The winch's step from the reals of [`WinchInStep::to_reals`].
+    pub fn from_reals(&[start, top_length, rate]: &[f64; Self::LEN]) -> WinchInStep {
+        WinchInStep {
+            start,
+            top_length,
+            rate,
+        }
+    }
+}
 
 /// Index layout of the flat state: positions `q` (3 per free node, then the body's tow point
 /// and its attitude quaternion `w, i, j, k`) and velocities `v` (3 per free node, then the tow
