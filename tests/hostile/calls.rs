@@ -1,19 +1,29 @@
-//! Random call sequences through the C ABI (the exported `fmi2*` functions, called as an
-//! importer calls them, with null and foreign pointers among the arguments), and the two runs
-//! `cargo xtask test` repeats under valgrind: a random sequence that leaves FMU states to
-//! fmi2FreeInstance, and a soak.
+//! Random call sequences through the FMI 2.0 C functions (the layer's, as the `fmi2*` exports
+//! of both models run them, called as an importer calls them, with null and foreign pointers
+//! among the arguments) to the towed system and the ship, and the runs `cargo xtask test`
+//! repeats under valgrind: random sequences that leave FMU states to fmi2FreeInstance, and a
+//! soak.
 
 use std::ffi::{CString, c_char};
 use std::ptr::{null, null_mut};
 
+use fmi_layer::Standard;
+use fmi_layer::fmi2::ffi as layer;
+use fmi_layer::instance::Instance;
+use fmi_layer::model::Model;
+use fmi_layer::variables::{Causality, ValueType};
 use proptest::prelude::*;
+use ship_manoeuvring::fmu::model::ShipModel;
+use towsim::fmi::TowedModel;
 use towsim::fmi::ffi::*;
-use towsim::fmi::variables::{Causality, VARIABLES, ValueType};
 
 use crate::support::{
     ERROR, FATAL, OK, WARNING, bounded, call_limit, cases, fixed_sequences,
-    inject_fault_from_environment, instantiate, scratch, this_suite_in_a_child,
+    inject_fault_from_environment, instantiate, resources, scratch, this_suite_in_a_child,
 };
+
+/// The layer's instance of model `M`, which the exported functions drive.
+type Fmu<M> = Instance<M>;
 
 /// One call an importer (or a fuzzer) can make.
 #[derive(Debug, Clone)]
@@ -49,29 +59,14 @@ pub fn strings() -> Vec<String> {
     ]
 }
 
-fn real_references() -> Vec<u32> {
-    VARIABLES
+/// Model `M`'s value references of `value_type` that may be set, some no variable has after
+/// them.
+fn references<M: Model>(value_type: ValueType, outputs: bool) -> Vec<u32> {
+    M::VARIABLES
         .iter()
-        .filter(|v| v.value_type == ValueType::Real)
+        .filter(|v| v.value_type == value_type && (outputs || v.causality != Causality::Output))
         .map(|v| v.value_reference)
         .chain([0, 9999, u32::MAX])
-        .collect()
-}
-
-fn integer_references() -> Vec<u32> {
-    VARIABLES
-        .iter()
-        .filter(|v| v.value_type == ValueType::Integer && v.causality != Causality::Output)
-        .map(|v| v.value_reference)
-        .chain([u32::MAX])
-        .collect()
-}
-
-fn string_references() -> Vec<u32> {
-    VARIABLES
-        .iter()
-        .filter(|v| v.value_type == ValueType::String)
-        .map(|v| v.value_reference)
         .collect()
 }
 
@@ -101,10 +96,10 @@ pub fn step() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn call() -> impl Strategy<Value = Call> {
-    let reals = real_references();
-    let integers = integer_references();
-    let texts = string_references();
+fn call<M: Model>() -> impl Strategy<Value = Call> {
+    let reals = references::<M>(ValueType::Real, true);
+    let integers = references::<M>(ValueType::Integer, false);
+    let texts = references::<M>(ValueType::String, false);
     let (value, step) = (value(), step());
     prop_oneof![
         1 => (-1e3..1e3f64).prop_map(Call::Setup),
@@ -127,17 +122,37 @@ fn call() -> impl Strategy<Value = Call> {
 }
 
 /// An instance driven through the C ABI, with the FMU states it was given.
-struct Driver {
+struct Driver<M: Model> {
     component: fmi2Component,
     states: Vec<fmi2FMUstate>,
     strings: Vec<CString>,
     last_step_ok: bool,
+    model: std::marker::PhantomData<M>,
 }
 
-impl Driver {
-    fn new() -> Driver {
+impl<M: Model> Driver<M> {
+    fn new() -> Driver<M> {
         inject_fault_from_environment();
-        let component = instantiate("hostile", None);
+        let name = CString::new("hostile").unwrap();
+        let guid = CString::new(M::instantiation_token(Standard::Fmi2)).unwrap();
+        let location = CString::new(format!("file://{}/", resources().display())).unwrap();
+        let callbacks = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: null_mut(),
+        };
+        let component = layer::instantiate::<Fmu<M>>(
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            location.as_ptr(),
+            &callbacks,
+            0,
+            0,
+        );
+        assert!(!component.is_null(), "fmi2Instantiate");
         Driver {
             component,
             states: Vec::new(),
@@ -146,6 +161,7 @@ impl Driver {
                 .map(|s| CString::new(s).unwrap())
                 .collect(),
             last_step_ok: false,
+            model: std::marker::PhantomData,
         }
     }
 
@@ -153,68 +169,69 @@ impl Driver {
     fn call(&mut self, call: &Call) -> fmi2Status {
         let c = self.component;
         let status = match *call {
-            Call::Setup(start) => fmi2SetupExperiment(c, 0, 0.0, start, 0, 0.0),
-            Call::Enter => fmi2EnterInitializationMode(c),
-            Call::Exit => fmi2ExitInitializationMode(c),
+            Call::Setup(start) => layer::setup_experiment::<Fmu<M>>(c, 0, 0.0, start, 0, 0.0),
+            Call::Enter => layer::enter_initialization_mode::<Fmu<M>>(c),
+            Call::Exit => layer::exit_initialization_mode::<Fmu<M>>(c),
             Call::DoStep(h) => {
                 let mut t = 0.0;
                 // The current time, as an importer keeps it.
-                fmi2GetRealStatus(c, 2, &mut t);
-                let status = fmi2DoStep(c, t, h, 0);
+                layer::get_real_status::<Fmu<M>>(c, 2, &mut t);
+                let status = layer::do_step::<Fmu<M>>(c, t, h, 0);
                 self.last_step_ok = status <= WARNING;
                 if self.last_step_ok {
                     self.check_outputs_finite();
                 }
                 status
             }
-            Call::SetReal(r, x) => fmi2SetReal(c, &r, 1, &x),
-            Call::SetInteger(r, x) => fmi2SetInteger(c, &r, 1, &x),
+            Call::SetReal(r, x) => layer::set_real::<Fmu<M>>(c, &r, 1, &x),
+            Call::SetInteger(r, x) => layer::set_integer::<Fmu<M>>(c, &r, 1, &x),
             Call::SetString(r, k) => {
-                let text = self.strings[k].as_ptr();
-                fmi2SetString(c, &r, 1, &text)
+                let text = self.strings[k % self.strings.len()].as_ptr();
+                layer::set_string::<Fmu<M>>(c, &r, 1, &text)
             }
             Call::GetAll => {
-                let refs = real_references();
+                let refs = references::<M>(ValueType::Real, true);
                 let mut values = vec![0.0; refs.len()];
                 let mut worst = OK;
                 for (r, v) in refs.iter().zip(values.iter_mut()) {
-                    worst = worst.max(fmi2GetReal(c, r, 1, v));
+                    worst = worst.max(layer::get_real::<Fmu<M>>(c, r, 1, v));
                 }
                 worst
             }
             Call::GetState => {
                 let mut state: fmi2FMUstate = null_mut();
-                let status = fmi2GetFMUstate(c, &mut state);
+                let status = layer::get_fmu_state::<Fmu<M>>(c, &mut state);
                 if status == OK {
                     self.states.push(state);
                 }
                 status
             }
             Call::SetState(k) => match self.states.get(k) {
-                Some(&state) => fmi2SetFMUstate(c, state),
+                Some(&state) => layer::set_fmu_state::<Fmu<M>>(c, state),
                 // A pointer the FMU never handed out.
-                None => fmi2SetFMUstate(c, &mut 42u64 as *mut u64 as fmi2FMUstate),
+                None => layer::set_fmu_state::<Fmu<M>>(c, &mut 42u64 as *mut u64 as fmi2FMUstate),
             },
             Call::FreeState(k) => {
                 if k < self.states.len() {
                     let mut state = self.states.swap_remove(k);
-                    fmi2FreeFMUstate(c, &mut state)
+                    layer::free_fmu_state::<Fmu<M>>(c, &mut state)
                 } else {
                     let mut foreign = &mut 42u64 as *mut u64 as fmi2FMUstate;
-                    fmi2FreeFMUstate(c, &mut foreign)
+                    layer::free_fmu_state::<Fmu<M>>(c, &mut foreign)
                 }
             }
             Call::Serialize(k, mutation) => {
                 let Some(&state) = self.states.get(k) else {
-                    return fmi2SerializedFMUstateSize(c, null_mut(), null_mut());
+                    return layer::serialized_fmu_state_size::<Fmu<M>>(c, null_mut(), null_mut());
                 };
                 let mut size = 0usize;
-                let status = fmi2SerializedFMUstateSize(c, state, &mut size);
+                let status = layer::serialized_fmu_state_size::<Fmu<M>>(c, state, &mut size);
                 if status != OK {
                     return status;
                 }
                 let mut bytes = vec![0 as c_char; size];
-                let status = fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), size);
+                let status =
+                    layer::serialize_fmu_state::<Fmu<M>>(c, state, bytes.as_mut_ptr(), size);
                 if status != OK {
                     return status;
                 }
@@ -223,7 +240,8 @@ impl Driver {
                     bytes[at] = (bytes[at] as u8 ^ flip) as c_char;
                 }
                 let mut restored: fmi2FMUstate = null_mut();
-                let status = fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut restored);
+                let status =
+                    layer::de_serialize_fmu_state::<Fmu<M>>(c, bytes.as_ptr(), size, &mut restored);
                 if mutation.is_some() {
                     assert_eq!(status, ERROR, "a state with a changed byte was accepted");
                 }
@@ -235,17 +253,17 @@ impl Driver {
             Call::NullArguments => {
                 let r = 0u32;
                 let statuses = [
-                    fmi2SetReal(c, null(), 1, null()),
-                    fmi2GetReal(c, &r, 1, null_mut()),
-                    fmi2GetFMUstate(c, null_mut()),
-                    fmi2DeSerializeFMUstate(c, null(), 10, null_mut()),
-                    fmi2SerializeFMUstate(c, null_mut(), null_mut(), 0),
-                    fmi2SetDebugLogging(c, 1, 1, null()),
+                    layer::set_real::<Fmu<M>>(c, null(), 1, null()),
+                    layer::get_real::<Fmu<M>>(c, &r, 1, null_mut()),
+                    layer::get_fmu_state::<Fmu<M>>(c, null_mut()),
+                    layer::de_serialize_fmu_state::<Fmu<M>>(c, null(), 10, null_mut()),
+                    layer::serialize_fmu_state::<Fmu<M>>(c, null_mut(), null_mut(), 0),
+                    layer::set_debug_logging::<Fmu<M>>(c, 1, 1, null()),
                 ];
                 *statuses.iter().max().unwrap()
             }
-            Call::Terminate => fmi2Terminate(c),
-            Call::Reset => fmi2Reset(c),
+            Call::Terminate => layer::terminate::<Fmu<M>>(c),
+            Call::Reset => layer::reset::<Fmu<M>>(c),
         };
         assert!(status != FATAL, "{call:?} returned fmi2Fatal");
         assert!((OK..=ERROR).contains(&status), "{call:?} returned {status}");
@@ -253,12 +271,12 @@ impl Driver {
     }
 
     fn check_outputs_finite(&mut self) {
-        for v in VARIABLES
+        for v in M::VARIABLES
             .iter()
             .filter(|v| v.causality == Causality::Output && v.value_type == ValueType::Real)
         {
             let mut x = 0.0;
-            let status = fmi2GetReal(self.component, &v.value_reference, 1, &mut x);
+            let status = layer::get_real::<Fmu<M>>(self.component, &v.value_reference, 1, &mut x);
             assert!(
                 status <= WARNING && x.is_finite(),
                 "after an OK step {} = {x}",
@@ -268,39 +286,51 @@ impl Driver {
     }
 }
 
-impl Drop for Driver {
+impl<M: Model> Drop for Driver<M> {
     fn drop(&mut self) {
         // The states still held are left to fmi2FreeInstance, which must free them.
-        fmi2FreeInstance(self.component);
+        layer::free_instance::<Fmu<M>>(self.component);
     }
 }
 
 /// A sequence that reaches the interesting states often: a setup, an initialization in a
 /// mode, then the random calls.
 fn sequence(length: usize) -> impl Strategy<Value = (i32, Vec<Call>)> {
-    (1..=3i32, prop::collection::vec(call(), 1..length))
+    (
+        1..=3i32,
+        prop::collection::vec(call::<TowedModel>(), 1..length),
+    )
 }
 
-fn run(mode: i32, calls: Vec<Call>) {
+/// `calls` to an instance of `M` started with `integers` set (the towed system's mode).
+fn run_model<M: Model>(integers: Vec<(u32, i32)>, calls: Vec<Call>) {
     bounded("call sequence", call_limit(), move || {
-        let mut driver = Driver::started(mode);
+        let mut driver = Driver::<M>::started(&integers);
         for call in &calls {
             driver.call(call);
         }
     });
 }
 
-impl Driver {
-    /// An instance set up and initialized in `mode`.
-    fn started(mode: i32) -> Driver {
+/// `calls` to the towed system started in `mode`.
+fn run(mode: i32, calls: Vec<Call>) {
+    run_model::<TowedModel>(vec![(towed_mode_reference(), mode)], calls);
+}
+
+fn towed_mode_reference() -> u32 {
+    towsim::fmi::variables::VarId::Mode
+        .variable()
+        .value_reference
+}
+
+impl<M: Model> Driver<M> {
+    /// An instance set up with `integers` set, and initialized.
+    fn started(integers: &[(u32, i32)]) -> Driver<M> {
         let mut driver = Driver::new();
-        let mode_reference = VARIABLES
-            .iter()
-            .find(|v| v.name == "mode")
-            .unwrap()
-            .value_reference;
         driver.call(&Call::Setup(0.0));
-        driver.call(&Call::SetInteger(mode_reference, mode));
+        for (r, x) in integers {
+            driver.call(&Call::SetInteger(*r, *x));
+        }
         driver.call(&Call::Enter);
         driver.call(&Call::Exit);
         driver
@@ -313,7 +343,8 @@ impl Driver {
 #[test]
 fn a_dynamic_step_beyond_the_node_step_bound_is_refused_in_bounded_time() {
     let messages = bounded("a 1e6 s step", call_limit(), || {
-        let mut driver = Driver::started(towsim::fmi::variables::MODE_DYNAMIC);
+        let mode = towsim::fmi::variables::MODE_DYNAMIC;
+        let mut driver = Driver::<TowedModel>::started(&[(towed_mode_reference(), mode)]);
         let status = driver.call(&Call::DoStep(1e6));
         let after = driver.call(&Call::DoStep(0.2));
         (status, after)
@@ -359,6 +390,14 @@ proptest! {
     fn any_call_sequence_is_answered_within_the_rules((mode, calls) in sequence(60)) {
         run(mode, calls);
     }
+
+    /// The same for the ship.
+    #[test]
+    fn any_call_sequence_to_the_ship_is_answered_within_the_rules(
+        calls in prop::collection::vec(call::<ShipModel>(), 1..80),
+    ) {
+        run_model::<ShipModel>(Vec::new(), calls);
+    }
 }
 
 /// A fixed random sequence, leaving FMU states to fmi2FreeInstance: valgrind (`cargo xtask
@@ -366,13 +405,14 @@ proptest! {
 #[test]
 #[ignore = "run under valgrind by cargo xtask test"]
 fn valgrind_random_sequence() {
-    let mut sequence = fixed_sequences(call(), 11);
+    // Keep states alive to the end.
+    let keep = [Call::GetState, Call::GetState, Call::Serialize(0, None)];
+    let mut sequence = fixed_sequences(call::<TowedModel>(), 11);
     for mode in 1..=3 {
-        let mut calls = sequence();
-        // Keep states alive to the end.
-        calls.extend([Call::GetState, Call::GetState, Call::Serialize(0, None)]);
-        run(mode, calls);
+        run(mode, [sequence(), keep.to_vec()].concat());
     }
+    let mut sequence = fixed_sequences(call::<ShipModel>(), 12);
+    run_model::<ShipModel>(Vec::new(), [sequence(), keep.to_vec()].concat());
 }
 
 /// FMU states, taken and read back, left to fmi2FreeInstance: valgrind (`cargo xtask test`)
@@ -400,7 +440,7 @@ fn valgrind_soak() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(10_000);
-    let heading = VARIABLES.iter().find(|v| v.name == "ship.heading").unwrap();
+    let heading = towsim::fmi::variables::VarId::ShipHeading.variable();
     for (mode, n) in [(1, steps), (2, steps / 100), (3, steps / 1000)] {
         let mut calls = Vec::new();
         for k in 0..n {
@@ -481,8 +521,9 @@ fn a_panic_inside_a_call_reaches_the_logger_only() {
 /// output uncaptured, then a panic inside a call; the child's standard error stays empty.
 #[test]
 fn nothing_reaches_standard_error_on_any_error_path() {
-    const ERROR_PATHS: [&str; 17] = [
+    const ERROR_PATHS: [&str; 18] = [
         "calls::any_call_sequence_is_answered_within_the_rules",
+        "calls::any_call_sequence_to_the_ship_is_answered_within_the_rules",
         "calls3::any_fmi3_call_sequence_to_the_towed_system_is_answered_within_the_rules",
         "calls3::any_fmi3_call_sequence_to_the_ship_is_answered_within_the_rules",
         "calls3::valgrind_fmi3_random_sequence",
