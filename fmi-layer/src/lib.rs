@@ -18,7 +18,8 @@
 //! - [`fmi3`]: the FMI 3.0 calling sequence, the 75 C functions' bodies and their export macro,
 //!   the `modelDescription.xml` writer;
 //! - [`ffi`]: the pointer helpers and [`ffi::guarded`] every C function goes through;
-//! - [`saved_states`]: the FMU states an instance handed out;
+//! - [`saved_states`]: the FMU states an instance handed out; [`state_calls`]: the state
+//!   functions' bodies, the same in both standards;
 //! - [`snapshot`]: the little-endian Writer and bounded Reader every saved state is written
 //!   and read with;
 //! - [`state_format`]: the framing of a serialized FMU state (magic, version, length,
@@ -45,6 +46,7 @@ pub mod quiet_panic;
 pub mod resource;
 pub mod saved_states;
 pub mod snapshot;
+pub mod state_calls;
 pub mod state_format;
 #[cfg(test)]
 pub(crate) mod test_model;

@@ -18,6 +18,7 @@ use crate::ffi::{Guard, c_string, guarded, input_slice, null_argument_message, o
 use crate::logger::LogSink;
 use crate::resource::resource_directory;
 use crate::saved_states::SavedStates;
+use crate::state_calls::{self, StateFunctions};
 use crate::{LogCategory, Standard, Status};
 use crate::{fault_injection, quiet_panic};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
@@ -598,59 +599,59 @@ fn state_slot<'a>(pointer: *mut fmi2FMUstate) -> Option<&'a mut fmi2FMUstate> {
     unsafe { pointer.as_mut() }
 }
 
+/// The FMI 2.0 names of the state functions.
+const STATE_FUNCTIONS: StateFunctions = StateFunctions {
+    get: "fmi2GetFMUstate",
+    set: "fmi2SetFMUstate",
+    free: "fmi2FreeFMUstate",
+    size: "fmi2SerializedFMUstateSize",
+    serialize: "fmi2SerializeFMUstate",
+    deserialize: "fmi2DeSerializeFMUstate",
+    argument: "FMUstate",
+};
+
 pub fn get_fmu_state<M: Fmi2Model>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    let names = &STATE_FUNCTIONS;
     guarded2(
         c,
         Call::GetFmuState,
-        "fmi2GetFMUstate",
+        names.get,
         |comp: &mut Component<M>| {
-            let Some(slot) = state_slot(FMUstate) else {
-                return null_argument(&comp.instance, "fmi2GetFMUstate", "FMUstate");
-            };
-            let state = comp.instance.get_state();
-            *slot = comp.states.store(*slot, state);
-            Status::Ok
+            state_calls::get(
+                &comp.instance,
+                &mut comp.states,
+                names,
+                state_slot(FMUstate),
+            )
         },
     )
 }
 
 pub fn set_fmu_state<M: Fmi2Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    let names = &STATE_FUNCTIONS;
     guarded2(
         c,
         Call::SetFmuState,
-        "fmi2SetFMUstate",
+        names.set,
         |comp: &mut Component<M>| {
-            match comp.states.get(FMUstate) {
-            Some(saved) => comp.instance.set_state(saved),
-            None => comp.instance.error(
-                "fmi2SetFMUstate: FMUstate is null or not a state of this instance (allowed: a state \
-                 from fmi2GetFMUstate or fmi2DeSerializeFMUstate)",
-            ),
-        }
+            state_calls::set(&mut comp.instance, &comp.states, names, FMUstate)
         },
     )
 }
 
 pub fn free_fmu_state<M: Fmi2Model>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    let names = &STATE_FUNCTIONS;
     guarded2(
         c,
         Call::FreeFmuState,
-        "fmi2FreeFMUstate",
+        names.free,
         |comp: &mut Component<M>| {
-            let Some(slot) = state_slot(FMUstate) else {
-                return Status::Ok;
-            };
-            if slot.is_null() {
-                return Status::Ok;
-            }
-            if !comp.states.free(*slot) {
-                return comp.instance.error(
-                    "fmi2FreeFMUstate: *FMUstate is not a state of this instance (allowed: one \
-                 from its fmi2GetFMUstate or fmi2DeSerializeFMUstate, not yet freed)",
-                );
-            }
-            *slot = std::ptr::null_mut();
-            Status::Ok
+            state_calls::free(
+                &comp.instance,
+                &mut comp.states,
+                names,
+                state_slot(FMUstate),
+            )
         },
     )
 }
@@ -660,23 +661,12 @@ pub fn serialized_fmu_state_size<M: Fmi2Model>(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guarded2(
-        c,
-        Call::SerializedFmuStateSize,
-        "fmi2SerializedFMUstateSize",
-        |comp: &mut Component<M>| {
-            let Some(saved) = comp.states.get(FMUstate) else {
-                return comp
-                    .instance
-                    .error("fmi2SerializedFMUstateSize: FMUstate is null or not of this instance");
-            };
-            let Some(out) = output_slice(size, 1) else {
-                return null_argument(&comp.instance, "fmi2SerializedFMUstateSize", "size");
-            };
-            out[0] = M::serialize_state(saved).len();
-            Status::Ok
-        },
-    )
+    let names = &STATE_FUNCTIONS;
+    let call = Call::SerializedFmuStateSize;
+    guarded2(c, call, names.size, |comp: &mut Component<M>| {
+        let out = output_slice(size, 1);
+        state_calls::size(&comp.instance, &comp.states, names, FMUstate, out)
+    })
 }
 
 pub fn serialize_fmu_state<M: Fmi2Model>(
@@ -685,33 +675,15 @@ pub fn serialize_fmu_state<M: Fmi2Model>(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guarded2(
-        c,
-        Call::SerializeFmuState,
-        "fmi2SerializeFMUstate",
-        |comp: &mut Component<M>| {
-            let Some(saved) = comp.states.get(FMUstate) else {
-                return comp
-                    .instance
-                    .error("fmi2SerializeFMUstate: FMUstate is null or not of this instance");
-            };
-            let bytes = M::serialize_state(saved);
-            if size < bytes.len() {
-                return comp.instance.error(&format!(
-                    "fmi2SerializeFMUstate: size = {size} bytes is outside the allowed range [{}, \
-                 inf) (see fmi2SerializedFMUstateSize)",
-                    bytes.len()
-                ));
-            }
-            let Some(out) = output_slice(serializedState, bytes.len()) else {
-                return null_argument(&comp.instance, "fmi2SerializeFMUstate", "serializedState");
-            };
-            for (slot, byte) in out.iter_mut().zip(&bytes) {
-                *slot = *byte as fmi2Byte;
-            }
-            Status::Ok
-        },
-    )
+    let names = &STATE_FUNCTIONS;
+    let call = Call::SerializeFmuState;
+    guarded2(c, call, names.serialize, |comp: &mut Component<M>| {
+        let out = |n| output_slice(serializedState, n);
+        let state = (FMUstate, size);
+        state_calls::serialize(&comp.instance, &comp.states, names, state, out, |b| {
+            b as fmi2Byte
+        })
+    })
 }
 
 pub fn de_serialize_fmu_state<M: Fmi2Model>(
@@ -720,29 +692,20 @@ pub fn de_serialize_fmu_state<M: Fmi2Model>(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded2(
-        c,
-        Call::DeSerializeFmuState,
-        "fmi2DeSerializeFMUstate",
-        |comp: &mut Component<M>| {
-            let Some(bytes) = input_slice(serializedState, size) else {
-                return null_argument(&comp.instance, "fmi2DeSerializeFMUstate", "serializedState");
-            };
-            let Some(slot) = state_slot(FMUstate) else {
-                return null_argument(&comp.instance, "fmi2DeSerializeFMUstate", "FMUstate");
-            };
-            let bytes: Vec<u8> = bytes.iter().map(|b| *b as u8).collect();
-            match comp.instance.deserialize_state(&bytes) {
-                Ok(state) => {
-                    *slot = comp.states.store(*slot, state);
-                    Status::Ok
-                }
-                Err(e) => comp
-                    .instance
-                    .error(&format!("fmi2DeSerializeFMUstate: {e}")),
-            }
-        },
-    )
+    let names = &STATE_FUNCTIONS;
+    let call = Call::DeSerializeFmuState;
+    guarded2(c, call, names.deserialize, |comp: &mut Component<M>| {
+        let bytes: Option<Vec<u8>> =
+            input_slice(serializedState, size).map(|b| b.iter().map(|b| *b as u8).collect());
+        let (instance, states) = (&mut comp.instance, &mut comp.states);
+        state_calls::deserialize(
+            instance,
+            states,
+            names,
+            bytes.as_deref(),
+            state_slot(FMUstate),
+        )
+    })
 }
 
 // ---------------------------------------------------------------------------------------

@@ -25,6 +25,7 @@ use crate::ffi::{Guard, c_string, guarded, input_slice, output_slice, read_strin
 use crate::logger::LogSink;
 use crate::resource::resource_directory;
 use crate::saved_states::SavedStates;
+use crate::state_calls::{self, StateFunctions};
 use crate::{LogCategory, Standard, Status};
 use crate::{fault_injection, quiet_panic};
 use std::ffi::{CString, c_char, c_int, c_void};
@@ -813,54 +814,41 @@ fn state_slot<'a>(pointer: *mut fmi3FMUState) -> Option<&'a mut fmi3FMUState> {
     unsafe { pointer.as_mut() }
 }
 
+/// The FMI 3.0 names of the state functions.
+const STATE_FUNCTIONS: StateFunctions = StateFunctions {
+    get: "fmi3GetFMUState",
+    set: "fmi3SetFMUState",
+    free: "fmi3FreeFMUState",
+    size: "fmi3SerializedFMUStateSize",
+    serialize: "fmi3SerializeFMUState",
+    deserialize: "fmi3DeserializeFMUState",
+    argument: "FMUState",
+};
+
 pub fn fmi3GetFMUState<M: Fmi3Model>(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    guarded3::<M>(instance, Call::GetFmuState, "fmi3GetFMUState", |c| {
-        let Some(slot) = state_slot(FMUState) else {
-            return null_argument(&c.fmu, "fmi3GetFMUState", "FMUState");
-        };
-        let state = c.fmu.get_state();
-        *slot = c.states.store(*slot, state);
-        Status::Ok
+    let names = &STATE_FUNCTIONS;
+    guarded3::<M>(instance, Call::GetFmuState, names.get, |c| {
+        state_calls::get(&c.fmu, &mut c.states, names, state_slot(FMUState))
     })
 }
 
 pub fn fmi3SetFMUState<M: Fmi3Model>(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
-    guarded3::<M>(
-        instance,
-        Call::SetFmuState,
-        "fmi3SetFMUState",
-        |c| match c.states.get(FMUState) {
-            Some(saved) => c.fmu.set_state(saved),
-            None => c.fmu.error(
-                "fmi3SetFMUState: FMUState is null or not a state of this FMU (allowed: a state \
-                 from fmi3GetFMUState or fmi3DeserializeFMUState)",
-            ),
-        },
-    )
+    let names = &STATE_FUNCTIONS;
+    guarded3::<M>(instance, Call::SetFmuState, names.set, |c| {
+        state_calls::set(&mut c.fmu, &c.states, names, FMUState)
+    })
 }
 
 pub fn fmi3FreeFMUState<M: Fmi3Model>(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    guarded3::<M>(instance, Call::FreeFmuState, "fmi3FreeFMUState", |c| {
-        let Some(slot) = state_slot(FMUState) else {
-            return Status::Ok;
-        };
-        if slot.is_null() {
-            return Status::Ok;
-        }
-        if !c.states.free(*slot) {
-            return c.fmu.error(
-                "fmi3FreeFMUState: *FMUState is not a state of this instance (allowed: one from \
-                 its fmi3GetFMUState or fmi3DeserializeFMUState, not yet freed)",
-            );
-        }
-        *slot = std::ptr::null_mut();
-        Status::Ok
+    let names = &STATE_FUNCTIONS;
+    guarded3::<M>(instance, Call::FreeFmuState, names.free, |c| {
+        state_calls::free(&c.fmu, &mut c.states, names, state_slot(FMUState))
     })
 }
 
@@ -869,23 +857,10 @@ pub fn fmi3SerializedFMUStateSize<M: Fmi3Model>(
     FMUState: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    guarded3::<M>(
-        instance,
-        Call::SerializedFmuStateSize,
-        "fmi3SerializedFMUStateSize",
-        |c| {
-            let Some(saved) = c.states.get(FMUState) else {
-                return c
-                    .fmu
-                    .error("fmi3SerializedFMUStateSize: FMUState is null or not of this instance");
-            };
-            let Some(out) = output_slice(size, 1) else {
-                return null_argument(&c.fmu, "fmi3SerializedFMUStateSize", "size");
-            };
-            out[0] = M::serialize_state(saved).len();
-            Status::Ok
-        },
-    )
+    let names = &STATE_FUNCTIONS;
+    guarded3::<M>(instance, Call::SerializedFmuStateSize, names.size, |c| {
+        state_calls::size(&c.fmu, &c.states, names, FMUState, output_slice(size, 1))
+    })
 }
 
 pub fn fmi3SerializeFMUState<M: Fmi3Model>(
@@ -894,31 +869,11 @@ pub fn fmi3SerializeFMUState<M: Fmi3Model>(
     serializedState: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    guarded3::<M>(
-        instance,
-        Call::SerializeFmuState,
-        "fmi3SerializeFMUState",
-        |c| {
-            let Some(saved) = c.states.get(FMUState) else {
-                return c
-                    .fmu
-                    .error("fmi3SerializeFMUState: FMUState is null or not of this instance");
-            };
-            let bytes = M::serialize_state(saved);
-            if size < bytes.len() {
-                return c.fmu.error(&format!(
-                    "fmi3SerializeFMUState: size = {size} bytes is outside the allowed range \
-                     [{}, inf) (see fmi3SerializedFMUStateSize)",
-                    bytes.len()
-                ));
-            }
-            let Some(out) = output_slice(serializedState, bytes.len()) else {
-                return null_argument(&c.fmu, "fmi3SerializeFMUState", "serializedState");
-            };
-            out.copy_from_slice(&bytes);
-            Status::Ok
-        },
-    )
+    let names = &STATE_FUNCTIONS;
+    guarded3::<M>(instance, Call::SerializeFmuState, names.serialize, |c| {
+        let out = |n| output_slice(serializedState, n);
+        state_calls::serialize(&c.fmu, &c.states, names, (FMUState, size), out, |b| b)
+    })
 }
 
 pub fn fmi3DeserializeFMUState<M: Fmi3Model>(
@@ -927,24 +882,20 @@ pub fn fmi3DeserializeFMUState<M: Fmi3Model>(
     size: usize,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
+    let names = &STATE_FUNCTIONS;
     guarded3::<M>(
         instance,
         Call::DeserializeFmuState,
-        "fmi3DeserializeFMUState",
+        names.deserialize,
         |c| {
-            let Some(bytes) = input_slice(serializedState, size) else {
-                return null_argument(&c.fmu, "fmi3DeserializeFMUState", "serializedState");
-            };
-            let Some(slot) = state_slot(FMUState) else {
-                return null_argument(&c.fmu, "fmi3DeserializeFMUState", "FMUState");
-            };
-            match c.fmu.deserialize_state(bytes) {
-                Ok(state) => {
-                    *slot = c.states.store(*slot, state);
-                    Status::Ok
-                }
-                Err(e) => c.fmu.error(&format!("fmi3DeserializeFMUState: {e}")),
-            }
+            let bytes = input_slice(serializedState, size);
+            state_calls::deserialize(
+                &mut c.fmu,
+                &mut c.states,
+                names,
+                bytes,
+                state_slot(FMUState),
+            )
         },
     )
 }
