@@ -125,7 +125,7 @@ def test_modes_agree_in_the_steady_part_of_the_turn(turns):
     dynamic = math.degrees(turns[MODE_DYNAMIC]["after"])
     fast = math.degrees(turns[MODE_FAST]["after"])
     # The time-domain model settles on its own (slightly elastic) lines' steady solution
-    # (src/fmi/instance.rs: within 0.5 deg of accurate mode); fast mode's paper form is within
+    # (src/simulation/tests.rs: within 0.5 deg of accurate mode); fast mode's paper form is within
     # 0.67 deg of the solver on the validation grid (README, Modes).
     assert dynamic == pytest.approx(accurate, abs=0.5)
     assert fast == pytest.approx(accurate, abs=0.9)
