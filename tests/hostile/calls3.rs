@@ -412,3 +412,52 @@ fn valgrind_fmi3_random_sequence() {
     }
     run::<ShipModel>(Vec::new(), sequence());
 }
+
+/// The serialized bytes of a state of `M` a few steps in, through the FMI 3.0 functions.
+fn serialized_state<M: Model>(integers: &[(u32, i32)]) -> Vec<u8> {
+    let mut driver = Driver::<M>::started(integers);
+    for _ in 0..3 {
+        assert!(driver.call(&Call::DoStep(0.2)) <= WARNING);
+    }
+    assert_eq!(driver.call(&Call::GetState), OK);
+    let (c, state) = (driver.instance, driver.states[0]);
+    let mut size = 0usize;
+    assert_eq!(
+        fmi3SerializedFMUStateSize::<Fmu<M>>(c, state, &mut size),
+        OK
+    );
+    let mut bytes = vec![0u8; size];
+    assert_eq!(
+        fmi3SerializeFMUState::<Fmu<M>>(c, state, bytes.as_mut_ptr(), size),
+        OK
+    );
+    bytes
+}
+
+/// The status of `bytes` read back by an instance of `M` started with `integers` set.
+fn deserialized<M: Model>(integers: &[(u32, i32)], bytes: &[u8]) -> fmi3Status {
+    let driver = Driver::<M>::started(integers);
+    let mut state: fmi3FMUState = null_mut();
+    let c = driver.instance;
+    fmi3DeserializeFMUState::<Fmu<M>>(c, bytes.as_ptr(), bytes.len(), &mut state)
+}
+
+/// A state of the other model, one of another mode and one cut short: the first and the last
+/// are refused, the other mode's state is the towed system's own and is taken (it carries its
+/// mode); none crashes or hangs.
+#[test]
+fn a_state_of_the_other_model_or_cut_short_is_refused_and_one_of_another_mode_is_taken() {
+    let (fast, dynamic) = (towed_mode(1), towed_mode(3));
+    let towed = serialized_state::<TowedModel>(&dynamic);
+    let ship = serialized_state::<ShipModel>(&[]);
+    assert_eq!(deserialized::<TowedModel>(&fast, &ship), ERROR);
+    assert_eq!(deserialized::<ShipModel>(&[], &towed), ERROR);
+    assert_eq!(deserialized::<TowedModel>(&fast, &towed), OK);
+    for cut in [0, 20, towed.len() / 2, towed.len() - 1] {
+        assert_eq!(
+            deserialized::<TowedModel>(&fast, &towed[..cut]),
+            ERROR,
+            "{cut} bytes"
+        );
+    }
+}
