@@ -485,15 +485,6 @@ const fn discrete_output(
     }
 }
 
-/// The lines whose shape the FMI 3.0 FMU gives as array outputs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ShapeLine {
-    /// The faired cable, from the ship's tow point to the body.
-    Cable,
-    /// The trailing chain (tether, array, drogue as one line), from the body's tail aft.
-    Trailing,
-}
-
 /// A line's shape as an FMI 3.0 array output, sized by a structural parameter.
 pub type ShapeVariables = fmi_layer::variables::ArrayOutput<VarId>;
 
@@ -501,8 +492,8 @@ pub type ShapeVariables = fmi_layer::variables::ArrayOutput<VarId>;
 /// parameter can make the FMU allocate: 10000 x 3 f64 = 240 kB per line).
 pub const SHAPE_POINTS_RANGE: (u64, u64) = (2, 10_000);
 
-/// The shape outputs, in modelDescription order after [`VARIABLES`]: the [`ShapeLine`]s in
-/// order. Each depends in initialization mode on what the body's position does.
+/// The shape outputs, in modelDescription order after [`VARIABLES`]: the faired cable's, then
+/// the trailing chain's. Each depends in initialization mode on what the body's position does.
 pub const SHAPES: [ShapeVariables; 2] = [
     ShapeVariables {
         points_name: "cable.shapePoints",
@@ -545,34 +536,10 @@ pub const SHAPES: [ShapeVariables; 2] = [
     },
 ];
 
-impl ShapeLine {
-    /// The line whose shape `shape` is.
-    pub fn of(shape: &ShapeVariables) -> ShapeLine {
-        if shape.shape_value_reference == SHAPES[0].shape_value_reference {
-            ShapeLine::Cable
-        } else {
-            ShapeLine::Trailing
-        }
-    }
-}
-
-/// The shape of `line`.
-pub fn shape(line: ShapeLine) -> &'static ShapeVariables {
-    match line {
-        ShapeLine::Cable => &SHAPES[0],
-        ShapeLine::Trailing => &SHAPES[1],
-    }
-}
-
 /// `status` values.
 pub const STATUS_OK: i32 = OutputStatus::Ok.code();
 pub const STATUS_INPUT_OUT_OF_RANGE: i32 = OutputStatus::InputOutOfRange.code();
 pub const STATUS_NOT_CONVERGED: i32 = OutputStatus::NotConverged.code();
-
-/// The variable with value reference `value_reference`, if any.
-pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {
-    fmi_layer::variables::by_value_reference(VARIABLES, value_reference)
-}
 
 /// The variable named `name`, if any.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
@@ -666,9 +633,6 @@ mod tests {
             assert!(refs.insert(s.points_value_reference), "{}", s.points_name);
             assert!(refs.insert(s.shape_value_reference), "{}", s.shape_name);
             assert!(by_name(s.points_name).is_none() && by_name(s.shape_name).is_none());
-        }
-        for line in [ShapeLine::Cable, ShapeLine::Trailing] {
-            assert_eq!(ShapeLine::of(shape(line)), line);
         }
     }
 
