@@ -59,6 +59,16 @@ pub trait Fmu: Sized {
     fn deserialize_state(&mut self, bytes: &[u8]) -> Result<Self::State, String>;
 }
 
+/// What the calling sequence of a standard whose calls are `C` asks of an instance its C
+/// functions drive (each standard's trait requires it with its own calls).
+pub trait CallingSequence<C>: Fmu {
+    /// Checks that `call` (the C function `function`) is allowed now; logs and gives the
+    /// status to return if not.
+    fn check_call(&self, call: C, function: &str) -> Result<(), Status>;
+    /// Moves to the error or fatal state after a call returned `status`.
+    fn after_call(&mut self, status: Status);
+}
+
 impl<M: Model> Fmu for Instance<M> {
     type State = Saved<M>;
 

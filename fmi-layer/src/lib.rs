@@ -17,6 +17,8 @@
 //!   [`fmi2::Fmi2Model`] and the macro that exports them, the `modelDescription.xml` writer;
 //! - [`fmi3`]: the FMI 3.0 calling sequence, the 75 C functions' bodies and their export macro,
 //!   the `modelDescription.xml` writer;
+//! - [`calling_sequence`]: what both standards' calling sequences share (state sets, the
+//!   check of a call);
 //! - [`ffi`]: the pointer helpers and [`ffi::guarded`] every C function goes through;
 //! - [`saved_states`]: the FMU states an instance handed out; [`state_calls`]: the state
 //!   functions' bodies, the same in both standards;
@@ -31,6 +33,7 @@
 //! Nothing here has a C name: this crate exports no symbol, so any number of model cdylibs
 //! can depend on it.
 
+pub mod calling_sequence;
 pub mod digest;
 pub mod fault_injection;
 pub mod ffi;

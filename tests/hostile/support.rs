@@ -6,6 +6,8 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex, mpsc};
 use std::time::{Duration, Instant};
 
+use fmi_layer::fmi2::state_machine::Call;
+use fmi_layer::fmu::CallingSequence;
 use towsim::fmi::Status;
 use towsim::fmi::variables::{Causality, ValueType};
 use towsim::fmi::variables::{MODE_ACCURATE, MODE_DYNAMIC, MODE_FAST, VARIABLES, VarId};
@@ -215,7 +217,7 @@ impl Probe {
         configure(self);
         assert_eq!(self.instance.enter_initialization_mode(), Status::Ok);
         let status = self.instance.exit_initialization_mode();
-        self.instance.after_call(status);
+        CallingSequence::<Call>::after_call(&mut self.instance, status);
         self.check_answer("fmi2ExitInitializationMode", status);
         status
     }
@@ -224,7 +226,7 @@ impl Probe {
     pub fn step(&mut self, h: f64) -> Status {
         let t = self.instance.time();
         let status = self.instance.do_step(t, h);
-        self.instance.after_call(status);
+        CallingSequence::<Call>::after_call(&mut self.instance, status);
         self.check_answer("fmi2DoStep", status);
         status
     }

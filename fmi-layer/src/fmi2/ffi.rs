@@ -14,14 +14,14 @@
 use super::Fmi2Model;
 use super::state_machine::Call;
 use crate::ffi::read_string;
-use crate::ffi::{Guard, c_string, guarded, input_slice, null_argument_message, output_slice};
+use crate::ffi::{Component, Environment, c_string, guarded, input_slice, state_slot};
+use crate::ffi::{null_argument_message, output_slice};
 use crate::logger::LogSink;
+use crate::quiet_panic;
 use crate::resource::resource_directory;
-use crate::saved_states::SavedStates;
 use crate::state_calls::{self, StateFunctions};
 use crate::{LogCategory, Standard, Status};
-use crate::{fault_injection, quiet_panic};
-use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use std::ffi::{CStr, c_char, c_int, c_uint, c_void};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
@@ -69,32 +69,6 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
-/// What an `fmi2Component` points to.
-pub struct Component<M: Fmi2Model> {
-    instance: M,
-    /// Keeps the strings of the last fmi2GetString alive until the next call, as FMI asks.
-    strings: Vec<CString>,
-    /// The FMU states this instance handed out and has not freed (freed with it).
-    states: SavedStates<M::State>,
-}
-
-impl<M: Fmi2Model> Guard for Component<M> {
-    type Call = Call;
-
-    fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
-        self.instance.check_call(call, function)
-    }
-
-    fn log_fatal(&self, message: &str) {
-        self.instance
-            .log(Status::Fatal, LogCategory::StatusFatal, message);
-    }
-
-    fn after_call(&mut self, status: Status) {
-        self.instance.after_call(status);
-    }
-}
-
 /// [`guarded`] for an FMI 2.0 component of model `M`.
 fn guarded2<M: Fmi2Model>(
     c: fmi2Component,
@@ -102,15 +76,8 @@ fn guarded2<M: Fmi2Model>(
     function: &str,
     body: impl FnOnce(&mut Component<M>) -> Status,
 ) -> fmi2Status {
-    guarded(c, call, function, body) as fmi2Status
+    guarded::<M, Call>(c, call, function, body) as fmi2Status
 }
-
-/// The importer's environment pointer, carried into the logger closure.
-struct Environment(fmi2ComponentEnvironment);
-
-// SAFETY: the pointer is never dereferenced by the FMU; it is only handed back to the
-// importer's logger, which FMI requires to accept it from whichever thread drives the instance.
-unsafe impl Send for Environment {}
 
 /// Calls the importer's `logger` with the `"%s"` format and `message` as its argument.
 fn call_logger(
@@ -164,23 +131,9 @@ pub fn set_debug_logging<M: Fmi2Model>(
         Call::SetDebugLogging,
         "fmi2SetDebugLogging",
         |comp: &mut Component<M>| {
-            let Some(pointers) = input_slice(categories, nCategories) else {
-                return null_argument(&comp.instance, "fmi2SetDebugLogging", "categories");
-            };
-            let mut names = Vec::with_capacity(pointers.len());
-            for p in pointers {
-                match read_string(*p) {
-                    Some(name) => names.push(name),
-                    None => {
-                        return comp.instance.error(
-                            "fmi2SetDebugLogging: a category is null or not UTF-8 (allowed: the \
-                         LogCategories of modelDescription.xml)",
-                        );
-                    }
-                }
-            }
-            comp.instance
-                .set_debug_logging(loggingOn != FMI2_FALSE, &names)
+            let on = loggingOn != FMI2_FALSE;
+            let function = "fmi2SetDebugLogging";
+            crate::ffi::set_debug_logging(&mut comp.instance, function, on, categories, nCategories)
         },
     )
 }
@@ -294,29 +247,13 @@ pub fn instantiate<M: Fmi2Model>(
             logger,
             loggingOn == FMI2_TRUE,
         );
-        let component = Box::new(Component::<M> {
-            instance,
-            strings: Vec::new(),
-            states: SavedStates::default(),
-        });
-        Box::into_raw(component) as fmi2Component
+        Component::into_pointer(instance)
     });
     result.unwrap_or(std::ptr::null_mut())
 }
 
 pub fn free_instance<M: Fmi2Model>(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    // SAFETY: a non-null component is a Box<Component<M>> from fmi2Instantiate that the
-    // importer hands back once, here, and never uses again. Dropping it frees the FMU states
-    // it still holds (unless the test-only fault forgets them, for the leak check).
-    let mut component = unsafe { Box::from_raw(c as *mut Component<M>) };
-    if fault_injection::injected(fault_injection::KEEP_STATES_AT_FREE_INSTANCE) {
-        std::mem::forget(std::mem::take(&mut component.states));
-    }
-    // A panic in a destructor must not cross the C boundary.
-    let _ = quiet_panic::catch(move || drop(component));
+    crate::ffi::free_instance::<M>(c)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -591,13 +528,6 @@ pub fn set_string<M: Fmi2Model>(
 
 // ---------------------------------------------------------------------------------------
 // FMU state
-
-/// The `fmi2FMUstate*` out-parameter as a reference.
-fn state_slot<'a>(pointer: *mut fmi2FMUstate) -> Option<&'a mut fmi2FMUstate> {
-    // SAFETY: FMI requires a non-null out-parameter to point to an fmi2FMUstate the importer
-    // owns, valid for the call.
-    unsafe { pointer.as_mut() }
-}
 
 /// The FMI 2.0 names of the state functions.
 const STATE_FUNCTIONS: StateFunctions = StateFunctions {

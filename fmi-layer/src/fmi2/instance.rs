@@ -3,15 +3,21 @@
 use super::Fmi2Model;
 use super::state_machine::{Call, check_call};
 use crate::Status;
+use crate::fmu::CallingSequence;
 use crate::instance::{Instance, Standard};
-use crate::model::Model;
+use crate::model::{FromValue, Model};
 use crate::variables::{Value, ValueType};
 
 impl<M: Model> Instance<M> {
-    /// The value of `value_reference`, of `value_type`.
-    fn get_typed(&mut self, value_reference: u32, value_type: ValueType) -> Result<Value, Status> {
+    /// The value of `value_reference`, of `value_type`, as the Rust type `T` of that type.
+    fn get_typed<T: FromValue>(
+        &mut self,
+        value_reference: u32,
+        value_type: ValueType,
+    ) -> Result<T, Status> {
         let variable = self.variable(value_reference, value_type)?;
-        self.get(variable)
+        let value = self.get(variable)?;
+        T::from_value(value, variable.name).map_err(|e| self.error(&format!("internal: {e}")))
     }
 
     /// Sets `value_reference`, of `value_type`.
@@ -23,17 +29,19 @@ impl<M: Model> Instance<M> {
     }
 }
 
-impl<M: Model> Fmi2Model for Instance<M> {
-    fn guid() -> &'static str {
-        M::instantiation_token(Standard::Fmi2)
-    }
-
+impl<M: Model> CallingSequence<Call> for Instance<M> {
     fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
         check_call(self.machine(), self.logger(), call, function)
     }
 
     fn after_call(&mut self, status: Status) {
         self.set_machine(self.machine().after(status));
+    }
+}
+
+impl<M: Model> Fmi2Model for Instance<M> {
+    fn guid() -> &'static str {
+        M::instantiation_token(Standard::Fmi2)
     }
 
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
@@ -45,31 +53,19 @@ impl<M: Model> Fmi2Model for Instance<M> {
     }
 
     fn get_real(&mut self, value_reference: u32) -> Result<f64, Status> {
-        match self.get_typed(value_reference, ValueType::Real)? {
-            Value::Real(x) => Ok(x),
-            _ => Err(self.error("internal: a Real variable without a Real value")),
-        }
+        self.get_typed(value_reference, ValueType::Real)
     }
 
     fn get_integer(&mut self, value_reference: u32) -> Result<i32, Status> {
-        match self.get_typed(value_reference, ValueType::Integer)? {
-            Value::Integer(i) => Ok(i),
-            _ => Err(self.error("internal: an Integer variable without an Integer value")),
-        }
+        self.get_typed(value_reference, ValueType::Integer)
     }
 
     fn get_boolean(&mut self, value_reference: u32) -> Result<bool, Status> {
-        match self.get_typed(value_reference, ValueType::Boolean)? {
-            Value::Boolean(b) => Ok(b),
-            _ => Err(self.error("internal: a Boolean variable without a Boolean value")),
-        }
+        self.get_typed(value_reference, ValueType::Boolean)
     }
 
     fn get_string(&mut self, value_reference: u32) -> Result<String, Status> {
-        match self.get_typed(value_reference, ValueType::String)? {
-            Value::String(s) => Ok(s),
-            _ => Err(self.error("internal: a String variable without a String value")),
-        }
+        self.get_typed(value_reference, ValueType::String)
     }
 
     fn set_real(&mut self, value_reference: u32, value: f64) -> Status {

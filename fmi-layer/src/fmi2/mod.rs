@@ -15,14 +15,9 @@ use state_machine::Call;
 /// One FMU instance of a model, in safe Rust, as the FMI 2.0 C functions drive it: every
 /// method is one C function's meaning after the pointers are checked and the C data read.
 /// Values cross by value reference.
-pub trait Fmi2Model: crate::fmu::Fmu {
+pub trait Fmi2Model: crate::fmu::CallingSequence<Call> {
     /// The guid of the model's modelDescription.xml, which fmi2Instantiate checks.
     fn guid() -> &'static str;
-
-    /// Checks that `call` is allowed now; logs and gives the status to return if not.
-    fn check_call(&self, call: Call, function: &str) -> Result<(), Status>;
-    /// Moves to the error or fatal state after a call returned `status`.
-    fn after_call(&mut self, status: Status);
 
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status;
     fn enter_initialization_mode(&mut self) -> Status;

@@ -5,9 +5,11 @@
 //! the states stepInProgress and stepCanceled are never entered and are left out; stepFailed
 //! is kept for the table's sake and entered by nothing yet.
 
+use crate::calling_sequence::{self, SequenceState, States};
 use crate::logger::Logger;
+use crate::states;
 use crate::variables::{Causality, Initial, Variability, Variable};
-use crate::{LogCategory, Status};
+use crate::{Standard, Status};
 
 /// The instance's place in the calling sequence.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -41,10 +43,6 @@ impl MachineState {
     /// The inverse of [`MachineState::code`].
     pub fn from_code(code: u8) -> Option<MachineState> {
         Self::ALL.get(code as usize).copied()
-    }
-
-    fn bit(self) -> u8 {
-        1 << (self as u8)
     }
 
     /// The state after a call returned `status`: error after fmi2Error, fatal after fmi2Fatal;
@@ -100,48 +98,46 @@ pub enum Call {
 
 use MachineState as S;
 
-const fn set(states: &[MachineState]) -> u8 {
-    let mut bits = 0;
-    let mut i = 0;
-    while i < states.len() {
-        bits |= 1 << (states[i] as u8);
-        i += 1;
+impl SequenceState for MachineState {
+    const FATAL: MachineState = MachineState::Fatal;
+
+    fn bit(self) -> States {
+        states![self]
     }
-    bits
 }
 
-const ANY: u8 = set(&MachineState::ALL);
 /// Every state but fatal.
-const NOT_FATAL: u8 = set(&[
+const NOT_FATAL: States = states![
     S::Instantiated,
     S::InitializationMode,
     S::StepComplete,
     S::StepFailed,
     S::Terminated,
     S::Error,
-]);
-const AFTER_INSTANTIATED: u8 = set(&[
+];
+const ANY: States = NOT_FATAL | states![S::Fatal];
+const AFTER_INSTANTIATED: States = states![
     S::InitializationMode,
     S::StepComplete,
     S::StepFailed,
     S::Terminated,
     S::Error,
-]);
-const SETTABLE: u8 = set(&[S::Instantiated, S::InitializationMode, S::StepComplete]);
+];
+const SETTABLE: States = states![S::Instantiated, S::InitializationMode, S::StepComplete];
 
 /// The allowed states of each call (FMI 2.0.4, Co-Simulation state table).
 ///
 /// One deliberate extension: fmi2FreeInstance is allowed in fatal too, so that an importer can
 /// release the memory; a caught panic leaves the instance's memory intact.
-const ALLOWED: &[(Call, u8)] = &[
+const ALLOWED: &[(Call, States)] = &[
     (Call::GetTypesPlatform, ANY),
     (Call::GetVersion, ANY),
     (Call::SetDebugLogging, NOT_FATAL),
     (Call::FreeInstance, ANY),
-    (Call::SetupExperiment, set(&[S::Instantiated])),
-    (Call::EnterInitializationMode, set(&[S::Instantiated])),
-    (Call::ExitInitializationMode, set(&[S::InitializationMode])),
-    (Call::Terminate, set(&[S::StepComplete, S::StepFailed])),
+    (Call::SetupExperiment, states![S::Instantiated]),
+    (Call::EnterInitializationMode, states![S::Instantiated]),
+    (Call::ExitInitializationMode, states![S::InitializationMode]),
+    (Call::Terminate, states![S::StepComplete, S::StepFailed]),
     (Call::Reset, NOT_FATAL),
     (Call::GetReal, AFTER_INSTANTIATED),
     (Call::GetInteger, AFTER_INSTANTIATED),
@@ -161,39 +157,36 @@ const ALLOWED: &[(Call, u8)] = &[
     (Call::SetRealInputDerivatives, SETTABLE),
     (
         Call::GetRealOutputDerivatives,
-        set(&[S::StepComplete, S::StepFailed, S::Terminated, S::Error]),
+        states![S::StepComplete, S::StepFailed, S::Terminated, S::Error],
     ),
-    (Call::DoStep, set(&[S::StepComplete])),
+    (Call::DoStep, states![S::StepComplete]),
     // Only in stepInProgress, which a synchronous doStep never enters.
     (Call::CancelStep, 0),
     (
         Call::GetStatus,
-        set(&[S::StepComplete, S::StepFailed, S::Terminated]),
+        states![S::StepComplete, S::StepFailed, S::Terminated],
     ),
     (
         Call::GetRealStatus,
-        set(&[S::StepComplete, S::StepFailed, S::Terminated]),
+        states![S::StepComplete, S::StepFailed, S::Terminated],
     ),
     (
         Call::GetIntegerStatus,
-        set(&[S::StepComplete, S::StepFailed, S::Terminated]),
+        states![S::StepComplete, S::StepFailed, S::Terminated],
     ),
     (
         Call::GetBooleanStatus,
-        set(&[S::StepComplete, S::StepFailed, S::Terminated]),
+        states![S::StepComplete, S::StepFailed, S::Terminated],
     ),
     (
         Call::GetStringStatus,
-        set(&[S::StepComplete, S::StepFailed, S::Terminated]),
+        states![S::StepComplete, S::StepFailed, S::Terminated],
     ),
 ];
 
 /// Whether `call` may be made in `state`.
 pub fn is_allowed(call: Call, state: MachineState) -> bool {
-    ALLOWED
-        .iter()
-        .find(|(c, _)| *c == call)
-        .is_some_and(|(_, states)| states & state.bit() != 0)
+    calling_sequence::allowed(ALLOWED, call, state)
 }
 
 /// Whether `variable` may be set in `state` (FMI 2.0.4 Sec. 4.2.4, the fmi2SetXXX rows):
@@ -222,22 +215,7 @@ pub fn check_call(
     call: Call,
     function: &str,
 ) -> Result<(), Status> {
-    if is_allowed(call, machine) {
-        Ok(())
-    } else if machine == MachineState::Fatal {
-        // fmi2Fatal sticks (FMI 2.0.4 Sec. 2.1.3): only fmi2FreeInstance is left.
-        logger.log(
-            Status::Fatal,
-            LogCategory::StatusFatal,
-            &format!(
-                "{function}: the instance returned fmi2Fatal before and cannot continue \
-                 (allowed: fmi2FreeInstance)"
-            ),
-        );
-        Err(Status::Fatal)
-    } else {
-        Err(logger.error(&format!("{function} is not allowed in state {machine:?}")))
-    }
+    calling_sequence::check_call(ALLOWED, Standard::Fmi2, logger, machine, call, function)
 }
 
 /// Whether `variable` may be set in `machine`; the message saying why not otherwise.
@@ -335,14 +313,7 @@ mod tests {
         ];
         // 33 plus fmi2Instantiate = the 34 functions of FMI 2.0 CS.
         assert_eq!(calls.len() + 1, 34);
-        for call in calls {
-            assert_eq!(
-                ALLOWED.iter().filter(|(c, _)| *c == call).count(),
-                1,
-                "{call:?}"
-            );
-        }
-        assert_eq!(ALLOWED.len(), calls.len());
+        crate::calling_sequence::assert_one_row_each(ALLOWED, &calls);
     }
 
     #[test]

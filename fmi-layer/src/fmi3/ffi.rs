@@ -21,14 +21,14 @@
 
 use super::Fmi3Model;
 use super::state_machine::Call;
-use crate::ffi::{Guard, c_string, guarded, input_slice, output_slice, read_string};
+use crate::ffi::{Component, Environment, c_string, guarded, input_slice, output_slice};
+use crate::ffi::{read_string, state_slot};
 use crate::logger::LogSink;
+use crate::quiet_panic;
 use crate::resource::resource_directory;
-use crate::saved_states::SavedStates;
 use crate::state_calls::{self, StateFunctions};
 use crate::{LogCategory, Standard, Status};
-use crate::{fault_injection, quiet_panic};
-use std::ffi::{CString, c_char, c_int, c_void};
+use std::ffi::{c_char, c_int, c_void};
 use std::path::PathBuf;
 
 pub type fmi3Instance = *mut c_void;
@@ -71,22 +71,6 @@ pub type fmi3LogMessageCallback =
 /// carried as pointers.
 pub type fmi3CallbackNeverCalled = *const c_void;
 
-/// What an `fmi3Instance` points to.
-pub struct Component<M: Fmi3Model> {
-    fmu: M,
-    /// Keeps the strings of the last fmi3GetString alive until the next call, as FMI asks.
-    strings: Vec<CString>,
-    /// The FMU states this instance handed out and has not freed (freed with it).
-    states: SavedStates<M::State>,
-}
-
-/// The importer's environment pointer, carried into the logger closure.
-struct Environment(fmi3InstanceEnvironment);
-
-// SAFETY: the pointer is never dereferenced by the FMU; it is only handed back to the
-// importer's logger, which FMI requires to accept it from whichever thread drives the instance.
-unsafe impl Send for Environment {}
-
 /// Calls the importer's `logger`.
 fn call_logger(
     logger: fmi3LogMessageCallback,
@@ -109,23 +93,6 @@ fn call_logger(
     };
 }
 
-impl<M: Fmi3Model> Guard for Component<M> {
-    type Call = Call;
-
-    fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
-        self.fmu.check_call(call, function)
-    }
-
-    fn log_fatal(&self, message: &str) {
-        self.fmu
-            .log(Status::Fatal, LogCategory::StatusFatal, message);
-    }
-
-    fn after_call(&mut self, status: Status) {
-        self.fmu.after_call(status);
-    }
-}
-
 /// Runs `body` for the instance `c` through the layer's [`guarded`] (null check,
 /// calling-sequence check, panic catching, the move to the error or fatal state).
 fn guarded3<M: Fmi3Model>(
@@ -135,7 +102,7 @@ fn guarded3<M: Fmi3Model>(
     body: impl FnOnce(&mut Component<M>) -> Status,
 ) -> fmi3Status {
     // FMI 3.0 has no fmi3Pending.
-    guarded(c, call, function, body).min(Status::Fatal) as fmi3Status
+    guarded::<M, Call>(c, call, function, body).min(Status::Fatal) as fmi3Status
 }
 
 fn null_argument<M: Fmi3Model>(fmu: &M, function: &str, argument: &str) -> Status {
@@ -159,23 +126,10 @@ pub fn fmi3SetDebugLogging<M: Fmi3Model>(
         instance,
         Call::SetDebugLogging,
         "fmi3SetDebugLogging",
-        |c| {
-            let Some(pointers) = input_slice(categories, nCategories) else {
-                return null_argument(&c.fmu, "fmi3SetDebugLogging", "categories");
-            };
-            let mut names = Vec::with_capacity(pointers.len());
-            for p in pointers {
-                match read_string(*p) {
-                    Some(name) => names.push(name),
-                    None => {
-                        return c.fmu.error(
-                            "fmi3SetDebugLogging: a category is null or not UTF-8 (allowed: the \
-                         LogCategories of modelDescription.xml)",
-                        );
-                    }
-                }
-            }
-            c.fmu.set_debug_logging(loggingOn != FMI3_FALSE, &names)
+        |c: &mut Component<M>| {
+            let on = loggingOn != FMI3_FALSE;
+            let function = "fmi3SetDebugLogging";
+            crate::ffi::set_debug_logging(&mut c.instance, function, on, categories, nCategories)
         },
     )
 }
@@ -332,36 +286,20 @@ pub fn fmi3InstantiateCoSimulation<M: Fmi3Model>(
                 call_logger(logger, environment.0, status, category, message)
             }) as LogSink
         });
-        let fmu = M::instantiate(
+        let instance = M::instantiate(
             Standard::Fmi3,
             name,
             resource_dir,
             logger,
             loggingOn != FMI3_FALSE,
         );
-        let component = Box::new(Component {
-            fmu,
-            strings: Vec::new(),
-            states: SavedStates::default(),
-        });
-        Box::into_raw(component) as fmi3Instance
+        Component::into_pointer(instance)
     });
     result.unwrap_or(std::ptr::null_mut())
 }
 
 pub fn fmi3FreeInstance<M: Fmi3Model>(instance: fmi3Instance) {
-    if instance.is_null() {
-        return;
-    }
-    // SAFETY: a non-null instance is a Box<Component> from fmi3InstantiateCoSimulation that
-    // the importer hands back once, here, and never uses again. Dropping it frees the FMU
-    // states it still holds.
-    let mut component = unsafe { Box::from_raw(instance as *mut Component<M>) };
-    if fault_injection::injected(fault_injection::KEEP_STATES_AT_FREE_INSTANCE) {
-        std::mem::forget(std::mem::take(&mut component.states));
-    }
-    // A panic in a destructor must not cross the C boundary.
-    let _ = quiet_panic::catch(move || drop(component));
+    crate::ffi::free_instance::<M>(instance)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -372,7 +310,7 @@ pub fn fmi3EnterConfigurationMode<M: Fmi3Model>(instance: fmi3Instance) -> fmi3S
         instance,
         Call::EnterConfigurationMode,
         "fmi3EnterConfigurationMode",
-        |c| c.fmu.enter_configuration_mode(),
+        |c| c.instance.enter_configuration_mode(),
     )
 }
 
@@ -381,7 +319,7 @@ pub fn fmi3ExitConfigurationMode<M: Fmi3Model>(instance: fmi3Instance) -> fmi3St
         instance,
         Call::ExitConfigurationMode,
         "fmi3ExitConfigurationMode",
-        |c| c.fmu.exit_configuration_mode(),
+        |c| c.instance.exit_configuration_mode(),
     )
 }
 
@@ -399,7 +337,7 @@ pub fn fmi3EnterInitializationMode<M: Fmi3Model>(
         "fmi3EnterInitializationMode",
         |c| {
             let stop = (stopTimeDefined != FMI3_FALSE).then_some(stopTime);
-            c.fmu.enter_initialization_mode(startTime, stop)
+            c.instance.enter_initialization_mode(startTime, stop)
         },
     )
 }
@@ -409,18 +347,18 @@ pub fn fmi3ExitInitializationMode<M: Fmi3Model>(instance: fmi3Instance) -> fmi3S
         instance,
         Call::ExitInitializationMode,
         "fmi3ExitInitializationMode",
-        |c| c.fmu.exit_initialization_mode(),
+        |c| c.instance.exit_initialization_mode(),
     )
 }
 
 pub fn fmi3Terminate<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status {
     guarded3::<M>(instance, Call::Terminate, "fmi3Terminate", |c| {
-        c.fmu.terminate()
+        c.instance.terminate()
     })
 }
 
 pub fn fmi3Reset<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status {
-    guarded3::<M>(instance, Call::Reset, "fmi3Reset", |c| c.fmu.reset())
+    guarded3::<M>(instance, Call::Reset, "fmi3Reset", |c| c.instance.reset())
 }
 
 // ---------------------------------------------------------------------------------------
@@ -436,10 +374,10 @@ fn get_arrays<'a, M: Fmi3Model, T>(
     nValues: usize,
 ) -> Result<(&'a [u32], &'a mut [T]), Status> {
     let Some(references) = input_slice(valueReferences, nValueReferences) else {
-        return Err(null_argument(&c.fmu, function, "valueReferences"));
+        return Err(null_argument(&c.instance, function, "valueReferences"));
     };
     let Some(out) = output_slice(values, nValues) else {
-        return Err(null_argument(&c.fmu, function, "values"));
+        return Err(null_argument(&c.instance, function, "values"));
     };
     Ok((references, out))
 }
@@ -454,10 +392,10 @@ fn set_arrays<'a, M: Fmi3Model, T>(
     nValues: usize,
 ) -> Result<(&'a [u32], &'a [T]), Status> {
     let Some(references) = input_slice(valueReferences, nValueReferences) else {
-        return Err(null_argument(&c.fmu, function, "valueReferences"));
+        return Err(null_argument(&c.instance, function, "valueReferences"));
     };
     let Some(input) = input_slice(values, nValues) else {
-        return Err(null_argument(&c.fmu, function, "values"));
+        return Err(null_argument(&c.instance, function, "values"));
     };
     Ok((references, input))
 }
@@ -477,7 +415,7 @@ pub fn fmi3GetFloat64<M: Fmi3Model>(
         values,
         nValues,
     ) {
-        Ok((references, out)) => c.fmu.get_float64(references, out),
+        Ok((references, out)) => c.instance.get_float64(references, out),
         Err(status) => status,
     })
 }
@@ -498,7 +436,7 @@ pub fn fmi3GetInt32<M: Fmi3Model>(
             values,
             nValues,
         ) {
-            Ok((references, out)) => c.fmu.get_int32(references, out),
+            Ok((references, out)) => c.instance.get_int32(references, out),
             Err(status) => status,
         }
     })
@@ -521,7 +459,7 @@ pub fn fmi3GetBoolean<M: Fmi3Model>(
     ) {
         Ok((references, out)) => {
             let mut flags = vec![false; out.len()];
-            let status = c.fmu.get_boolean(references, &mut flags);
+            let status = c.instance.get_boolean(references, &mut flags);
             if status <= Status::Warning {
                 for (slot, flag) in out.iter_mut().zip(flags) {
                     *slot = if flag { FMI3_TRUE } else { FMI3_FALSE };
@@ -551,7 +489,7 @@ pub fn fmi3GetString<M: Fmi3Model>(
         ) {
             Ok((references, out)) => {
                 let mut texts = vec![String::new(); out.len()];
-                let status = c.fmu.get_string(references, &mut texts);
+                let status = c.instance.get_string(references, &mut texts);
                 if status <= Status::Warning {
                     c.strings = texts.iter().map(|t| c_string(t)).collect();
                     // A CString's heap buffer stays put while it lives in `c.strings`.
@@ -581,7 +519,7 @@ pub fn fmi3SetFloat64<M: Fmi3Model>(
         values,
         nValues,
     ) {
-        Ok((references, input)) => c.fmu.set_float64(references, input),
+        Ok((references, input)) => c.instance.set_float64(references, input),
         Err(status) => status,
     })
 }
@@ -602,7 +540,7 @@ pub fn fmi3SetInt32<M: Fmi3Model>(
             values,
             nValues,
         ) {
-            Ok((references, input)) => c.fmu.set_int32(references, input),
+            Ok((references, input)) => c.instance.set_int32(references, input),
             Err(status) => status,
         }
     })
@@ -625,7 +563,7 @@ pub fn fmi3SetBoolean<M: Fmi3Model>(
     ) {
         Ok((references, input)) => {
             let flags: Vec<bool> = input.iter().map(|b| *b != FMI3_FALSE).collect();
-            c.fmu.set_boolean(references, &flags)
+            c.instance.set_boolean(references, &flags)
         }
         Err(status) => status,
     })
@@ -653,14 +591,14 @@ pub fn fmi3SetString<M: Fmi3Model>(
                     match read_string(*p) {
                         Some(text) => texts.push(text),
                         None => {
-                            return c.fmu.error(&format!(
+                            return c.instance.error(&format!(
                                 "fmi3SetString: value {i} is null or not UTF-8 (allowed: a \
                                  UTF-8 string); nothing was set"
                             ));
                         }
                     }
                 }
-                c.fmu.set_string(references, &texts)
+                c.instance.set_string(references, &texts)
             }
             Err(status) => status,
         }
@@ -683,7 +621,7 @@ pub fn fmi3GetUInt64<M: Fmi3Model>(
             values,
             nValues,
         ) {
-            Ok((references, out)) => c.fmu.get_uint64(references, out),
+            Ok((references, out)) => c.instance.get_uint64(references, out),
             Err(status) => status,
         }
     })
@@ -705,7 +643,7 @@ pub fn fmi3SetUInt64<M: Fmi3Model>(
             values,
             nValues,
         ) {
-            Ok((references, input)) => c.fmu.set_uint64(references, input),
+            Ok((references, input)) => c.instance.set_uint64(references, input),
             Err(status) => status,
         }
     })
@@ -727,10 +665,10 @@ macro_rules! no_variables_of_type {
                 stringify!($get),
                 |c| match input_slice(valueReferences, nValueReferences) {
                     Some(references) => {
-                        c.fmu
+                        c.instance
                             .no_variables_of_type(stringify!($get), $name, references)
                     }
-                    None => null_argument(&c.fmu, stringify!($get), "valueReferences"),
+                    None => null_argument(&c.instance, stringify!($get), "valueReferences"),
                 },
             )
         }
@@ -748,10 +686,10 @@ macro_rules! no_variables_of_type {
                 stringify!($set),
                 |c| match input_slice(valueReferences, nValueReferences) {
                     Some(references) => {
-                        c.fmu
+                        c.instance
                             .no_variables_of_type(stringify!($set), $name, references)
                     }
-                    None => null_argument(&c.fmu, stringify!($set), "valueReferences"),
+                    None => null_argument(&c.instance, stringify!($set), "valueReferences"),
                 },
             )
         }
@@ -779,9 +717,9 @@ pub fn fmi3GetBinary<M: Fmi3Model>(
         nValueReferences,
     ) {
         Some(references) => c
-            .fmu
+            .instance
             .no_variables_of_type("fmi3GetBinary", "Binary", references),
-        None => null_argument(&c.fmu, "fmi3GetBinary", "valueReferences"),
+        None => null_argument(&c.instance, "fmi3GetBinary", "valueReferences"),
     })
 }
 
@@ -798,21 +736,14 @@ pub fn fmi3SetBinary<M: Fmi3Model>(
         nValueReferences,
     ) {
         Some(references) => c
-            .fmu
+            .instance
             .no_variables_of_type("fmi3SetBinary", "Binary", references),
-        None => null_argument(&c.fmu, "fmi3SetBinary", "valueReferences"),
+        None => null_argument(&c.instance, "fmi3SetBinary", "valueReferences"),
     })
 }
 
 // ---------------------------------------------------------------------------------------
 // FMU state
-
-/// The `fmi3FMUState*` out-parameter as a reference.
-fn state_slot<'a>(pointer: *mut fmi3FMUState) -> Option<&'a mut fmi3FMUState> {
-    // SAFETY: FMI requires a non-null out-parameter to point to an fmi3FMUState the importer
-    // owns, valid for the call.
-    unsafe { pointer.as_mut() }
-}
 
 /// The FMI 3.0 names of the state functions.
 const STATE_FUNCTIONS: StateFunctions = StateFunctions {
@@ -831,14 +762,14 @@ pub fn fmi3GetFMUState<M: Fmi3Model>(
 ) -> fmi3Status {
     let names = &STATE_FUNCTIONS;
     guarded3::<M>(instance, Call::GetFmuState, names.get, |c| {
-        state_calls::get(&c.fmu, &mut c.states, names, state_slot(FMUState))
+        state_calls::get(&c.instance, &mut c.states, names, state_slot(FMUState))
     })
 }
 
 pub fn fmi3SetFMUState<M: Fmi3Model>(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
     let names = &STATE_FUNCTIONS;
     guarded3::<M>(instance, Call::SetFmuState, names.set, |c| {
-        state_calls::set(&mut c.fmu, &c.states, names, FMUState)
+        state_calls::set(&mut c.instance, &c.states, names, FMUState)
     })
 }
 
@@ -848,7 +779,7 @@ pub fn fmi3FreeFMUState<M: Fmi3Model>(
 ) -> fmi3Status {
     let names = &STATE_FUNCTIONS;
     guarded3::<M>(instance, Call::FreeFmuState, names.free, |c| {
-        state_calls::free(&c.fmu, &mut c.states, names, state_slot(FMUState))
+        state_calls::free(&c.instance, &mut c.states, names, state_slot(FMUState))
     })
 }
 
@@ -859,7 +790,13 @@ pub fn fmi3SerializedFMUStateSize<M: Fmi3Model>(
 ) -> fmi3Status {
     let names = &STATE_FUNCTIONS;
     guarded3::<M>(instance, Call::SerializedFmuStateSize, names.size, |c| {
-        state_calls::size(&c.fmu, &c.states, names, FMUState, output_slice(size, 1))
+        state_calls::size(
+            &c.instance,
+            &c.states,
+            names,
+            FMUState,
+            output_slice(size, 1),
+        )
     })
 }
 
@@ -872,7 +809,7 @@ pub fn fmi3SerializeFMUState<M: Fmi3Model>(
     let names = &STATE_FUNCTIONS;
     guarded3::<M>(instance, Call::SerializeFmuState, names.serialize, |c| {
         let out = |n| output_slice(serializedState, n);
-        state_calls::serialize(&c.fmu, &c.states, names, (FMUState, size), out, |b| b)
+        state_calls::serialize(&c.instance, &c.states, names, (FMUState, size), out, |b| b)
     })
 }
 
@@ -890,7 +827,7 @@ pub fn fmi3DeserializeFMUState<M: Fmi3Model>(
         |c| {
             let bytes = input_slice(serializedState, size);
             state_calls::deserialize(
-                &mut c.fmu,
+                &mut c.instance,
                 &mut c.states,
                 names,
                 bytes,
@@ -915,7 +852,7 @@ pub fn fmi3DoStep<M: Fmi3Model>(
 ) -> fmi3Status {
     guarded3::<M>(instance, Call::DoStep, "fmi3DoStep", |c| {
         let status = c
-            .fmu
+            .instance
             .do_step(currentCommunicationPoint, communicationStepSize);
         // The FMU has no events, never asks to end the simulation and never returns early;
         // the step either reached t + h or left the time where it was. A null out-argument is
@@ -926,7 +863,7 @@ pub fn fmi3DoStep<M: Fmi3Model>(
             }
         }
         if let Some(out) = output_slice(lastSuccessfulTime, 1) {
-            out[0] = c.fmu.time();
+            out[0] = c.instance.time();
         }
         status
     })
@@ -941,7 +878,7 @@ macro_rules! not_provided {
         pub fn $name<M: Fmi3Model>(instance: fmi3Instance, $($argument: $type),*) -> fmi3Status {
             $(let _ = $argument;)*
             guarded3::<M>(instance, Call::NotProvided, stringify!($name), |c| {
-                c.fmu.not_provided(stringify!($name), $why)
+                c.instance.not_provided(stringify!($name), $why)
             })
         }
     };

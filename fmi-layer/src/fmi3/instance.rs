@@ -6,12 +6,12 @@
 
 use super::Fmi3Model;
 use super::model_description::{TIME_VALUE_REFERENCE, type_name};
-use super::state_machine::{Call, Fmi3State, is_allowed};
-use crate::fmu::Fmu;
+use super::state_machine::{Call, Fmi3State, check_call};
+use crate::Status;
+use crate::fmu::CallingSequence;
 use crate::instance::{Instance, Standard};
 use crate::model::Model;
 use crate::variables::{ArrayOutput, Value, ValueType, Variable, by_value_reference};
-use crate::{LogCategory, Status};
 
 /// What a value reference names, for the FMI 3.0 getters and setters.
 #[derive(Clone, Copy)]
@@ -188,28 +188,9 @@ impl<M: Model> Instance<M> {
     }
 }
 
-impl<M: Model> Fmi3Model for Instance<M> {
-    fn instantiation_token() -> &'static str {
-        M::instantiation_token(Standard::Fmi3)
-    }
-
+impl<M: Model> CallingSequence<Call> for Instance<M> {
     fn check_call(&self, call: Call, function: &str) -> Result<(), Status> {
-        let state = self.fmi3_state();
-        if is_allowed(call, state) {
-            Ok(())
-        } else if state == Fmi3State::Fatal {
-            self.log(
-                Status::Fatal,
-                LogCategory::StatusFatal,
-                &format!(
-                    "{function}: the instance returned fmi3Fatal before and cannot continue \
-                     (allowed: fmi3FreeInstance)"
-                ),
-            );
-            Err(Status::Fatal)
-        } else {
-            Err(self.error(&format!("{function} is not allowed in state {state:?}")))
-        }
+        check_call(self.fmi3_state(), self.logger(), call, function)
     }
 
     fn after_call(&mut self, status: Status) {
@@ -217,6 +198,12 @@ impl<M: Model> Fmi3Model for Instance<M> {
         if status >= Status::Error {
             self.set_configuring(false);
         }
+    }
+}
+
+impl<M: Model> Fmi3Model for Instance<M> {
+    fn instantiation_token() -> &'static str {
+        M::instantiation_token(Standard::Fmi3)
     }
 
     fn enter_configuration_mode(&mut self) -> Status {

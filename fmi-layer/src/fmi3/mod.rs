@@ -16,15 +16,10 @@ use state_machine::Call;
 /// One FMU instance as the FMI 3.0 C functions drive it, after the pointers are checked and
 /// the C data read: every getter and setter takes the value references and the values (an
 /// array variable counts each of its elements).
-pub trait Fmi3Model: crate::fmu::Fmu {
+pub trait Fmi3Model: crate::fmu::CallingSequence<Call> {
     /// The instantiation token of the model's modelDescription.xml, which
     /// fmi3InstantiateCoSimulation checks.
     fn instantiation_token() -> &'static str;
-
-    /// Checks that `call` is allowed now; logs and gives the status to return if not.
-    fn check_call(&self, call: Call, function: &str) -> Result<(), Status>;
-    /// Moves to the error or fatal state after a call returned `status`.
-    fn after_call(&mut self, status: Status);
 
     fn enter_configuration_mode(&mut self) -> Status;
     fn exit_configuration_mode(&mut self) -> Status;

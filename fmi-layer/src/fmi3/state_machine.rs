@@ -11,7 +11,11 @@
 //! sequence ([`MachineState`]), and the FMI 3.0 shell only adds whether Configuration Mode is
 //! open (which FMI 2.0 does not have).
 
+use crate::calling_sequence::{self, SequenceState, States};
 use crate::fmi2::state_machine::MachineState;
+use crate::logger::Logger;
+use crate::states;
+use crate::{Standard, Status};
 
 /// An FMI 3.0 instance's place in the calling sequence.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,9 +44,13 @@ impl Fmi3State {
             MachineState::Fatal => Fmi3State::Fatal,
         }
     }
+}
 
-    fn bit(self) -> u8 {
-        1 << (self as u8)
+impl SequenceState for Fmi3State {
+    const FATAL: Fmi3State = Fmi3State::Fatal;
+
+    fn bit(self) -> States {
+        states![self]
     }
 }
 
@@ -77,17 +85,7 @@ pub enum Call {
 
 use Fmi3State as S;
 
-const fn set(states: &[Fmi3State]) -> u8 {
-    let mut bits = 0;
-    let mut i = 0;
-    while i < states.len() {
-        bits |= 1 << (states[i] as u8);
-        i += 1;
-    }
-    bits
-}
-
-const ANY: u8 = set(&[
+const ANY: States = states![
     S::Instantiated,
     S::ConfigurationMode,
     S::InitializationMode,
@@ -95,39 +93,39 @@ const ANY: u8 = set(&[
     S::Terminated,
     S::Error,
     S::Fatal,
-]);
-const NOT_FATAL: u8 = ANY & !set(&[S::Fatal]);
+];
+const NOT_FATAL: States = ANY & !states![S::Fatal];
 /// Every state where the model's values are defined: not before initialization (but the
 /// structural parameters, read in Configuration Mode), not after fatal.
-const READABLE: u8 = set(&[
+const READABLE: States = states![
     S::ConfigurationMode,
     S::InitializationMode,
     S::StepMode,
     S::Terminated,
     S::Error,
-]);
-const SETTABLE: u8 = set(&[
+];
+const SETTABLE: States = states![
     S::Instantiated,
     S::ConfigurationMode,
     S::InitializationMode,
     S::StepMode,
-]);
+];
 /// FMU states are taken and restored outside Configuration Mode (a state holds no structural
 /// parameter).
-const STATE_CALLS: u8 = NOT_FATAL & !set(&[S::ConfigurationMode]);
+const STATE_CALLS: States = NOT_FATAL & !states![S::ConfigurationMode];
 
 /// The allowed states of each call (FMI 3.0, Co-Simulation state machine).
 ///
 /// One deliberate extension, as in FMI 2.0: fmi3FreeInstance is allowed in fatal too, so that
 /// an importer can release the memory.
-const ALLOWED: &[(Call, u8)] = &[
+const ALLOWED: &[(Call, States)] = &[
     (Call::SetDebugLogging, NOT_FATAL),
     (Call::FreeInstance, ANY),
-    (Call::EnterConfigurationMode, set(&[S::Instantiated])),
-    (Call::ExitConfigurationMode, set(&[S::ConfigurationMode])),
-    (Call::EnterInitializationMode, set(&[S::Instantiated])),
-    (Call::ExitInitializationMode, set(&[S::InitializationMode])),
-    (Call::Terminate, set(&[S::StepMode])),
+    (Call::EnterConfigurationMode, states![S::Instantiated]),
+    (Call::ExitConfigurationMode, states![S::ConfigurationMode]),
+    (Call::EnterInitializationMode, states![S::Instantiated]),
+    (Call::ExitInitializationMode, states![S::InitializationMode]),
+    (Call::Terminate, states![S::StepMode]),
     (Call::Reset, NOT_FATAL),
     (Call::Get, READABLE),
     (Call::Set, SETTABLE),
@@ -137,16 +135,24 @@ const ALLOWED: &[(Call, u8)] = &[
     (Call::SerializedFmuStateSize, STATE_CALLS),
     (Call::SerializeFmuState, STATE_CALLS),
     (Call::DeserializeFmuState, STATE_CALLS),
-    (Call::DoStep, set(&[S::StepMode])),
+    (Call::DoStep, states![S::StepMode]),
     (Call::NotProvided, NOT_FATAL),
 ];
 
 /// Whether `call` may be made in `state`.
 pub fn is_allowed(call: Call, state: Fmi3State) -> bool {
-    ALLOWED
-        .iter()
-        .find(|(c, _)| *c == call)
-        .is_some_and(|(_, states)| states & state.bit() != 0)
+    calling_sequence::allowed(ALLOWED, call, state)
+}
+
+/// Checks that `call` (the C function `function`) is allowed in `state`; logs through
+/// `logger` and gives the status to return if not.
+pub fn check_call(
+    state: Fmi3State,
+    logger: &Logger,
+    call: Call,
+    function: &str,
+) -> Result<(), Status> {
+    calling_sequence::check_call(ALLOWED, Standard::Fmi3, logger, state, call, function)
 }
 
 #[cfg(test)]
@@ -175,14 +181,7 @@ mod tests {
             Call::DoStep,
             Call::NotProvided,
         ];
-        for call in calls {
-            assert_eq!(
-                ALLOWED.iter().filter(|(c, _)| *c == call).count(),
-                1,
-                "{call:?}"
-            );
-        }
-        assert_eq!(ALLOWED.len(), calls.len());
+        crate::calling_sequence::assert_one_row_each(ALLOWED, &calls);
     }
 
     #[test]

@@ -3,6 +3,7 @@
 use super::*;
 use crate::fmi2::Fmi2Model;
 use crate::fmi2::state_machine::Call;
+use crate::fmu::CallingSequence;
 use crate::state_format::{CHECKSUM_LEN, HEADER_LEN};
 use crate::test_model::{MOST_INFLOW, Tank, TankId};
 use std::sync::{Arc, Mutex};
@@ -145,16 +146,14 @@ fn reset_returns_to_the_start_values() {
 #[test]
 fn fatal_sticks_until_the_instance_is_freed() {
     let (mut inst, _) = instance();
-    inst.after_call(Status::Fatal);
+    let check = |inst: &Instance<Tank>, call| CallingSequence::<Call>::check_call(inst, call, "f");
+    CallingSequence::<Call>::after_call(&mut inst, Status::Fatal);
     for call in [Call::Reset, Call::DoStep, Call::SetReal, Call::GetFmuState] {
-        assert_eq!(inst.check_call(call, "f"), Err(Status::Fatal), "{call:?}");
-        inst.after_call(Status::Error);
+        assert_eq!(check(&inst, call), Err(Status::Fatal), "{call:?}");
+        CallingSequence::<Call>::after_call(&mut inst, Status::Error);
         assert_eq!(inst.machine(), MachineState::Fatal);
     }
-    assert_eq!(
-        inst.check_call(Call::FreeInstance, "fmi2FreeInstance"),
-        Ok(())
-    );
+    assert_eq!(check(&inst, Call::FreeInstance), Ok(()));
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! The instance every model gets, through FMI 3.0's face, on the layer's test tank.
 
 use super::*;
+use crate::fmu::Fmu;
 use crate::logger::LogSink;
 use crate::test_model::{PROFILE, Tank, TankId};
 use std::sync::{Arc, Mutex};
