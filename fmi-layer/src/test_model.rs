@@ -11,6 +11,7 @@ use crate::model::{Event, EventKind, Failure, Model, Outcome, with_start_values}
 use crate::model_description::Generated;
 use crate::snapshot::{Reader, Writer, finite};
 use crate::state_format::Format;
+use crate::units::{METRES, METRES_PER_SECOND};
 use crate::variables::{
     ArrayOutput, Choice, Start, Value, ValueType, Variability, Variable as Row,
 };
@@ -50,9 +51,9 @@ crate::declare_variables! {
     Leaky: bool = Row::parameter("leaky", 4, ValueType::Boolean, Variability::Tunable,
         Start::Boolean(false), "leaky")
         => get |m| m.leaky, set |m, x| m.leaky = x;
-    Inflow: f64 = Row::input("inflow", 100, "m/s", "m/s", 0.0, "inflow")
+    Inflow: f64 = Row::input("inflow", 100, "m/s", "kn", 0.0, "inflow")
         => get |m| m.inflow, set |m, x| m.inflow = x;
-    Level: f64 = Row::output("level", 200, "m", "m", &[], "level")
+    Level: f64 = Row::output("level", 200, "m", "ft", &[], "level")
         => get |m| m.level;
 }
 
@@ -70,7 +71,16 @@ pub const PROFILE: [ArrayOutput<TankId>; 1] = [ArrayOutput {
     initial_depends_on: &[],
 }];
 
-fn description(_standard: Standard) -> Description3<TankId> {
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logStatusWarning", "warnings"),
+    ("logStatusError", "errors"),
+    ("logStatusFatal", "fatal errors"),
+    ("logEvents", "events"),
+    ("logSolver", "unused"),
+    ("logAll", "everything"),
+];
+
+pub fn description(_standard: Standard) -> Description3<TankId> {
     Description3 {
         base: Description {
             model_identifier: "Tank",
@@ -78,8 +88,8 @@ fn description(_standard: Standard) -> Description3<TankId> {
             version: "0",
             license: "MIT",
             generation_tool: "fmi-layer tests".into(),
-            units: &[],
-            log_categories: &[],
+            units: &[METRES_PER_SECOND, METRES],
+            log_categories: LOG_CATEGORIES,
             default_experiment: (0.0, 1.0, 0.5),
             variables: TANK,
         },

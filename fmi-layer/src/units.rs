@@ -70,32 +70,43 @@ pub const RADIANS_PER_SECOND: Unit = Unit {
     }],
 };
 
-/// Force [N], displayed in kilonewtons (the ship's loads).
-pub const NEWTONS_IN_KILONEWTONS: Unit = Unit {
-    name: "N",
-    kg: 1,
-    m: 1,
-    s: -2,
-    kelvin: 0,
-    rad: 0,
-    display: &[DisplayUnit {
-        name: "kN",
-        factor: 1e-3,
+/// Force [N], displayed in `display`.
+pub const fn newtons(display: &'static [DisplayUnit]) -> Unit {
+    Unit {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        kelvin: 0,
+        rad: 0,
+        display,
+    }
+}
+
+/// Moment [N.m], displayed in `display`.
+pub const fn newton_metres(display: &'static [DisplayUnit]) -> Unit {
+    Unit {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        kelvin: 0,
+        rad: 0,
+        display,
+    }
+}
+
+/// A display unit `factor` times the SI value.
+pub const fn scaled(name: &'static str, factor: f64) -> DisplayUnit {
+    DisplayUnit {
+        name,
+        factor,
         offset: 0.0,
-    }],
-};
+    }
+}
+
+/// Force [N], displayed in kilonewtons (the ship's loads).
+pub const NEWTONS_IN_KILONEWTONS: Unit = newtons(&[scaled("kN", 1e-3)]);
 
 /// Moment [N.m], displayed in kilonewton metres.
-pub const NEWTON_METRES_IN_KILONEWTON_METRES: Unit = Unit {
-    name: "N.m",
-    kg: 1,
-    m: 2,
-    s: -2,
-    kelvin: 0,
-    rad: 0,
-    display: &[DisplayUnit {
-        name: "kN.m",
-        factor: 1e-3,
-        offset: 0.0,
-    }],
-};
+pub const NEWTON_METRES_IN_KILONEWTON_METRES: Unit = newton_metres(&[scaled("kN.m", 1e-3)]);

@@ -1,6 +1,7 @@
 //! The parts of a modelDescription that FMI 2.0 and 3.0 write alike, with quick-xml.
 
-use crate::variables::{Causality, Unit, Variability};
+use crate::fmi2::model_description::Description;
+use crate::variables::{Causality, Initial, Unit, ValueType, Variability, Variable};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 use std::io;
@@ -17,6 +18,71 @@ pub fn finish(w: Writer<Vec<u8>>) -> io::Result<String> {
     let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
     text.push('\n');
     Ok(text)
+}
+
+/// The attributes of `fmiModelDescription` both standards write: `fmiVersion`, the
+/// description's names, and the token that the instantiate function checks under its name in
+/// that standard (`guid`, `instantiationToken`).
+pub fn root_attributes<'a, Id>(
+    fmi_version: &'a str,
+    (token_name, token): (&'a str, &'a str),
+    d: &'a Description<Id>,
+) -> Vec<(&'a str, &'a str)> {
+    vec![
+        ("fmiVersion", fmi_version),
+        ("modelName", d.model_identifier),
+        (token_name, token),
+        ("description", d.description),
+        ("version", d.version),
+        ("license", d.license),
+        ("generationTool", d.generation_tool.as_str()),
+        ("variableNamingConvention", "structured"),
+    ]
+}
+
+/// The attributes a variable's element starts with in both standards: name, valueReference,
+/// description (a choice's lists its codes), causality, variability and initial.
+pub fn variable_attributes<Id>(v: &Variable<Id>) -> Vec<(&'static str, String)> {
+    let description = match v.choice {
+        Some(choice) => choice.description(),
+        None => v.description.to_string(),
+    };
+    let mut attributes = vec![
+        ("name", v.name.to_string()),
+        ("valueReference", v.value_reference.to_string()),
+        ("description", description),
+        ("causality", causality(v.causality).to_string()),
+        ("variability", variability(v.variability).to_string()),
+    ];
+    match v.initial {
+        Some(Initial::Exact) => attributes.push(("initial", "exact".into())),
+        Some(Initial::Calculated) => attributes.push(("initial", "calculated".into())),
+        None => {}
+    }
+    attributes
+}
+
+/// A variable's `min` and `max`, if it has them: an integer's as integers (FMI 2.0 Sec. 2.2.7,
+/// FMI 3.0 Sec. 2.4.7.5).
+pub fn bound_attributes<Id>(v: &Variable<Id>) -> Vec<(&'static str, String)> {
+    let bound = |x: f64| match v.value_type {
+        ValueType::Integer => (x as i32).to_string(),
+        _ => x.to_string(),
+    };
+    [("min", v.min), ("max", v.max)]
+        .into_iter()
+        .filter_map(|(name, x)| Some((name, bound(x?))))
+        .collect()
+}
+
+/// `numbers`, sorted, as an XML list attribute (space-separated).
+pub fn sorted_list<T: Ord + ToString>(mut numbers: Vec<T>) -> String {
+    numbers.sort_unstable();
+    numbers
+        .iter()
+        .map(|n| n.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 pub fn causality(c: Causality) -> &'static str {

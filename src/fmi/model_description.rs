@@ -1,8 +1,8 @@
-//! `modelDescription.xml`, generated from the variable table with quick-xml.
+//! Both `modelDescription.xml` files, generated from the variable table by the generic layer.
 //!
-//! The committed copy is `modelDescription/modelDescription.xml`; the test
-//! `committed_model_description_is_current` fails when it differs from what the code
-//! generates. Regenerate it with
+//! The committed copies are `modelDescription/modelDescription.xml` and
+//! `modelDescription-fmi3.xml`; the test `committed_model_descriptions_are_current` fails when
+//! one differs from what the code generates. Regenerate it with
 //!
 //! ```text
 //! TOWSIM_BLESS=1 cargo test -p towsim --lib model_description
@@ -18,8 +18,9 @@ use fmi_layer::fmi2::model_description::Description;
 use fmi_layer::fmi3::model_description::Description3;
 use fmi_layer::model_description::Generated;
 
-/// Where the committed copy lives, relative to the crate root.
+/// Where the committed copies live, relative to the crate root.
 pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
+pub const FMI3_COMMITTED_PATH: &str = "modelDescription/modelDescription-fmi3.xml";
 
 /// DefaultExperiment: start, stop, step [s] (the production system's 0.2 s data rate).
 const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 600.0, 0.2);
@@ -67,26 +68,20 @@ mod tests {
     use super::*;
     use crate::fmi::variables::Causality;
     use fmi_layer::digest::guid_of;
+    use fmi_layer::model_description::check_committed;
     use quick_xml::events::Event;
     use std::collections::HashMap;
-    use std::path::Path;
 
     #[test]
-    fn committed_model_description_is_current() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(COMMITTED_PATH);
-        let generated = model_description();
-        if std::env::var_os("TOWSIM_BLESS").is_some() {
-            std::fs::create_dir_all(path.parent().expect("has a parent")).expect("mkdir");
-            std::fs::write(&path, generated).expect("write modelDescription.xml");
-            return;
+    fn committed_model_descriptions_are_current() {
+        let command = "cargo test -p towsim --lib model_description";
+        let crate_dir = env!("CARGO_MANIFEST_DIR");
+        for (standard, path) in [
+            (Standard::Fmi2, COMMITTED_PATH),
+            (Standard::Fmi3, FMI3_COMMITTED_PATH),
+        ] {
+            check_committed(crate_dir, path, GENERATED.xml(standard), command);
         }
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == generated,
-            "{} differs from the XML the variable table generates.\nRegenerate it with:\n    \
-             TOWSIM_BLESS=1 cargo test -p towsim --lib model_description\nand commit it.",
-            path.display()
-        );
     }
 
     #[test]

@@ -181,23 +181,13 @@ pub fn osp_model_description() -> String {
 mod tests {
     use super::super::variables::Causality;
     use super::*;
-    use std::path::Path;
+    use fmi_layer::model_description::check_committed;
 
     #[test]
     fn committed_osp_model_description_is_current() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(COMMITTED_PATH);
-        let generated = osp_model_description();
-        if std::env::var_os("TOWSIM_BLESS").is_some() {
-            std::fs::write(&path, &generated).expect("write OspModelDescription.xml");
-            return;
-        }
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == generated,
-            "{} differs from what the variable table generates.\nRegenerate it with:\n    \
-             TOWSIM_BLESS=1 cargo test -p towsim --lib osp_model_description\nand commit it.",
-            path.display()
-        );
+        let command = "cargo test -p towsim --lib osp_model_description";
+        let crate_dir = env!("CARGO_MANIFEST_DIR");
+        check_committed(crate_dir, COMMITTED_PATH, &osp_model_description(), command);
     }
 
     /// Every group, nested ones included, depth first.

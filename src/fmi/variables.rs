@@ -14,6 +14,7 @@ use crate::simulation::{DriftAngleSource, Mode, OutputStatus, OutsideEnvelope, i
 use crate::turn_rate::TurnRateSource;
 use crate::units::FOOT;
 use fmi_layer::units::{METRES, METRES_PER_SECOND, RADIANS, RADIANS_PER_SECOND};
+use fmi_layer::units::{newton_metres, newtons, scaled};
 
 // The table's mechanics (the row type, kinds, units, choices) are the generic layer's.
 use fmi_layer::variables::Variable as Row;
@@ -27,32 +28,8 @@ pub const UNITS: &[Unit] = &[
     METRES,
     RADIANS,
     RADIANS_PER_SECOND,
-    Unit {
-        name: "N",
-        kg: 1,
-        m: 1,
-        s: -2,
-        kelvin: 0,
-        rad: 0,
-        display: &[DisplayUnit {
-            name: "lbf",
-            factor: 1.0 / crate::units::POUND_FORCE,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "N.m",
-        kg: 1,
-        m: 2,
-        s: -2,
-        kelvin: 0,
-        rad: 0,
-        display: &[DisplayUnit {
-            name: "lbf.ft",
-            factor: 1.0 / (crate::units::POUND_FORCE * FOOT),
-            offset: 0.0,
-        }],
-    },
+    newtons(&[scaled("lbf", 1.0 / crate::units::POUND_FORCE)]),
+    newton_metres(&[scaled("lbf.ft", 1.0 / (crate::units::POUND_FORCE * FOOT))]),
     Unit {
         name: "K",
         kg: 0,
@@ -550,22 +527,6 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 mod tests {
     use super::*;
     use crate::units::KNOT;
-    use std::collections::HashSet;
-
-    #[test]
-    fn table_position_matches_variable_id() {
-        for (i, v) in VARIABLES.iter().enumerate() {
-            assert_eq!(v.id.index(), i, "{}", v.name);
-        }
-    }
-
-    #[test]
-    fn value_references_and_names_are_unique() {
-        let refs: HashSet<u32> = VARIABLES.iter().map(|v| v.value_reference).collect();
-        let names: HashSet<&str> = VARIABLES.iter().map(|v| v.name).collect();
-        assert_eq!(refs.len(), VARIABLES.len());
-        assert_eq!(names.len(), VARIABLES.len());
-    }
 
     #[test]
     fn released_value_references_never_change() {
@@ -623,34 +584,6 @@ mod tests {
         for (name, vr) in expected {
             assert_eq!(by_name(name).map(|v| v.value_reference), Some(vr), "{name}");
         }
-    }
-
-    #[test]
-    fn shape_value_references_are_free_in_the_table_and_unique() {
-        let mut refs: HashSet<u32> = VARIABLES.iter().map(|v| v.value_reference).collect();
-        refs.insert(TIME_VALUE_REFERENCE);
-        for s in &SHAPES {
-            assert!(refs.insert(s.points_value_reference), "{}", s.points_name);
-            assert!(refs.insert(s.shape_value_reference), "{}", s.shape_name);
-            assert!(by_name(s.points_name).is_none() && by_name(s.shape_name).is_none());
-        }
-    }
-
-    #[test]
-    fn every_unit_used_is_defined_with_its_display_unit() {
-        for v in VARIABLES {
-            if let Some(unit) = v.unit {
-                let u = UNITS.iter().find(|u| u.name == unit).expect(unit);
-                let display = v.display_unit.expect(v.name);
-                assert!(u.display.iter().any(|d| d.name == display), "{}", v.name);
-            }
-        }
-    }
-
-    #[test]
-    fn log_categories_are_the_generic_layers_in_its_order() {
-        let names: Vec<&str> = LOG_CATEGORIES.iter().map(|(name, _)| *name).collect();
-        assert_eq!(names, fmi_layer::LOG_CATEGORY_NAMES);
     }
 
     #[test]

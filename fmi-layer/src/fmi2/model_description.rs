@@ -5,10 +5,8 @@
 
 use crate::digest::signed;
 use crate::variables::{Causality, Initial, Start, Unit, ValueType, Variable, index_of};
-use crate::xml::{
-    causality, finish, variability, write_default_experiment, write_log_categories, write_units,
-    writer,
-};
+use crate::xml::{bound_attributes, finish, root_attributes, sorted_list, variable_attributes};
+use crate::xml::{write_default_experiment, write_log_categories, write_units, writer};
 use quick_xml::Writer;
 use std::io;
 
@@ -35,28 +33,14 @@ pub fn guid_and_xml<Id: PartialEq>(description: &Description<Id>) -> (String, St
 }
 
 fn indices<Id: PartialEq>(table: &[Variable<Id>], ids: &[Id]) -> String {
-    let mut list: Vec<usize> = ids.iter().map(|id| index_of(table, id)).collect();
-    list.sort_unstable();
-    list.iter()
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
+    sorted_list(ids.iter().map(|id| index_of(table, id)).collect())
 }
 
 fn write_xml<Id: PartialEq>(d: &Description<Id>, guid: &str) -> io::Result<String> {
     let mut w = writer()?;
     w.create_element("fmiModelDescription")
-        .with_attributes([
-            ("fmiVersion", "2.0"),
-            ("modelName", d.model_identifier),
-            ("guid", guid),
-            ("description", d.description),
-            ("version", d.version),
-            ("license", d.license),
-            ("generationTool", d.generation_tool.as_str()),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
-        ])
+        .with_attributes(root_attributes("2.0", ("guid", guid), d))
+        .with_attribute(("numberOfEventIndicators", "0"))
         .write_inner_content(|w| {
             write_co_simulation(w, d.model_identifier)?;
             write_units(w, d.units)?;
@@ -91,26 +75,10 @@ fn write_variables<Id>(w: &mut Writer<Vec<u8>>, variables: &[Variable<Id>]) -> i
     w.create_element("ModelVariables")
         .write_inner_content(|w| {
             for v in variables {
-                let vr = v.value_reference.to_string();
-                let description = match v.choice {
-                    Some(choice) => choice.description(),
-                    None => v.description.to_string(),
-                };
-                let mut element = w.create_element("ScalarVariable").with_attributes([
-                    ("name", v.name),
-                    ("valueReference", vr.as_str()),
-                    ("description", description.as_str()),
-                    ("causality", causality(v.causality)),
-                    ("variability", variability(v.variability)),
-                ]);
-                match v.initial {
-                    Some(Initial::Exact) => element = element.with_attribute(("initial", "exact")),
-                    Some(Initial::Calculated) => {
-                        element = element.with_attribute(("initial", "calculated"))
-                    }
-                    None => {}
-                }
-                element.write_inner_content(|w| write_type_element(w, v))?;
+                let attributes = variable_attributes(v);
+                w.create_element("ScalarVariable")
+                    .with_attributes(attributes.iter().map(|(n, x)| (*n, x.as_str())))
+                    .write_inner_content(|w| write_type_element(w, v))?;
             }
             Ok(())
         })?;
@@ -138,17 +106,7 @@ fn write_type_element<Id>(w: &mut Writer<Vec<u8>>, v: &Variable<Id>) -> io::Resu
         Some(Start::String(s)) => attributes.push(("start", s.to_string())),
         None => {}
     }
-    // FMI 2.0 Sec. 2.2.7: min and max of an Integer are integers.
-    let bound = |x: f64| match v.value_type {
-        ValueType::Integer => (x as i32).to_string(),
-        _ => x.to_string(),
-    };
-    if let Some(min) = v.min {
-        attributes.push(("min", bound(min)));
-    }
-    if let Some(max) = v.max {
-        attributes.push(("max", bound(max)));
-    }
+    attributes.extend(bound_attributes(v));
     w.create_element(tag)
         .with_attributes(attributes.iter().map(|(n, x)| (*n, x.as_str())))
         .write_empty()?;

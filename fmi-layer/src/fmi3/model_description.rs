@@ -14,10 +14,8 @@
 use crate::digest::signed;
 use crate::fmi2::model_description::Description;
 use crate::variables::{ArrayOutput, Causality, Initial, Start, Unit, ValueType, Variable};
-use crate::xml::{
-    causality, finish, variability, write_default_experiment, write_log_categories, write_units,
-    writer,
-};
+use crate::xml::{bound_attributes, finish, root_attributes, sorted_list, variable_attributes};
+use crate::xml::{write_default_experiment, write_log_categories, write_units, writer};
 use quick_xml::Writer;
 use std::io;
 
@@ -64,16 +62,7 @@ fn write_xml<Id: Copy + PartialEq>(d: &Description3<Id>, token: &str) -> io::Res
     let b = &d.base;
     let mut w = writer()?;
     w.create_element("fmiModelDescription")
-        .with_attributes([
-            ("fmiVersion", "3.0"),
-            ("modelName", b.model_identifier),
-            ("instantiationToken", token),
-            ("description", b.description),
-            ("version", b.version),
-            ("license", b.license),
-            ("generationTool", b.generation_tool.as_str()),
-            ("variableNamingConvention", "structured"),
-        ])
+        .with_attributes(root_attributes("3.0", ("instantiationToken", token), b))
         .write_inner_content(|w| {
             write_co_simulation(w, b.model_identifier)?;
             let units: Vec<Unit> = b.units.iter().copied().chain([TIME_UNIT]).collect();
@@ -177,38 +166,12 @@ fn write_variables<Id>(
 }
 
 fn write_variable<Id>(w: &mut Writer<Vec<u8>>, v: &Variable<Id>) -> io::Result<()> {
-    let vr = v.value_reference.to_string();
-    let description = match v.choice {
-        Some(choice) => choice.description(),
-        None => v.description.to_string(),
-    };
-    let mut attributes: Vec<(&str, String)> = vec![
-        ("name", v.name.to_string()),
-        ("valueReference", vr),
-        ("description", description),
-        ("causality", causality(v.causality).to_string()),
-        ("variability", variability(v.variability).to_string()),
-    ];
-    match v.initial {
-        Some(Initial::Exact) => attributes.push(("initial", "exact".into())),
-        Some(Initial::Calculated) => attributes.push(("initial", "calculated".into())),
-        None => {}
-    }
+    let mut attributes = variable_attributes(v);
     // The unit and display unit come with the declared type (one per unit).
     if let Some(unit) = v.unit {
         attributes.push(("declaredType", type_of_unit(unit).to_string()));
     }
-    // FMI 3.0 Sec. 2.4.7.5: min and max of an Int32 are integers.
-    let bound = |x: f64| match v.value_type {
-        ValueType::Integer => (x as i32).to_string(),
-        _ => x.to_string(),
-    };
-    if let Some(min) = v.min {
-        attributes.push(("min", bound(min)));
-    }
-    if let Some(max) = v.max {
-        attributes.push(("max", bound(max)));
-    }
+    attributes.extend(bound_attributes(v));
     // A String's start is a child element (FMI 3.0 Sec. 2.4.7.5), every other one an attribute.
     let mut string_start = None;
     match v.start {
@@ -285,19 +248,12 @@ fn write_array<Id>(w: &mut Writer<Vec<u8>>, shape: &ArrayOutput<Id>) -> io::Resu
 
 /// The value references of `ids`, sorted, as a list attribute.
 fn value_references<Id: PartialEq>(variables: &[Variable<Id>], ids: &[Id]) -> String {
-    let mut list: Vec<u32> = ids
-        .iter()
-        .map(|id| {
-            let v = variables.iter().find(|v| v.id == *id);
-            v.expect("every id names a row of its table")
-                .value_reference
-        })
-        .collect();
-    list.sort_unstable();
-    list.iter()
-        .map(|r| r.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
+    let list = ids.iter().map(|id| {
+        let v = variables.iter().find(|v| v.id == *id);
+        v.expect("every id names a row of its table")
+            .value_reference
+    });
+    sorted_list(list.collect())
 }
 
 fn write_structure<Id: PartialEq>(

@@ -77,23 +77,13 @@ pub fn osp_model_description() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::path::Path;
 
     /// Fails when the committed copy at `relative` differs from `generated` (writes it with
     /// TOWSIM_BLESS set).
     fn check_committed(relative: &str, generated: &str) {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
-        if std::env::var_os("TOWSIM_BLESS").is_some() {
-            std::fs::write(&path, generated).expect("write the committed copy");
-            return;
-        }
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == generated,
-            "{} differs from the XML the variable table generates.\nRegenerate it with:\n    \
-             TOWSIM_BLESS=1 cargo test -p ship-manoeuvring --lib model_description\nand commit it.",
-            path.display()
-        );
+        let command = "cargo test -p ship-manoeuvring --lib model_description";
+        let crate_dir = env!("CARGO_MANIFEST_DIR");
+        fmi_layer::model_description::check_committed(crate_dir, relative, generated, command);
     }
 
     #[test]

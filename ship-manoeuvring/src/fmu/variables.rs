@@ -197,35 +197,3 @@ const EXTERNAL_LOAD: &[VarId] = &[
 pub fn by_name(name: &str) -> Option<&'static Variable> {
     fmi_layer::variables::by_name(VARIABLES, name)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use std::collections::HashSet;
-
-    #[test]
-    fn table_position_matches_variable_id_and_references_are_unique() {
-        for (i, v) in VARIABLES.iter().enumerate() {
-            assert_eq!(v.id.index(), i, "{}", v.name);
-        }
-        let refs: HashSet<u32> = VARIABLES.iter().map(|v| v.value_reference).collect();
-        let names: HashSet<&str> = VARIABLES.iter().map(|v| v.name).collect();
-        assert_eq!(
-            (refs.len(), names.len()),
-            (VARIABLES.len(), VARIABLES.len())
-        );
-    }
-
-    #[test]
-    fn every_unit_used_is_defined_with_its_display_unit() {
-        for v in VARIABLES {
-            if let Some(unit) = v.unit {
-                let u = UNITS.iter().find(|u| u.name == unit).expect(unit);
-                let display = v.display_unit.expect(v.name);
-                assert!(u.display.iter().any(|d| d.name == display), "{}", v.name);
-            }
-        }
-        let names: Vec<&str> = LOG_CATEGORIES.iter().map(|(name, _)| *name).collect();
-        assert_eq!(names, fmi_layer::LOG_CATEGORY_NAMES);
-    }
-}

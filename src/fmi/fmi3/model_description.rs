@@ -1,56 +1,26 @@
-//! The FMI 3.0 `modelDescription.xml`, written by the generic layer
+//! The FMI 3.0 `modelDescription.xml`'s own checks. The file is written by the generic layer
 //! ([`fmi_layer::fmi3::model_description`]) from the same variable table as the FMI 2.0 one,
-//! with the shape arrays ([`SHAPES`]).
-//!
-//! The committed copy is `modelDescription/modelDescription-fmi3.xml`; the test
-//! `committed_model_description_is_current` fails when it differs from what the code
-//! generates. Regenerate it with
-//!
-//! ```text
-//! TOWSIM_BLESS=1 cargo test -p towsim --lib model_description
-//! ```
-
-use super::super::model_description::GENERATED;
-use fmi_layer::Standard;
-
-/// Where the committed copy lives, relative to the crate root.
-pub const COMMITTED_PATH: &str = "modelDescription/modelDescription-fmi3.xml";
-
-/// The generated FMI 3.0 modelDescription.xml.
-pub fn model_description() -> &'static str {
-    GENERATED.xml(Standard::Fmi3)
-}
-
-/// The `instantiationToken` in [`model_description`], which fmi3InstantiateCoSimulation checks.
-pub fn instantiation_token() -> &'static str {
-    GENERATED.token(Standard::Fmi3)
-}
+//! with the shape arrays (`SHAPES`), in [`crate::fmi::model_description::GENERATED`]; its
+//! committed copy is `modelDescription/modelDescription-fmi3.xml`, checked beside the FMI 2.0
+//! one.
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use crate::fmi::model_description::GENERATED;
     use crate::fmi::variables::{Causality, SHAPES, TIME_VALUE_REFERENCE, UNITS, VARIABLES, VarId};
+    use fmi_layer::Standard;
     use fmi_layer::fmi3::model_description::{type_name, type_of_unit};
     use quick_xml::events::Event;
     use std::collections::HashMap;
-    use std::path::Path;
 
-    #[test]
-    fn committed_model_description_is_current() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(COMMITTED_PATH);
-        let generated = model_description();
-        if std::env::var_os("TOWSIM_BLESS").is_some() {
-            std::fs::create_dir_all(path.parent().expect("has a parent")).expect("mkdir");
-            std::fs::write(&path, generated).expect("write modelDescription-fmi3.xml");
-            return;
-        }
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == generated,
-            "{} differs from the XML the variable table generates.\nRegenerate it with:\n    \
-             TOWSIM_BLESS=1 cargo test -p towsim --lib model_description\nand commit it.",
-            path.display()
-        );
+    /// The generated FMI 3.0 modelDescription.xml.
+    fn model_description() -> &'static str {
+        GENERATED.xml(Standard::Fmi3)
+    }
+
+    /// The `instantiationToken` in it, which fmi3InstantiateCoSimulation checks.
+    fn instantiation_token() -> &'static str {
+        GENERATED.token(Standard::Fmi3)
     }
 
     #[test]
