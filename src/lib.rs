@@ -19,10 +19,13 @@ pub mod dynamic;
 pub mod error;
 pub mod fault_injection;
 pub mod fmi;
+#[cfg(test)]
+mod importer_steps;
 pub mod input_file;
 pub mod line;
 pub mod metamodel;
 pub mod numerics;
+pub mod placement;
 pub mod seawater;
 pub mod ship;
 pub mod simulation;

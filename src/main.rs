@@ -892,27 +892,27 @@ fn solution_json(s: &SteadySolution) -> serde_json::Value {
         "drift_angle_rad": s.drift_angle,
         "towpoint_lag_rad": s.towpoint_lag,
         "body_lag_rad": s.body_lag,
-        "body_yaw_rad": s.body_yaw,
-        "body_roll_rad": s.body_roll,
-        "body_pitch_rad": s.body_pitch,
-        "body_depth_m": s.body_depth,
-        "body_trail_m": s.body_trail,
-        "body_cross_trail_m": s.body_cross_trail,
-        "body_speed_m_per_s": s.body_speed,
+        "body_yaw_rad": s.placement.body_yaw,
+        "body_roll_rad": s.placement.body_roll,
+        "body_pitch_rad": s.placement.body_pitch,
+        "body_depth_m": s.placement.body_depth,
+        "body_trail_m": s.placement.body_trail,
+        "body_cross_trail_m": s.placement.body_cross_trail,
+        "body_speed_m_per_s": s.placement.body_speed,
         "body_turn_radius_m": s.body_turn_radius,
         "ship_turn_radius_m": s.ship_turn_radius,
-        "towpoint_tension_N": s.towpoint_tension,
+        "towpoint_tension_N": s.placement.towpoint_tension,
         "body_tension_N": s.body_tension,
         "junctions": junctions,
         "array": {
-            "heading_difference_rad": s.array.heading_difference,
-            "centre_heading_difference_rad": s.array.centre_heading_difference,
-            "head_trail_m": s.array.head.x,
-            "head_cross_trail_m": s.array.head.y,
-            "head_depth_m": s.array.head.z,
-            "tail_trail_m": s.array.tail.x,
-            "tail_cross_trail_m": s.array.tail.y,
-            "tail_depth_m": s.array.tail.z,
+            "heading_difference_rad": s.placement.array.heading_difference,
+            "centre_heading_difference_rad": s.placement.array.centre_heading_difference,
+            "head_trail_m": s.placement.array.head.x,
+            "head_cross_trail_m": s.placement.array.head.y,
+            "head_depth_m": s.placement.array.head.z,
+            "tail_trail_m": s.placement.array.tail.x,
+            "tail_cross_trail_m": s.placement.array.tail.y,
+            "tail_depth_m": s.placement.array.tail.z,
         },
         "iterations": s.iterations,
     })
@@ -953,30 +953,44 @@ fn solution_table(s: &SteadySolution) -> String {
     );
     row(
         "  body yaw psi_b",
-        format!("{:.4} deg", s.body_yaw.to_degrees()),
+        format!("{:.4} deg", s.placement.body_yaw.to_degrees()),
     );
     row(
         "body depth",
-        format!("{:.2} ft ({:.3} m)", s.body_depth / FOOT, s.body_depth),
+        format!(
+            "{:.2} ft ({:.3} m)",
+            s.placement.body_depth / FOOT,
+            s.placement.body_depth
+        ),
     );
-    row("body roll", format!("{:.3} deg", s.body_roll.to_degrees()));
+    row(
+        "body roll",
+        format!("{:.3} deg", s.placement.body_roll.to_degrees()),
+    );
     row(
         "body pitch",
-        format!("{:.3} deg", s.body_pitch.to_degrees()),
+        format!("{:.3} deg", s.placement.body_pitch.to_degrees()),
     );
     row(
         "body trail",
-        format!("{:.2} ft ({:.3} m)", s.body_trail / FOOT, s.body_trail),
+        format!(
+            "{:.2} ft ({:.3} m)",
+            s.placement.body_trail / FOOT,
+            s.placement.body_trail
+        ),
     );
     row(
         "body cross-trail",
         format!(
             "{:.2} ft ({:.3} m)",
-            s.body_cross_trail / FOOT,
-            s.body_cross_trail
+            s.placement.body_cross_trail / FOOT,
+            s.placement.body_cross_trail
         ),
     );
-    row("body speed", format!("{:.3} kn", s.body_speed / KNOT));
+    row(
+        "body speed",
+        format!("{:.3} kn", s.placement.body_speed / KNOT),
+    );
     match (s.body_turn_radius, s.ship_turn_radius) {
         (Some(body), Some(ship)) => {
             row(
@@ -994,8 +1008,8 @@ fn solution_table(s: &SteadySolution) -> String {
         "tension at tow point",
         format!(
             "{:.0} lbf ({:.0} N)",
-            s.towpoint_tension / POUND_FORCE,
-            s.towpoint_tension
+            s.placement.towpoint_tension / POUND_FORCE,
+            s.placement.towpoint_tension
         ),
     );
     row(
@@ -1012,7 +1026,7 @@ fn solution_table(s: &SteadySolution) -> String {
             format!("{:.0} lbf ({:.0} N)", j.tension / POUND_FORCE, j.tension),
         );
     }
-    let a = &s.array;
+    let a = &s.placement.array;
     row(
         "array heading difference",
         format!(

@@ -295,9 +295,9 @@ mod tests {
             assert_eq!((tow.cable.len(), tow.trailing.len()), (21, 31));
             assert!(tow.cable[0].norm() < 1e-9, "{rate}: {:?}", tow.cable[0]);
             let body = Vector3::new(
-                solution.body_trail,
-                solution.body_cross_trail,
-                solution.body_depth,
+                solution.placement.body_trail,
+                solution.placement.body_cross_trail,
+                solution.placement.body_depth,
             );
             assert!(
                 (tow.cable[20] - body).norm() < 1e-6,
@@ -320,7 +320,7 @@ mod tests {
                 .expect("the default cable has an EA");
             let (shortest, longest) = (
                 segment * (1.0 + solution.body_tension / ea),
-                segment * (1.0 + solution.towpoint_tension / ea),
+                segment * (1.0 + solution.placement.towpoint_tension / ea),
             );
             assert!(longest > segment * (1.0 + 1e-4), "{longest} vs {segment}");
             for d in spacings(&tow.cable) {
@@ -367,9 +367,9 @@ mod tests {
         let tow = TowShape::from_dynamic(&model, 11, 6);
         let outputs = model.outputs();
         let body = Vector3::new(
-            outputs.body_trail,
-            outputs.body_cross_trail,
-            outputs.body_depth,
+            outputs.placement.body_trail,
+            outputs.placement.body_cross_trail,
+            outputs.placement.body_depth,
         );
         assert!(tow.cable[0].norm() < 1e-9, "{:?}", tow.cable[0]);
         assert!(

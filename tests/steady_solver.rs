@@ -94,7 +94,7 @@ fn tractrix_body_runs_inside_on_the_chord_radius_and_lags_by_asin() {
             (s.heading_difference - s.body_lag).abs() < 1e-12,
             "point body, no drift: DH = eta"
         );
-        assert!(s.body_depth.abs() < 1e-9);
+        assert!(s.placement.body_depth.abs() < 1e-9);
     }
 }
 
@@ -105,9 +105,12 @@ fn port_and_starboard_turns_mirror() {
         let (stbd, port) = (solve(&trial(rate)), solve(&trial(-rate)));
         let odd = [
             (stbd.heading_difference, port.heading_difference),
-            (stbd.body_cross_trail, port.body_cross_trail),
-            (stbd.body_roll, port.body_roll),
-            (stbd.body_yaw, port.body_yaw),
+            (
+                stbd.placement.body_cross_trail,
+                port.placement.body_cross_trail,
+            ),
+            (stbd.placement.body_roll, port.placement.body_roll),
+            (stbd.placement.body_yaw, port.placement.body_yaw),
             (stbd.body_lag, port.body_lag),
         ];
         for (a, b) in odd {
@@ -117,10 +120,13 @@ fn port_and_starboard_turns_mirror() {
             );
         }
         let even = [
-            (stbd.body_depth, port.body_depth),
-            (stbd.towpoint_tension, port.towpoint_tension),
-            (stbd.body_trail, port.body_trail),
-            (stbd.body_pitch, port.body_pitch),
+            (stbd.placement.body_depth, port.placement.body_depth),
+            (
+                stbd.placement.towpoint_tension,
+                port.placement.towpoint_tension,
+            ),
+            (stbd.placement.body_trail, port.placement.body_trail),
+            (stbd.placement.body_pitch, port.placement.body_pitch),
             (
                 stbd.body_turn_radius.unwrap(),
                 port.body_turn_radius.unwrap(),
@@ -144,14 +150,17 @@ fn slow_turns_tend_continuously_to_straight_tow() {
         let s = solve(&trial(rate));
         let scale = rate / 1e-2;
         assert!(
-            (s.body_depth - straight.body_depth).abs() < 0.01 * scale + 1e-6,
+            (s.placement.body_depth - straight.placement.body_depth).abs() < 0.01 * scale + 1e-6,
             "depth at {rate}"
         );
         assert!(
-            (s.body_trail - straight.body_trail).abs() < 0.05 * scale + 1e-6,
+            (s.placement.body_trail - straight.placement.body_trail).abs() < 0.05 * scale + 1e-6,
             "trail at {rate}"
         );
-        assert!((s.towpoint_tension - straight.towpoint_tension).abs() < 5.0 * scale + 1e-3);
+        assert!(
+            (s.placement.towpoint_tension - straight.placement.towpoint_tension).abs()
+                < 5.0 * scale + 1e-3
+        );
         assert!(s.heading_difference > 0.0 && s.heading_difference < previous_dh);
         previous_dh = s.heading_difference;
     }
@@ -162,7 +171,10 @@ fn slow_turns_tend_continuously_to_straight_tow() {
         "DH {} deg at 1e-6 deg/s",
         previous_dh.to_degrees()
     );
-    assert!(straight.heading_difference.abs() < 1e-12 && straight.body_cross_trail.abs() < 1e-9);
+    assert!(
+        straight.heading_difference.abs() < 1e-12
+            && straight.placement.body_cross_trail.abs() < 1e-9
+    );
 }
 
 #[test]
@@ -218,7 +230,7 @@ fn halving_the_step_changes_dh_by_under_a_thousandth_of_a_degree_and_depth_by_un
         let dh = (a.heading_difference - b.heading_difference)
             .to_degrees()
             .abs();
-        let depth = (a.body_depth - b.body_depth).abs();
+        let depth = (a.placement.body_depth - b.placement.body_depth).abs();
         assert!(dh < 1e-3, "DH changes by {dh} deg at {c:?}");
         assert!(depth < 1e-3, "depth changes by {depth} m at {c:?}");
     }
@@ -286,12 +298,12 @@ fn body_runs_inside_the_ship_and_tow_point_paths_in_a_turn() {
             "body radius {body_radius} at {rate} deg/s"
         );
         assert!(
-            s.body_cross_trail > 0.0,
+            s.placement.body_cross_trail > 0.0,
             "cross-trail {} to starboard in a starboard turn",
-            s.body_cross_trail
+            s.placement.body_cross_trail
         );
-        assert!(s.body_speed > 0.9 * 15.0 * KNOT);
-        assert!(s.body_depth > 50.0 && s.body_depth < 520.0 * FOOT);
+        assert!(s.placement.body_speed > 0.9 * 15.0 * KNOT);
+        assert!(s.placement.body_depth > 50.0 && s.placement.body_depth < 520.0 * FOOT);
     }
 }
 
@@ -328,8 +340,8 @@ fn a_tight_short_scope_turn_solves_cold_between_its_neighbours() {
     // grows), and the tow-point tension rises.
     assert!(slower.heading_difference > middle.heading_difference);
     assert!(middle.heading_difference > faster.heading_difference);
-    assert!(slower.towpoint_tension < middle.towpoint_tension);
-    assert!(middle.towpoint_tension < faster.towpoint_tension);
+    assert!(slower.placement.towpoint_tension < middle.placement.towpoint_tension);
+    assert!(middle.placement.towpoint_tension < faster.placement.towpoint_tension);
 }
 
 #[test]
@@ -458,21 +470,21 @@ fn whole_system_started_at_the_critical_angle_tows_its_cable_straight() {
         })
         .unwrap();
     assert!(
-        (s.body_depth - 200.0 * phi_c.sin()).abs() < 1e-6,
+        (s.placement.body_depth - 200.0 * phi_c.sin()).abs() < 1e-6,
         "depth {}",
-        s.body_depth
+        s.placement.body_depth
     );
     assert!(
-        (s.body_trail - 200.0 * phi_c.cos()).abs() < 1e-6,
+        (s.placement.body_trail - 200.0 * phi_c.cos()).abs() < 1e-6,
         "trail {}",
-        s.body_trail
+        s.placement.body_trail
     );
     let t0 = drag.hypot(wet_weight);
     let expected = t0 + (w * phi_c.sin() + ft * phi_c.cos().powi(2)) * 200.0;
     assert!(
-        (s.towpoint_tension - expected).abs() < 1e-6 * expected,
+        (s.placement.towpoint_tension - expected).abs() < 1e-6 * expected,
         "{} vs {expected}",
-        s.towpoint_tension
+        s.placement.towpoint_tension
     );
 }
 
@@ -499,7 +511,12 @@ fn default_system_reproduces_paper_table_8_within_1_deg() {
 /// Unit vector from the ship's tow point to the body's in ship axes (x forward, y starboard,
 /// z down).
 fn toward_body(s: &SteadySolution) -> nalgebra::Vector3<f64> {
-    nalgebra::Vector3::new(-s.body_trail, s.body_cross_trail, s.body_depth).normalize()
+    nalgebra::Vector3::new(
+        -s.placement.body_trail,
+        s.placement.body_cross_trail,
+        s.placement.body_depth,
+    )
+    .normalize()
 }
 
 #[test]
@@ -524,12 +541,12 @@ fn towpoint_force_is_the_tension_along_a_straight_link_toward_the_body() {
             cable_payed_out: 100.0,
         };
         let s = solver.solve_with_drift(&c, drift).unwrap();
-        let f = s.towpoint_force;
+        let f = s.placement.towpoint_force;
         assert!(
-            (f.norm() - s.towpoint_tension).abs() <= 1e-12 * s.towpoint_tension,
+            (f.norm() - s.placement.towpoint_tension).abs() <= 1e-12 * s.placement.towpoint_tension,
             "|F| = {} N, tension {} N at {rate} rad/s, drift {drift:?}",
             f.norm(),
-            s.towpoint_tension
+            s.placement.towpoint_tension
         );
         let along = (f / f.norm() - toward_body(&s)).norm();
         assert!(
@@ -545,17 +562,17 @@ fn towpoint_force_holds_the_ship_back_pulls_its_stern_down_and_into_the_turn() {
     // runs inside it, so the cable pulls the stern inward (to starboard in a starboard turn),
     // odd in the turn rate like the cross-trail; surge and heave are even.
     let straight = solve(&trial(0.0));
-    let f = straight.towpoint_force;
+    let f = straight.placement.towpoint_force;
     assert!(
         f.x < -1e4 && f.z > 1e3 && f.y == 0.0,
         "straight tow {f:?} N"
     );
-    assert!((f.norm() - straight.towpoint_tension).abs() <= 1e-12 * f.norm());
+    assert!((f.norm() - straight.placement.towpoint_tension).abs() <= 1e-12 * f.norm());
     for rate in [0.25, 1.0] {
         let (stbd, port) = (solve(&trial(rate)), solve(&trial(-rate)));
-        let (a, b) = (stbd.towpoint_force, port.towpoint_force);
+        let (a, b) = (stbd.placement.towpoint_force, port.placement.towpoint_force);
         assert!(
-            a.y > 0.0 && stbd.body_cross_trail > 0.0,
+            a.y > 0.0 && stbd.placement.body_cross_trail > 0.0,
             "{a:?} N at {rate} deg/s"
         );
         assert!(
@@ -563,7 +580,7 @@ fn towpoint_force_holds_the_ship_back_pulls_its_stern_down_and_into_the_turn() {
             "sway odd at {rate} deg/s"
         );
         assert!((a.x - b.x).abs() + (a.z - b.z).abs() <= 1e-9 * a.norm());
-        assert!((a.norm() - stbd.towpoint_tension).abs() <= 1e-12 * a.norm());
+        assert!((a.norm() - stbd.placement.towpoint_tension).abs() <= 1e-12 * a.norm());
     }
 }
 
@@ -577,9 +594,15 @@ fn a_given_drift_angle_equal_to_the_formulas_solves_alike_and_straight_tow_turns
     let given = solver.solve_with_drift(&c, Some(beta)).unwrap();
     for (a, b) in [
         (formula.heading_difference, given.heading_difference),
-        (formula.body_cross_trail, given.body_cross_trail),
-        (formula.body_trail, given.body_trail),
-        (formula.towpoint_force.y, given.towpoint_force.y),
+        (
+            formula.placement.body_cross_trail,
+            given.placement.body_cross_trail,
+        ),
+        (formula.placement.body_trail, given.placement.body_trail),
+        (
+            formula.placement.towpoint_force.y,
+            given.placement.towpoint_force.y,
+        ),
     ] {
         assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} vs {b}");
     }
@@ -588,9 +611,17 @@ fn a_given_drift_angle_equal_to_the_formulas_solves_alike_and_straight_tow_turns
     let (straight, beta) = (solve(&trial(0.0)), 0.05);
     let crabbing = solver.solve_with_drift(&trial(0.0), Some(beta)).unwrap();
     assert!((crabbing.heading_difference - (straight.heading_difference + beta)).abs() < 1e-12);
-    assert!((crabbing.body_trail - straight.body_trail * beta.cos()).abs() < 1e-9);
-    assert!((crabbing.body_cross_trail - straight.body_trail * beta.sin()).abs() < 1e-9);
-    let (f, g) = (straight.towpoint_force, crabbing.towpoint_force);
+    assert!(
+        (crabbing.placement.body_trail - straight.placement.body_trail * beta.cos()).abs() < 1e-9
+    );
+    assert!(
+        (crabbing.placement.body_cross_trail - straight.placement.body_trail * beta.sin()).abs()
+            < 1e-9
+    );
+    let (f, g) = (
+        straight.placement.towpoint_force,
+        crabbing.placement.towpoint_force,
+    );
     assert!((g.y - -f.x * beta.sin()).abs() < 1e-9 * f.norm() && g.y > 0.0);
     assert!(solver.solve_with_drift(&trial(0.0), Some(2.0)).is_err());
 }

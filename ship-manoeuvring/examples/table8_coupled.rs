@@ -97,7 +97,7 @@ fn fly(ship: &Ship, run: &Run, demand: f64, c: Config) -> End {
         let inputs = Inputs {
             rudder_command: rudder,
             speed_demand: demand,
-            force: o.towpoint_force,
+            force: o.placement.towpoint_force.into(),
             point: o.towpoint_position,
         };
         tow.step(time, STEP).expect("step");
@@ -427,7 +427,11 @@ fn readme() {
             let inputs = Inputs {
                 rudder_command: 15f64.to_radians(),
                 speed_demand: demand,
-                force: if towing { o.towpoint_force } else { [0.0; 3] },
+                force: if towing {
+                    o.placement.towpoint_force.into()
+                } else {
+                    [0.0; 3]
+                },
                 point: o.towpoint_position,
             };
             tow.step(time, STEP).expect("step");
@@ -438,7 +442,7 @@ fn readme() {
             "towing {towing}: speed {:.3} kn, turn rate {:.4} deg/s, sway force {:.2} kN, yaw moment {:.1} kN m, DH {:.2} deg",
             s.speed() / KNOT,
             s.r.to_degrees(),
-            last.towpoint_force[1] / 1e3,
+            last.placement.towpoint_force[1] / 1e3,
             last.towpoint_yaw_moment / 1e3,
             last.heading_difference.to_degrees()
         );

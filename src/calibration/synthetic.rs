@@ -146,7 +146,7 @@ pub fn trial_log(
                 quantise(ship_speed, recording.speed_resolution) / KNOT,
                 cable_payed_out / FOOT,
                 heading(body),
-                quantise(o.body_depth, recording.depth_resolution) / FOOT
+                quantise(o.placement.body_depth, recording.depth_resolution) / FOOT
             );
         }
         if k == steps {

@@ -132,10 +132,10 @@ pub fn towing_point(
         }
     });
     TowingPoint {
-        body_depth: solution.body_depth,
-        body_layback: solution.body_trail,
-        body_cross_trail: solution.body_cross_trail,
-        towpoint_tension: solution.towpoint_tension,
+        body_depth: solution.placement.body_depth,
+        body_layback: solution.placement.body_trail,
+        body_cross_trail: solution.placement.body_cross_trail,
+        towpoint_tension: solution.placement.towpoint_tension,
         array,
     }
 }

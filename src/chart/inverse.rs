@@ -49,8 +49,8 @@ impl Target {
     /// The solution's value of the target's quantity [m].
     pub fn of(self, solution: &SteadySolution) -> f64 {
         match self {
-            Target::Depth(_) => solution.body_depth,
-            Target::Layback(_) => solution.body_trail,
+            Target::Depth(_) => solution.placement.body_depth,
+            Target::Layback(_) => solution.placement.body_trail,
         }
     }
 }

@@ -167,8 +167,10 @@ fn implicit_against_explicit(
             (m.heading_difference - e.heading_difference)
                 .to_degrees()
                 .abs(),
-            (m.body_depth - e.body_depth).abs(),
-            ((m.towpoint_tension - e.towpoint_tension) / e.towpoint_tension).abs(),
+            (m.placement.body_depth - e.placement.body_depth).abs(),
+            ((m.placement.towpoint_tension - e.placement.towpoint_tension)
+                / e.placement.towpoint_tension)
+                .abs(),
         ];
         for (w, d) in worst.iter_mut().zip(diff) {
             *w = w.max(d);
@@ -292,7 +294,7 @@ fn implicit_steady_turn_and_straight_tow_settle_on_the_accurate_solver() {
             .solve_cold(&to)
             .unwrap();
         let dh = (o.heading_difference - s.heading_difference).to_degrees();
-        let depth = (o.body_depth - s.body_depth) / s.body_depth;
+        let depth = (o.placement.body_depth - s.placement.body_depth) / s.placement.body_depth;
         assert!(dh.abs() < 0.02, "{to:?}: DH off by {dh} deg");
         assert!(depth.abs() < 1e-4, "{to:?}: depth off by {depth}");
     }
@@ -339,7 +341,7 @@ fn run_on(
         .map(|_| {
             model.advance(&at(model.time()), 0.2).unwrap();
             let o = model.outputs();
-            [o.heading_difference, o.body_depth]
+            [o.heading_difference, o.placement.body_depth]
         })
         .collect();
     (outputs, model.state_to_vec())

@@ -4,6 +4,7 @@ use super::DynamicModel;
 use super::line::{ChainNodes, Energy, add_chain_energy};
 use super::state::{rotation_of, vec3};
 use crate::array::ArrayPlacement;
+use crate::placement::TowPlacement;
 use crate::system::BodySpec;
 use crate::turn_rate::wrap_difference;
 use nalgebra::{Rotation3, Vector3};
@@ -20,37 +21,19 @@ pub struct DynamicOutputs {
     /// Body heading from north [rad]: the yaw of a winged body's x axis, a point body's
     /// direction of motion.
     pub body_heading: f64,
-    /// Body roll, starboard side down positive [rad].
-    pub body_roll: f64,
-    /// Body pitch, nose up positive [rad].
-    pub body_pitch: f64,
-    /// Body yaw relative to its velocity, bow to starboard positive [rad].
-    pub body_yaw: f64,
-    /// Depth of the body's tow point [m].
-    pub body_depth: f64,
-    /// Body's tow point aft of the ship's tow point, ship axes [m].
-    pub body_trail: f64,
-    /// Body's tow point to starboard of the ship's tow point, ship axes [m].
-    pub body_cross_trail: f64,
-    /// Body speed over ground (still water: through the water) [m/s].
-    pub body_speed: f64,
+    /// The body's place and attitude, the top segment's tension and its force on the ship's
+    /// tow point (along the segment from the tow point to the node below), and the array's
+    /// place from its nodes.
+    pub placement: TowPlacement,
     /// Horizontal distance of the body's tow point from the ship's turn centre; `None` when
     /// the ship goes straight [m].
     pub body_turn_radius: Option<f64>,
-    /// Tension in the faired cable's top segment [N].
-    pub towpoint_tension: f64,
-    /// Force of the top segment on the ship's tow point, ship axes (x forward, y starboard,
-    /// z down) [N]: `towpoint_tension` along the segment from the tow point to the node below.
-    pub towpoint_force: Vector3<f64>,
     /// Tension in the faired cable's bottom segment [N].
     pub body_tension: f64,
     /// Cable payed out [m].
     pub cable_payed_out: f64,
     /// Largest strain of any segment [-].
     pub max_strain: f64,
-    /// The hydrophone array's place from its nodes ([`crate::array`]); the body's place and
-    /// heading difference for a system without an array.
-    pub array: ArrayPlacement,
 }
 
 impl DynamicModel {
@@ -130,23 +113,25 @@ impl DynamicModel {
             heading_difference,
             ship_heading: pose.heading,
             body_heading,
-            body_roll: roll,
-            body_pitch: pitch,
-            body_yaw: wrap_difference(body_heading - track),
-            body_depth: body_in_ship_axes.z,
-            body_trail: body_in_ship_axes.x,
-            body_cross_trail: body_in_ship_axes.y,
-            body_speed: v_origin.norm(),
+            placement: TowPlacement {
+                body_depth: body_in_ship_axes.z,
+                body_trail: body_in_ship_axes.x,
+                body_cross_trail: body_in_ship_axes.y,
+                body_roll: roll,
+                body_pitch: pitch,
+                body_yaw: wrap_difference(body_heading - track),
+                body_speed: v_origin.norm(),
+                towpoint_tension,
+                towpoint_force,
+                array,
+            },
             body_turn_radius: d
                 .ship
                 .turn_centre(self.time)
                 .map(|c| (origin.x - c.x).hypot(origin.y - c.y)),
-            towpoint_tension,
-            towpoint_force,
             body_tension,
             cable_payed_out: self.cable_payed_out(),
             max_strain,
-            array,
         }
     }
 

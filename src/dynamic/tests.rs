@@ -3,6 +3,7 @@
 //! with the same EA (`dynamic_system`), which is the limit the time-domain model must settle on.
 
 use super::*;
+use crate::importer_steps::importer_steps;
 use crate::steady::{Condition, SteadySolution, SteadySolver};
 use crate::system::{BodySpec, DriftModel, LineSpec, PointBody, TowedSystem};
 use crate::units::{FOOT, KNOT};
@@ -80,14 +81,14 @@ fn constant_inputs_keep_heading_difference_within_a_hundredth_of_a_degree_for_a_
     ] {
         let mut model = start(&c);
         let dh0 = model.outputs().heading_difference.to_degrees();
-        let depth0 = model.outputs().body_depth;
+        let depth0 = model.outputs().placement.body_depth;
         let history = run(&mut model, 60.0, 1.0, |_| inputs(&c));
         let worst = history
             .iter()
             .map(|(_, dh)| (dh - dh0).abs())
             .fold(0.0, f64::max);
         assert!(worst < 0.01, "{c:?}: DH moved by {worst} deg");
-        assert!((model.outputs().body_depth - depth0).abs() < 0.01);
+        assert!((model.outputs().placement.body_depth - depth0).abs() < 0.01);
     }
 }
 
@@ -101,7 +102,7 @@ fn settles_on_the_accurate_solver(knots: f64, feet: f64, deg_per_s: f64) {
     let o = model.outputs();
     let s = steady(&model, &to);
     let dh = (o.heading_difference - s.heading_difference).to_degrees();
-    let depth = (o.body_depth - s.body_depth) / s.body_depth;
+    let depth = (o.placement.body_depth - s.placement.body_depth) / s.placement.body_depth;
     assert!(
         dh.abs() < 0.5,
         "{knots} kn {feet} ft {deg_per_s} deg/s: DH off by {dh} deg"
@@ -203,8 +204,8 @@ fn port_and_starboard_maneuvers_mirror() {
     assert!(largest > 5.0);
     assert!(worst < 1e-6, "DH(port) + DH(starboard) up to {worst} deg");
     let (s, p) = (starboard.outputs(), port.outputs());
-    assert!((s.body_depth - p.body_depth).abs() < 1e-6);
-    assert!((s.body_cross_trail + p.body_cross_trail).abs() < 1e-6);
+    assert!((s.placement.body_depth - p.placement.body_depth).abs() < 1e-6);
+    assert!((s.placement.body_cross_trail + p.placement.body_cross_trail).abs() < 1e-6);
 }
 
 /// A maneuver whose inputs change only on whole seconds, so that every communication step
@@ -252,26 +253,6 @@ fn communication_steps_of_a_hundredth_a_fifth_and_one_second_agree_within_a_tent
         // The requirement is 0.1 deg; the model gives about 5e-4 deg.
         assert!(worst < 0.01, "DH differs by {worst} deg between steps");
     }
-}
-
-/// `count` communication steps of 0.2 s as three kinds of importer hand them over [s]: exact;
-/// as differences of times summed in floating point (`t += 0.2`, as fmpy and most loops keep
-/// time); as differences of whole nanoseconds turned into seconds (libcosim's clock: `n / 1e9`).
-fn importer_steps(count: usize) -> [Vec<(f64, f64)>; 3] {
-    let exact = (0..count).map(|k| (k as f64 * 0.2, 0.2)).collect();
-    let mut t = 0.0;
-    let summed = (0..count)
-        .map(|_| {
-            let (start, end) = (t, t + 0.2);
-            t = end;
-            (start, end - start)
-        })
-        .collect();
-    let seconds = |k: usize| (k as u64 * 200_000_000) as f64 / 1e9;
-    let nanoseconds = (0..count)
-        .map(|k| (seconds(k), seconds(k + 1) - seconds(k)))
-        .collect();
-    [exact, summed, nanoseconds]
 }
 
 #[test]
@@ -332,9 +313,9 @@ fn steps_as_importers_add_up_time_give_the_exact_steps_run_to_1e_12() {
         for (a, b) in runs[0].iter().zip(run) {
             let pairs = [
                 (a.heading_difference, b.heading_difference),
-                (a.body_depth, b.body_depth),
-                (a.body_cross_trail, b.body_cross_trail),
-                (a.towpoint_tension, b.towpoint_tension),
+                (a.placement.body_depth, b.placement.body_depth),
+                (a.placement.body_cross_trail, b.placement.body_cross_trail),
+                (a.placement.towpoint_tension, b.placement.towpoint_tension),
                 (a.cable_payed_out, b.cable_payed_out),
                 (a.time, b.time),
             ];
@@ -395,7 +376,9 @@ fn two_hour_maneuvering_run_stays_finite_without_drift_and_with_bounded_energy()
             .abs()
             < 0.1
     );
-    assert!((o.body_depth - s.body_depth).abs() < 0.01 * s.body_depth);
+    assert!(
+        (o.placement.body_depth - s.placement.body_depth).abs() < 0.01 * s.placement.body_depth
+    );
     assert!((o.cable_payed_out - first.cable_payed_out).abs() < 1e-9);
     // Bounded energy: kinetic below that of the whole system at 1.2 times the top speed, strain
     // energy below three times that of the steadiest heaviest tow (20 kn, 600 ft).
@@ -428,13 +411,19 @@ fn paying_out_and_hauling_in_reach_the_new_steady_depth() {
     });
     let s = steady(&model, &long);
     assert!((model.cable_payed_out() - long.cable_payed_out).abs() < 1e-9);
-    assert!((model.outputs().body_depth - s.body_depth).abs() < 0.01 * s.body_depth);
+    assert!(
+        (model.outputs().placement.body_depth - s.placement.body_depth).abs()
+            < 0.01 * s.placement.body_depth
+    );
     run(&mut model, 10.0 * transit_time(&long), 1.0, |_| {
         inputs(&short)
     });
     let s = steady(&model, &short);
     assert!((model.cable_payed_out() - short.cable_payed_out).abs() < 1e-9);
-    assert!((model.outputs().body_depth - s.body_depth).abs() < 0.01 * s.body_depth);
+    assert!(
+        (model.outputs().placement.body_depth - s.placement.body_depth).abs()
+            < 0.01 * s.placement.body_depth
+    );
 }
 
 #[test]
@@ -594,7 +583,11 @@ fn bare_cylinder_turn(rate: f64, segment: f64) -> ([f64; 3], [f64; 3]) {
     let eta = (b.x * t.y - b.y * t.x).atan2(b.x * t.x + b.y * t.y);
     (
         [b.x.hypot(b.y), cable[0].z, eta],
-        [s.body_turn_radius.unwrap(), s.body_depth, s.body_lag],
+        [
+            s.body_turn_radius.unwrap(),
+            s.placement.body_depth,
+            s.body_lag,
+        ],
     )
 }
 
@@ -660,7 +653,7 @@ fn point_body_heading_is_its_direction_of_motion() {
         (in_turn - steady_turn).abs() < 0.5,
         "DH in the turn {in_turn} deg, steady solver {steady_turn} deg"
     );
-    assert!(model.outputs().body_yaw.abs() < 1e-9);
+    assert!(model.outputs().placement.body_yaw.abs() < 1e-9);
     let after = run(&mut model, settle, 1.0, |_| inputs(&straight));
     let (_, dh) = *after.last().unwrap();
     assert!(dh.abs() < 0.1, "DH after the turn {dh} deg");
@@ -703,7 +696,7 @@ fn lines_too_long_for_the_segment_budget_get_longer_segments() {
         "{} nodes",
         model.node_count()
     );
-    assert!(model.outputs().body_depth.is_finite());
+    assert!(model.outputs().placement.body_depth.is_finite());
 }
 
 #[test]
@@ -737,7 +730,7 @@ fn a_system_the_explicit_scheme_would_step_below_its_shortest_step_is_refused_th
         model.max_internal_step(),
         DynamicOptions::default().implicit_step
     );
-    assert!(model.outputs().body_depth.is_finite());
+    assert!(model.outputs().placement.body_depth.is_finite());
 }
 
 #[test]

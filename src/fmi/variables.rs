@@ -331,28 +331,28 @@ fmi_layer::declare_variables! {
         => get |m| m.outputs().turn_rate;
     BodyDepth: f64 = Row::output("body.depth", 204, "m", "ft", SOLVE_KNOWNS,
         "depth of the body's tow point below the surface")
-        => get |m| m.outputs().body_depth;
+        => get |m| m.outputs().placement.body_depth;
     BodyTrail: f64 = Row::output("body.trail", 205, "m", "ft", SOLVE_KNOWNS,
         "distance aft of the ship's tow point, ship axes")
-        => get |m| m.outputs().body_trail;
+        => get |m| m.outputs().placement.body_trail;
     BodyCrossTrail: f64 = Row::output("body.crossTrail", 206, "m", "ft", SOLVE_KNOWNS,
         "distance to starboard of the ship's centreline, ship axes")
-        => get |m| m.outputs().body_cross_trail;
+        => get |m| m.outputs().placement.body_cross_trail;
     BodyRoll: f64 = Row::output("body.roll", 207, "rad", "deg", SOLVE_KNOWNS,
         "body roll, starboard side down positive")
-        => get |m| m.outputs().body_roll;
+        => get |m| m.outputs().placement.body_roll;
     BodyPitch: f64 = Row::output("body.pitch", 208, "rad", "deg", SOLVE_KNOWNS,
         "body pitch, nose up positive")
-        => get |m| m.outputs().body_pitch;
+        => get |m| m.outputs().placement.body_pitch;
     BodyYaw: f64 = Row::output("body.yaw", 209, "rad", "deg", SOLVE_KNOWNS,
         "body yaw relative to its own velocity, bow to starboard positive")
-        => get |m| m.outputs().body_yaw;
+        => get |m| m.outputs().placement.body_yaw;
     BodySpeed: f64 = Row::output("body.speed", 210, "m/s", "kn", SOLVE_KNOWNS,
         "body speed through the water")
-        => get |m| m.outputs().body_speed;
+        => get |m| m.outputs().placement.body_speed;
     CableTowpointTension: f64 = Row::output("cable.towpointTension", 211, "N", "lbf", SOLVE_KNOWNS,
         "tension at the ship's tow point")
-        => get |m| m.outputs().towpoint_tension;
+        => get |m| m.outputs().placement.towpoint_tension;
     Status: i32 = discrete_output("status", 212, SOLVE_KNOWNS,
         "0 ok; 1 an input is outside the model's valid range and was clamped; \
          2 the steady solve did not converge and the last good values are held")
@@ -360,13 +360,13 @@ fmi_layer::declare_variables! {
     TowpointForceSurge: f64 = Row::output("towpoint.force.surge", 213, "N", "lbf", SOLVE_KNOWNS,
         "force of the cable on the ship at the tow point, ship axes: forward (surge) component; \
          negative: the tow holds the ship back")
-        => get |m| m.outputs().towpoint_force[0];
+        => get |m| m.outputs().placement.towpoint_force.x;
     TowpointForceSway: f64 = Row::output("towpoint.force.sway", 214, "N", "lbf", SOLVE_KNOWNS,
         "force of the cable on the ship at the tow point, ship axes: starboard (sway) component")
-        => get |m| m.outputs().towpoint_force[1];
+        => get |m| m.outputs().placement.towpoint_force.y;
     TowpointForceHeave: f64 = Row::output("towpoint.force.heave", 215, "N", "lbf", SOLVE_KNOWNS,
         "force of the cable on the ship at the tow point, ship axes: downward (heave) component")
-        => get |m| m.outputs().towpoint_force[2];
+        => get |m| m.outputs().placement.towpoint_force.z;
     TowpointYawMoment: f64 = Row::output("towpoint.moment.yaw", 216, "N.m", "lbf.ft", SOLVE_KNOWNS,
         "yaw moment of the tow point's force about the ship's centre of gravity, bow to \
          starboard positive")
@@ -397,25 +397,25 @@ fmi_layer::declare_variables! {
         SOLVE_KNOWNS,
         "ship heading minus array.heading (no sea-trial corrections); positive: the array \
          points to port of the ship, as it lags in a starboard turn")
-        => get |m| m.outputs().array.heading_difference;
+        => get |m| m.outputs().placement.array.heading_difference;
     ArrayHeadDepth: f64 = Row::output("array.head.depth", 223, "m", "ft", SOLVE_KNOWNS,
         "depth of the array's forward end (head) below the surface")
-        => get |m| m.outputs().array.head.z;
+        => get |m| m.outputs().placement.array.head.z;
     ArrayTailDepth: f64 = Row::output("array.tail.depth", 224, "m", "ft", SOLVE_KNOWNS,
         "depth of the array's aft end (tail) below the surface")
-        => get |m| m.outputs().array.tail.z;
+        => get |m| m.outputs().placement.array.tail.z;
     ArrayHeadTrail: f64 = Row::output("array.head.trail", 225, "m", "ft", SOLVE_KNOWNS,
         "the array's head: distance aft of the ship's tow point, ship axes")
-        => get |m| m.outputs().array.head.x;
+        => get |m| m.outputs().placement.array.head.x;
     ArrayHeadCrossTrail: f64 = Row::output("array.head.crossTrail", 226, "m", "ft", SOLVE_KNOWNS,
         "the array's head: distance to starboard of the ship's centreline, ship axes")
-        => get |m| m.outputs().array.head.y;
+        => get |m| m.outputs().placement.array.head.y;
     ArrayTailTrail: f64 = Row::output("array.tail.trail", 227, "m", "ft", SOLVE_KNOWNS,
         "the array's tail: distance aft of the ship's tow point, ship axes")
-        => get |m| m.outputs().array.tail.x;
+        => get |m| m.outputs().placement.array.tail.x;
     ArrayTailCrossTrail: f64 = Row::output("array.tail.crossTrail", 228, "m", "ft", SOLVE_KNOWNS,
         "the array's tail: distance to starboard of the ship's centreline, ship axes")
-        => get |m| m.outputs().array.tail.y;
+        => get |m| m.outputs().placement.array.tail.y;
     FastOutsideEnvelope: i32 = Row::parameter("fastOutsideEnvelope", 12, ValueType::Integer,
         Variability::Fixed, Start::Integer(defaults::FAST_OUTSIDE_ENVELOPE.code()),
         FAST_OUTSIDE_ENVELOPE.summary).coded(&FAST_OUTSIDE_ENVELOPE)

@@ -189,27 +189,27 @@ pub struct Sample {
 }
 
 fn sample_values(s: &SteadySolution) -> [f64; OUTPUT_COUNT] {
-    let (depression, azimuth) = towpoint_cable_angles(&s.towpoint_force);
+    let (depression, azimuth) = towpoint_cable_angles(&s.placement.towpoint_force);
     [
         s.heading_difference.to_degrees(),
-        s.body_depth,
-        s.body_trail,
-        s.body_cross_trail,
-        s.body_roll.to_degrees(),
-        s.body_pitch.to_degrees(),
-        s.body_yaw.to_degrees(),
-        s.body_speed,
-        s.towpoint_tension,
+        s.placement.body_depth,
+        s.placement.body_trail,
+        s.placement.body_cross_trail,
+        s.placement.body_roll.to_degrees(),
+        s.placement.body_pitch.to_degrees(),
+        s.placement.body_yaw.to_degrees(),
+        s.placement.body_speed,
+        s.placement.towpoint_tension,
         depression.to_degrees(),
         azimuth.to_degrees(),
-        s.array.heading_difference.to_degrees(),
-        s.array.centre_heading_difference.to_degrees(),
-        s.array.head.z,
-        s.array.tail.z,
-        s.array.head.x,
-        s.array.head.y,
-        s.array.tail.x,
-        s.array.tail.y,
+        s.placement.array.heading_difference.to_degrees(),
+        s.placement.array.centre_heading_difference.to_degrees(),
+        s.placement.array.head.z,
+        s.placement.array.tail.z,
+        s.placement.array.head.x,
+        s.placement.array.head.y,
+        s.placement.array.tail.x,
+        s.placement.array.tail.y,
     ]
 }
 

@@ -44,16 +44,7 @@ impl From<&SteadySolution> for ModelOutputs {
     fn from(s: &SteadySolution) -> ModelOutputs {
         ModelOutputs {
             heading_difference: s.heading_difference,
-            body_depth: s.body_depth,
-            body_trail: s.body_trail,
-            body_cross_trail: s.body_cross_trail,
-            body_roll: s.body_roll,
-            body_pitch: s.body_pitch,
-            body_yaw: s.body_yaw,
-            body_speed: s.body_speed,
-            towpoint_tension: s.towpoint_tension,
-            towpoint_force: s.towpoint_force,
-            array: s.array,
+            placement: s.placement,
             winch_payed_out: None,
         }
     }

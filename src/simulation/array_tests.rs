@@ -61,7 +61,10 @@ fn array_outputs_are_the_trailing_shapes_points_at_the_same_instant_in_every_mod
             // the cold solve's agreement, docs/interface.md Sec. 11.4). Dynamic mode's shape
             // is spaced equally along its stretched lines: the head and tail lie on it, a few
             // points off (the tether's and the array's strain), within half a spacing.
-            let (at_head, at_tail) = (nearest(o.array.head), nearest(o.array.tail));
+            let (at_head, at_tail) = (
+                nearest(o.placement.array.head),
+                nearest(o.placement.array.tail),
+            );
             let spacing =
                 chain.windows(2).map(|p| (p[1] - p[0]).norm()).sum::<f64>() / (points - 1) as f64;
             let tolerance = match mode {
@@ -78,7 +81,7 @@ fn array_outputs_are_the_trailing_shapes_points_at_the_same_instant_in_every_mod
             let shift = at_head.0 as isize - head as isize;
             let chord = chain[at_head.0] - chain[at_tail.0];
             assert!(
-                (heading_difference(chord) - o.array.heading_difference).abs() < 2e-4,
+                (heading_difference(chord) - o.placement.array.heading_difference).abs() < 2e-4,
                 "{mode:?} {rate}"
             );
             // The centre's heading: the chord of the shape half a model segment (about 4 m,
@@ -89,17 +92,21 @@ fn array_outputs_are_the_trailing_shapes_points_at_the_same_instant_in_every_mod
             let tangent = chain[centre - 65] - chain[centre + 65];
             assert!(
                 mode == Mode::Fast
-                    || (heading_difference(tangent) - o.array.centre_heading_difference).abs()
+                    || (heading_difference(tangent) - o.placement.array.centre_heading_difference)
+                        .abs()
                         < 1e-3,
                 "{mode:?} {rate}: centre {} vs the shape's {} rad",
-                o.array.centre_heading_difference,
+                o.placement.array.centre_heading_difference,
                 heading_difference(tangent)
             );
             let ship_heading = sim.variables().inputs.ship_heading;
-            assert_eq!(o.array_heading, ship_heading - o.array.heading_difference);
+            assert_eq!(
+                o.array_heading,
+                ship_heading - o.placement.array.heading_difference
+            );
             assert_eq!(
                 o.array_centre_heading,
-                ship_heading - o.array.centre_heading_difference
+                ship_heading - o.placement.array.centre_heading_difference
             );
         }
     }
@@ -134,7 +141,7 @@ fn in_straight_tow_without_current_the_array_heads_as_the_ship_on_its_centreline
     for mode in Mode::ALL {
         let sim = in_steady_turn(mode, 0.0);
         let o = sim.outputs();
-        let a = o.array;
+        let a = o.placement.array;
         let ship_heading = 30.0_f64.to_radians();
         assert!(
             (o.array_heading - ship_heading).abs() < 1e-12
@@ -147,7 +154,7 @@ fn in_straight_tow_without_current_the_array_heads_as_the_ship_on_its_centreline
             a.head.y.abs() < 1e-9 && a.tail.y.abs() < 1e-9,
             "{mode:?}: {a:?}"
         );
-        assert!(a.head.x > o.body_trail && a.head.z > 0.0);
+        assert!(a.head.x > o.placement.body_trail && a.head.z > 0.0);
         // Accurate mode is the solve itself; fast mode's table within its fit; the time-domain
         // model's lumped segments within a centimetre.
         let length = (a.tail - a.head).norm();
@@ -169,15 +176,18 @@ fn in_a_steady_turn_the_array_lags_the_body_and_port_mirrors_starboard() {
     for mode in Mode::ALL {
         let starboard = *in_steady_turn(mode, rate).outputs();
         let port = *in_steady_turn(mode, -rate).outputs();
-        let (a, dh) = (starboard.array, starboard.heading_difference_symmetric);
+        let (a, dh) = (
+            starboard.placement.array,
+            starboard.heading_difference_symmetric,
+        );
         assert!(
             a.heading_difference > dh && dh > 0.0,
             "{mode:?}: array {} rad, body {dh} rad",
             a.heading_difference
         );
         assert!(starboard.array_heading < starboard.body_heading);
-        assert!(a.tail.y > a.head.y && a.head.y > starboard.body_cross_trail);
-        let b = port.array;
+        assert!(a.tail.y > a.head.y && a.head.y > starboard.placement.body_cross_trail);
+        let b = port.placement.array;
         for (s, p) in [
             (a.heading_difference, -b.heading_difference),
             (a.centre_heading_difference, -b.centre_heading_difference),

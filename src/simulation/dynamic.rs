@@ -49,16 +49,7 @@ impl From<&DynamicOutputs> for ModelOutputs {
     fn from(o: &DynamicOutputs) -> ModelOutputs {
         ModelOutputs {
             heading_difference: o.heading_difference,
-            body_depth: o.body_depth,
-            body_trail: o.body_trail,
-            body_cross_trail: o.body_cross_trail,
-            body_roll: o.body_roll,
-            body_pitch: o.body_pitch,
-            body_yaw: o.body_yaw,
-            body_speed: o.body_speed,
-            towpoint_tension: o.towpoint_tension,
-            towpoint_force: o.towpoint_force,
-            array: o.array,
+            placement: o.placement,
             winch_payed_out: Some(o.cable_payed_out),
         }
     }

@@ -173,13 +173,17 @@ pub fn chord_shape(
     let system = models.solver()?.system();
     let lengths: Vec<f64> = system.trailing.iter().map(|line| line.length()).collect();
     let array = system.array_index().map(|i| ChordArray {
-        placement: o.array,
+        placement: o.placement.array,
         before: lengths[..i].iter().sum(),
         length: lengths[i],
         after: lengths[i + 1..].iter().sum(),
     });
     Ok(TowShape::chord(
-        nalgebra::Vector3::new(o.body_trail, o.body_cross_trail, o.body_depth),
+        nalgebra::Vector3::new(
+            o.placement.body_trail,
+            o.placement.body_cross_trail,
+            o.placement.body_depth,
+        ),
         o.heading_difference_symmetric,
         lengths.iter().sum(),
         array.as_ref(),

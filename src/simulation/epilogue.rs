@@ -60,18 +60,9 @@ impl Epilogue<'_> {
                     o.heading_difference = corrected;
                     o.heading_difference_symmetric = model.heading_difference;
                     o.turn_rate = turn_rate;
-                    o.body_depth = model.body_depth;
-                    o.body_trail = model.body_trail;
-                    o.body_cross_trail = model.body_cross_trail;
-                    o.body_roll = model.body_roll;
-                    o.body_pitch = model.body_pitch;
-                    o.body_yaw = model.body_yaw;
-                    o.body_speed = model.body_speed;
-                    o.towpoint_tension = model.towpoint_tension;
-                    o.towpoint_force = model.towpoint_force.into();
+                    o.placement = model.placement;
                     o.towpoint_yaw_moment =
-                        yaw_moment(&self.towpoint_position, &model.towpoint_force);
-                    o.array = model.array;
+                        yaw_moment(&self.towpoint_position, &model.placement.towpoint_force);
                     o.cable_payed_out =
                         model.winch_payed_out.unwrap_or(self.inputs.cable_payed_out);
                     o.status = if clamped {
@@ -117,8 +108,9 @@ impl Epilogue<'_> {
         let o = &mut *self.outputs;
         o.body_heading = self.inputs.ship_heading - o.heading_difference;
         // The array's the same way, from the model's differences (no sea-trial corrections).
-        o.array_heading = self.inputs.ship_heading - o.array.heading_difference;
-        o.array_centre_heading = self.inputs.ship_heading - o.array.centre_heading_difference;
+        let array = &o.placement.array;
+        o.array_heading = self.inputs.ship_heading - array.heading_difference;
+        o.array_centre_heading = self.inputs.ship_heading - array.centre_heading_difference;
         result
     }
 }

@@ -16,6 +16,7 @@ use crate::metamodel::{
     AZIMUTH, DEPRESSION, HeadingDifferenceModel, Metamodel, TENSION, array_placement,
     towpoint_force,
 };
+use crate::placement::TowPlacement;
 use crate::ship;
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::system::Ship;
@@ -132,22 +133,24 @@ impl<'a> FastModel<'a> {
         // The metamodel's outputs are in its file's units (crate::metamodel::OUTPUTS).
         ModelOutputs {
             heading_difference: v[0].to_radians(),
-            body_depth: v[1],
-            body_trail: v[2],
-            body_cross_trail: v[3],
-            body_roll: v[4].to_radians(),
-            body_pitch: v[5].to_radians(),
-            body_yaw: v[6].to_radians(),
-            body_speed: v[7],
-            towpoint_tension: v[TENSION],
-            // The tension along the cable's angles: its magnitude is the tension's by
-            // construction.
-            towpoint_force: towpoint_force(
-                v[TENSION],
-                v[DEPRESSION].to_radians(),
-                v[AZIMUTH].to_radians(),
-            ),
-            array: array_placement(&v),
+            placement: TowPlacement {
+                body_depth: v[1],
+                body_trail: v[2],
+                body_cross_trail: v[3],
+                body_roll: v[4].to_radians(),
+                body_pitch: v[5].to_radians(),
+                body_yaw: v[6].to_radians(),
+                body_speed: v[7],
+                towpoint_tension: v[TENSION],
+                // The tension along the cable's angles: its magnitude is the tension's by
+                // construction.
+                towpoint_force: towpoint_force(
+                    v[TENSION],
+                    v[DEPRESSION].to_radians(),
+                    v[AZIMUTH].to_radians(),
+                ),
+                array: array_placement(&v),
+            },
             winch_payed_out: None,
         }
     }

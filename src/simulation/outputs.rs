@@ -5,6 +5,7 @@
 //! positive bow to starboard.
 
 use crate::array::ArrayPlacement;
+use crate::placement::TowPlacement;
 use crate::snapshot::{Reader, SnapshotError, Writer, finite};
 use nalgebra::Vector3;
 
@@ -33,25 +34,11 @@ pub struct Outputs {
     pub body_heading: f64,
     /// `turnRate`: the (filtered) turn rate the model used [rad/s].
     pub turn_rate: f64,
-    /// `body.depth` [m].
-    pub body_depth: f64,
-    /// `body.trail`: aft of the ship's tow point, ship axes [m].
-    pub body_trail: f64,
-    /// `body.crossTrail`: to starboard, ship axes [m].
-    pub body_cross_trail: f64,
-    /// `body.roll`, starboard side down positive [rad].
-    pub body_roll: f64,
-    /// `body.pitch`, nose up positive [rad].
-    pub body_pitch: f64,
-    /// `body.yaw` relative to its velocity, bow to starboard positive [rad].
-    pub body_yaw: f64,
-    /// `body.speed` through the water [m/s].
-    pub body_speed: f64,
-    /// `cable.towpointTension`: tension at the ship's tow point [N].
-    pub towpoint_tension: f64,
-    /// `towpoint.force.surge`, `.sway`, `.heave`: force of the cable on the ship at the tow
-    /// point, ship axes [N].
-    pub towpoint_force: [f64; 3],
+    /// `body.depth`, `.trail`, `.crossTrail`, `.roll`, `.pitch`, `.yaw`, `.speed`,
+    /// `cable.towpointTension`, `towpoint.force.surge`, `.sway`, `.heave` and the array's place
+    /// (`array.headingDifference`, the ends `array.head.*`, `array.tail.*` and the centre's
+    /// heading difference): the model's, without the sea-trial corrections.
+    pub placement: TowPlacement,
     /// `towpoint.moment.yaw`: yaw moment of that force about the ship's centre of gravity,
     /// bow to starboard positive [N m].
     pub towpoint_yaw_moment: f64,
@@ -63,10 +50,6 @@ pub struct Outputs {
     /// `array.centreHeading`: ship heading minus the array's centre heading difference, not
     /// wrapped [rad].
     pub array_centre_heading: f64,
-    /// `array.headingDifference` (the chord's), the ends `array.head.*`, `array.tail.*` (trail,
-    /// cross trail, depth: ship axes from the ship's tow point) and the centre's heading
-    /// difference: the model's, without the sea-trial corrections ([`crate::array`]) [rad, m].
-    pub array: ArrayPlacement,
     /// `cable.payedOut`: the cable out from the drum, the winch's progress towards
     /// `cablePayedOut` [m].
     pub cable_payed_out: f64,
@@ -78,23 +61,24 @@ impl Outputs {
     /// The Real outputs in their serialized order (the table's, then the array's centre
     /// heading difference, which is no variable).
     fn values(&self) -> [f64; 30] {
-        let (f, p, a) = (&self.towpoint_force, &self.towpoint_position, &self.array);
+        let m = &self.placement;
+        let (f, p, a) = (&m.towpoint_force, &self.towpoint_position, &m.array);
         [
             self.heading_difference,
             self.heading_difference_symmetric,
             self.body_heading,
             self.turn_rate,
-            self.body_depth,
-            self.body_trail,
-            self.body_cross_trail,
-            self.body_roll,
-            self.body_pitch,
-            self.body_yaw,
-            self.body_speed,
-            self.towpoint_tension,
-            f[0],
-            f[1],
-            f[2],
+            m.body_depth,
+            m.body_trail,
+            m.body_cross_trail,
+            m.body_roll,
+            m.body_pitch,
+            m.body_yaw,
+            m.body_speed,
+            m.towpoint_tension,
+            f.x,
+            f.y,
+            f.z,
             self.towpoint_yaw_moment,
             p[0],
             p[1],
@@ -174,25 +158,27 @@ impl Outputs {
             heading_difference_symmetric,
             body_heading,
             turn_rate,
-            body_depth,
-            body_trail,
-            body_cross_trail,
-            body_roll,
-            body_pitch,
-            body_yaw,
-            body_speed,
-            towpoint_tension,
-            towpoint_force: [f0, f1, f2],
+            placement: TowPlacement {
+                body_depth,
+                body_trail,
+                body_cross_trail,
+                body_roll,
+                body_pitch,
+                body_yaw,
+                body_speed,
+                towpoint_tension,
+                towpoint_force: Vector3::new(f0, f1, f2),
+                array: ArrayPlacement {
+                    head: Vector3::new(hx, hy, hz),
+                    tail: Vector3::new(tx, ty, tz),
+                    heading_difference: chord,
+                    centre_heading_difference: centre,
+                },
+            },
             towpoint_yaw_moment,
             towpoint_position: [p0, p1, p2],
             array_heading,
             array_centre_heading,
-            array: ArrayPlacement {
-                head: Vector3::new(hx, hy, hz),
-                tail: Vector3::new(tx, ty, tz),
-                heading_difference: chord,
-                centre_heading_difference: centre,
-            },
             cable_payed_out,
             status,
         })
@@ -204,26 +190,8 @@ impl Outputs {
 pub struct ModelOutputs {
     /// Symmetric (Version A) heading difference [rad].
     pub heading_difference: f64,
-    /// [m].
-    pub body_depth: f64,
-    /// [m].
-    pub body_trail: f64,
-    /// [m].
-    pub body_cross_trail: f64,
-    /// [rad].
-    pub body_roll: f64,
-    /// [rad].
-    pub body_pitch: f64,
-    /// [rad].
-    pub body_yaw: f64,
-    /// [m/s].
-    pub body_speed: f64,
-    /// [N].
-    pub towpoint_tension: f64,
-    /// Force of the cable on the ship at the tow point, ship axes [N].
-    pub towpoint_force: Vector3<f64>,
-    /// The hydrophone array's place ([`crate::array`]) [m, rad].
-    pub array: ArrayPlacement,
+    /// The body's place and attitude, the tow point's tension and force, the array's place.
+    pub placement: TowPlacement,
     /// The cable out from the drum where the model runs a winch (dynamic mode); `None` where
     /// the cable is `cablePayedOut` at once (the steady modes) [m].
     pub winch_payed_out: Option<f64>,
@@ -241,39 +209,17 @@ impl ModelOutputs {
     /// axes (the body's trail and cross-trail, the tow point's force, the array's ends) turns by
     /// `-delta`.
     pub fn turned(&self, delta: f64) -> ModelOutputs {
-        let (sin_d, cos_d) = delta.sin_cos();
-        let f = self.towpoint_force;
         ModelOutputs {
             heading_difference: self.heading_difference + delta,
-            body_trail: self.body_trail * cos_d - self.body_cross_trail * sin_d,
-            body_cross_trail: self.body_trail * sin_d + self.body_cross_trail * cos_d,
-            towpoint_force: Vector3::new(
-                f.x * cos_d + f.y * sin_d,
-                -f.x * sin_d + f.y * cos_d,
-                f.z,
-            ),
-            array: self.array.turned(delta),
+            placement: self.placement.turned(delta),
             ..*self
         }
     }
 
     /// Each value with its output's interface name, for messages.
     pub fn named(&self) -> impl Iterator<Item = (&'static str, f64)> {
-        [
-            ("headingDifferenceSymmetric", self.heading_difference),
-            ("body.depth", self.body_depth),
-            ("body.trail", self.body_trail),
-            ("body.crossTrail", self.body_cross_trail),
-            ("body.roll", self.body_roll),
-            ("body.pitch", self.body_pitch),
-            ("body.yaw", self.body_yaw),
-            ("body.speed", self.body_speed),
-            ("cable.towpointTension", self.towpoint_tension),
-            ("towpoint.force.surge", self.towpoint_force.x),
-            ("towpoint.force.sway", self.towpoint_force.y),
-            ("towpoint.force.heave", self.towpoint_force.z),
-        ]
-        .into_iter()
-        .chain(self.array.named())
+        [("headingDifferenceSymmetric", self.heading_difference)]
+            .into_iter()
+            .chain(self.placement.named())
     }
 }

@@ -5,6 +5,7 @@
 use super::epilogue::Epilogue;
 use super::outputs::ModelOutputs;
 use super::*;
+use crate::importer_steps::importer_steps;
 use crate::turn_rate::TurnRateSource;
 use crate::units::{FOOT, KNOT};
 use std::f64::consts::TAU;
@@ -69,13 +70,13 @@ fn dynamic_mode_initialises_and_constant_inputs_keep_heading_difference_for_a_mi
     let offset = sim.parameters().static_offset;
     assert!((o.heading_difference - (dh0.to_radians() + offset)).abs() < 1e-15);
     assert!(
-        o.body_depth > 10.0 && o.body_depth < 100.0,
+        o.placement.body_depth > 10.0 && o.placement.body_depth < 100.0,
         "depth {} m",
-        o.body_depth
+        o.placement.body_depth
     );
-    assert!(o.body_trail > 50.0);
-    assert!(o.towpoint_tension > 1e3);
-    assert!((o.body_speed - 15.0 * KNOT).abs() < 2.0);
+    assert!(o.placement.body_trail > 50.0);
+    assert!(o.placement.towpoint_tension > 1e3);
+    assert!((o.placement.body_speed - 15.0 * KNOT).abs() < 2.0);
     for (t, dh) in run_turn(&mut sim, 60.0, rate) {
         assert!(
             (dh - dh0).abs() < 0.01,
@@ -126,7 +127,11 @@ fn dynamic_port_and_starboard_turns_mirror() {
         let mut sim = initialized(Mode::Dynamic, TurnRateSource::YawRate, 0.0);
         let history = run_turn(&mut sim, 40.0, rate);
         let o = sim.outputs();
-        results.push((history, o.body_cross_trail, o.body_depth));
+        results.push((
+            history,
+            o.placement.body_cross_trail,
+            o.placement.body_depth,
+        ));
     }
     let (port, starboard) = (&results[1], &results[0]);
     for (p, s) in port.0.iter().zip(&starboard.0) {
@@ -186,7 +191,7 @@ fn dynamic_mode_below_the_minimum_speed_holds_then_starts_when_the_speed_allows(
     let report = sim.step(0.2, 0.2).unwrap();
     assert!(matches!(report.events[..], [Event::DynamicStarted { .. }]));
     assert_eq!(report.outputs.status, OutputStatus::Ok);
-    assert!(report.outputs.body_depth > 10.0);
+    assert!(report.outputs.placement.body_depth > 10.0);
     assert!(sim.step(0.4, 0.2).is_ok());
 }
 
@@ -194,18 +199,18 @@ fn dynamic_mode_below_the_minimum_speed_holds_then_starts_when_the_speed_allows(
 fn running_dynamic_model_goes_on_through_a_stop_and_tows_again() {
     let mut sim = initialized(Mode::Dynamic, TurnRateSource::Heading, 0.0);
     run_turn(&mut sim, 10.0, 0.0);
-    let towed_depth = sim.outputs().body_depth;
+    let towed_depth = sim.outputs().placement.body_depth;
     sim.inputs_mut().ship_speed = 0.0;
     run_turn(&mut sim, 30.0, 0.0);
     assert_eq!(sim.outputs().status, OutputStatus::Ok);
-    let stopped_depth = sim.outputs().body_depth;
+    let stopped_depth = sim.outputs().placement.body_depth;
     assert!(
         stopped_depth > towed_depth,
         "the body sinks when the ship stops: {towed_depth} m -> {stopped_depth} m"
     );
     sim.inputs_mut().ship_speed = 15.0 * KNOT;
     run_turn(&mut sim, 120.0, 0.0);
-    let depth = sim.outputs().body_depth;
+    let depth = sim.outputs().placement.body_depth;
     assert!(
         (depth - towed_depth).abs() < 0.01 * towed_depth,
         "{depth} m after towing again, {towed_depth} m before"
@@ -281,26 +286,26 @@ fn first_step_turns_by_the_heading_change_since_initialization_in_every_mode() {
 fn non_finite_outputs_are_refused_and_the_last_good_ones_held() {
     let parameters = Parameters::default();
     let inputs = Inputs::default();
-    let mut outputs = Outputs {
-        body_depth: 84.0,
-        ..Outputs::default()
-    };
+    let mut outputs = Outputs::default();
+    outputs.placement.body_depth = 84.0;
     let mut excursion = false;
     let mut events = Vec::new();
     let model = ModelOutputs {
         heading_difference: 0.1,
-        body_depth: f64::NAN,
-        body_trail: 1.0,
-        body_cross_trail: 0.0,
-        body_roll: 0.0,
-        body_pitch: 0.0,
-        body_yaw: f64::INFINITY,
-        body_speed: 7.0,
-        towpoint_tension: 1e4,
-        towpoint_force: nalgebra::Vector3::new(-1e4, 0.0, 0.0),
-        array: crate::array::ArrayPlacement {
-            tail: nalgebra::Vector3::new(300.0, f64::NAN, 60.0),
-            ..Default::default()
+        placement: crate::placement::TowPlacement {
+            body_depth: f64::NAN,
+            body_trail: 1.0,
+            body_cross_trail: 0.0,
+            body_roll: 0.0,
+            body_pitch: 0.0,
+            body_yaw: f64::INFINITY,
+            body_speed: 7.0,
+            towpoint_tension: 1e4,
+            towpoint_force: nalgebra::Vector3::new(-1e4, 0.0, 0.0),
+            array: crate::array::ArrayPlacement {
+                tail: nalgebra::Vector3::new(300.0, f64::NAN, 60.0),
+                ..Default::default()
+            },
         },
         winch_payed_out: None,
     };
@@ -328,7 +333,7 @@ fn non_finite_outputs_are_refused_and_the_last_good_ones_held() {
             && message.contains("t = 3 s"),
         "{message}"
     );
-    assert_eq!(outputs.body_depth, 84.0);
+    assert_eq!(outputs.placement.body_depth, 84.0);
     assert_eq!(outputs.heading_difference, 0.0);
     assert_eq!(outputs.turn_rate, 0.0);
 }
@@ -354,9 +359,9 @@ fn a_refused_snapshot_leaves_the_simulation_as_it_was() {
 fn body_gap(sim: &mut Simulation, outputs: &Outputs) -> f64 {
     let shape = sim.tow_shape(21, 21).unwrap_or_else(|e| panic!("{e}"));
     let body = nalgebra::Vector3::new(
-        outputs.body_trail,
-        outputs.body_cross_trail,
-        outputs.body_depth,
+        outputs.placement.body_trail,
+        outputs.placement.body_cross_trail,
+        outputs.placement.body_depth,
     );
     (shape.cable[20] - body).norm()
 }
@@ -407,7 +412,7 @@ fn steady_turn_outputs(mode: Mode, rate: f64, sway: Option<(f64, f64)>) -> Outpu
 }
 
 fn force(o: &Outputs) -> nalgebra::Vector3<f64> {
-    nalgebra::Vector3::from(o.towpoint_force)
+    nalgebra::Vector3::from(o.placement.towpoint_force)
 }
 
 #[test]
@@ -421,10 +426,10 @@ fn towpoint_load_is_the_tension_in_every_mode_and_its_moment_about_the_centre_of
         let o = steady_turn_outputs(mode, rate, None);
         let f = force(&o);
         assert!(
-            (f.norm() - o.towpoint_tension).abs() <= 1e-9 * o.towpoint_tension,
+            (f.norm() - o.placement.towpoint_tension).abs() <= 1e-9 * o.placement.towpoint_tension,
             "{mode:?}: |F| {} N, tension {} N",
             f.norm(),
-            o.towpoint_tension
+            o.placement.towpoint_tension
         );
         assert_eq!(o.towpoint_position, [-0.5 * 414.5 * FOOT, 0.0, 0.0]);
         assert!((o.towpoint_yaw_moment - o.towpoint_position[0] * f.y).abs() <= 1e-9 * f.norm());
@@ -433,7 +438,7 @@ fn towpoint_load_is_the_tension_in_every_mode_and_its_moment_about_the_centre_of
         assert!(o.towpoint_yaw_moment < 0.0);
         // The same load as accurate mode's: the metamodel within its fit's error, the lumped
         // model settled within a few per cent of the steady solution.
-        let off = (f - force(&accurate)).norm() / accurate.towpoint_tension;
+        let off = (f - force(&accurate)).norm() / accurate.placement.towpoint_tension;
         assert!(
             off < 0.03,
             "{mode:?} is {off} of the tension off accurate mode's"
@@ -465,14 +470,18 @@ fn the_ships_own_sway_gives_the_formulas_outputs_where_it_matches_and_is_ignored
             ),
             (
                 "cross-trail",
-                formula.body_cross_trail,
-                own.body_cross_trail,
+                formula.placement.body_cross_trail,
+                own.placement.body_cross_trail,
             ),
-            ("depth", formula.body_depth, own.body_depth),
+            (
+                "depth",
+                formula.placement.body_depth,
+                own.placement.body_depth,
+            ),
             (
                 "sway force",
-                formula.towpoint_force[1],
-                own.towpoint_force[1],
+                formula.placement.towpoint_force.y,
+                own.placement.towpoint_force.y,
             ),
         ] {
             assert!(
@@ -519,7 +528,8 @@ fn fast_mode_with_the_ships_own_drift_follows_accurate_mode() {
         (fast_change - accurate_change).abs() < 0.1,
         "fast {fast_change} deg, accurate {accurate_change} deg"
     );
-    let sway_change = |a: &Outputs, b: &Outputs| a.towpoint_force[1] - b.towpoint_force[1];
+    let sway_change =
+        |a: &Outputs, b: &Outputs| a.placement.towpoint_force.y - b.placement.towpoint_force.y;
     let (fs, as_) = (
         sway_change(&fast, &formula_fast),
         sway_change(&accurate, &formula_accurate),
@@ -528,27 +538,6 @@ fn fast_mode_with_the_ships_own_drift_follows_accurate_mode() {
         (fs - as_).abs() < 0.1 * as_.abs(),
         "sway force change fast {fs} N, accurate {as_} N"
     );
-}
-
-/// `count` communication steps of 0.2 s, `(time, step)` [s], as three kinds of importer hand
-/// them over: exact; as differences of times summed in floating point (`t += 0.2`, as fmpy and
-/// most loops keep time); as differences of whole nanoseconds turned into seconds (libcosim's
-/// clock, `n / 1e9`).
-fn importer_steps(count: usize) -> [Vec<(f64, f64)>; 3] {
-    let exact = (0..count).map(|k| (k as f64 * 0.2, 0.2)).collect();
-    let mut t = 0.0;
-    let summed = (0..count)
-        .map(|_| {
-            let (start, end) = (t, t + 0.2);
-            t = end;
-            (start, end - start)
-        })
-        .collect();
-    let seconds = |k: usize| (k as u64 * 200_000_000) as f64 / 1e9;
-    let nanoseconds = (0..count)
-        .map(|k| (seconds(k), seconds(k + 1) - seconds(k)))
-        .collect();
-    [exact, summed, nanoseconds]
 }
 
 #[test]
@@ -586,9 +575,17 @@ fn every_mode_gives_the_same_run_however_the_importer_adds_up_time() {
                 let pairs = [
                     ("DH", a.heading_difference, b.heading_difference),
                     ("turn rate", a.turn_rate, b.turn_rate),
-                    ("depth", a.body_depth, b.body_depth),
-                    ("cross trail", a.body_cross_trail, b.body_cross_trail),
-                    ("tension", a.towpoint_tension, b.towpoint_tension),
+                    ("depth", a.placement.body_depth, b.placement.body_depth),
+                    (
+                        "cross trail",
+                        a.placement.body_cross_trail,
+                        b.placement.body_cross_trail,
+                    ),
+                    (
+                        "tension",
+                        a.placement.towpoint_tension,
+                        b.placement.towpoint_tension,
+                    ),
                 ];
                 for (name, x, y) in pairs {
                     assert!(

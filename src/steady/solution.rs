@@ -1,9 +1,9 @@
 //! What a steady solve takes and gives: the condition, the solver's options, the solution with
 //! its junctions, the warm start a nearby solve starts from, and the lines' shapes.
 
-use crate::array::ArrayPlacement;
 use crate::body::Attitude;
 use crate::line::Frame;
+use crate::placement::TowPlacement;
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use nalgebra::Vector3;
 
@@ -77,36 +77,16 @@ pub struct SteadySolution {
     pub towpoint_lag: f64,
     /// Polar angle by which the body lags the tow point, `eta` [rad].
     pub body_lag: f64,
-    /// Body yaw relative to its own velocity, bow to starboard positive, `psi_b` [rad].
-    pub body_yaw: f64,
-    /// Body roll, starboard side down positive [rad].
-    pub body_roll: f64,
-    /// Body pitch, nose up positive [rad].
-    pub body_pitch: f64,
-    /// Depth of the body's tow point below the surface [m].
-    pub body_depth: f64,
-    /// Distance of the body's tow point aft of the ship's tow point, ship axes [m].
-    pub body_trail: f64,
-    /// Distance of the body's tow point to starboard of the ship's centreline, ship axes [m].
-    pub body_cross_trail: f64,
-    /// Body speed through the water [m/s].
-    pub body_speed: f64,
+    /// The body's place and attitude, the tow point's tension and force, the array's place.
+    pub placement: TowPlacement,
     /// Turn radius of the body's tow point; `None` in straight tow [m].
     pub body_turn_radius: Option<f64>,
     /// Turn radius of the ship's centre of gravity; `None` in straight tow [m].
     pub ship_turn_radius: Option<f64>,
-    /// Tension at the ship's tow point [N].
-    pub towpoint_tension: f64,
-    /// Force of the cable on the ship at the tow point, ship axes: x forward (surge), y to
-    /// starboard (sway), z down (heave) [N]; its magnitude is `towpoint_tension`.
-    pub towpoint_force: Vector3<f64>,
     /// Tension at the lower end of the faired cable (the body's tow point) [N].
     pub body_tension: f64,
     /// Tensions at the tail junctions, from the body aft [N].
     pub junctions: Vec<Junction>,
-    /// The hydrophone array's place, ship axes ([`crate::array`]); the body's place and
-    /// heading for a system without an array.
-    pub array: ArrayPlacement,
     /// Outer (turn-radius) iterations used.
     pub iterations: usize,
 }

@@ -166,8 +166,9 @@ impl SteadySolver {
                 turn_sign: 0.0,
                 horizontal_scope: straight
                     .solution
+                    .placement
                     .body_trail
-                    .hypot(straight.solution.body_cross_trail),
+                    .hypot(straight.solution.placement.body_cross_trail),
                 radius_slope: warm.map_or(f64::NAN, |w| w.radius_slope),
             };
             return Ok((straight.solution, warm_out));
@@ -198,14 +199,14 @@ impl SteadySolver {
             &mut s.drift_angle,
             &mut s.towpoint_lag,
             &mut s.body_lag,
-            &mut s.body_yaw,
-            &mut s.body_roll,
-            &mut s.body_cross_trail,
-            &mut s.towpoint_force.y,
+            &mut s.placement.body_yaw,
+            &mut s.placement.body_roll,
+            &mut s.placement.body_cross_trail,
+            &mut s.placement.towpoint_force.y,
         ] {
             *odd *= scale;
         }
-        s.array = s.array.scaled_odd(scale);
+        s.placement.array = s.placement.array.scaled_odd(scale);
         s.ship_turn_radius = Some(condition.ship_speed / condition.turn_rate.abs());
         s.body_turn_radius = s.body_turn_radius.map(|r| r / scale);
         Ok((s, warm_out))

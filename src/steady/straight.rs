@@ -6,6 +6,7 @@ use super::{Condition, SteadySolution, WarmStart};
 use crate::body::{self, Attitude};
 use crate::error::SolveError;
 use crate::line::Frame;
+use crate::placement::TowPlacement;
 use nalgebra::Vector3;
 
 /// A straight-tow result with the body attitude.
@@ -26,7 +27,7 @@ impl Straight {
             tail_radius_offset: f64::NAN,
             tail_polar_angle: f64::NAN,
             turn_sign: 0.0,
-            horizontal_scope: self.solution.body_trail,
+            horizontal_scope: self.solution.placement.body_trail,
             radius_slope: f64::NAN,
         }
     }
@@ -65,20 +66,22 @@ impl Model<'_> {
             drift_angle: beta,
             towpoint_lag: 0.0,
             body_lag: 0.0,
-            body_yaw: a.yaw,
-            body_roll: a.roll,
-            body_pitch: a.pitch,
-            body_depth: -top.position.z,
-            body_trail: at_ship.trail,
-            body_cross_trail: at_ship.cross_trail,
-            body_speed: c.ship_speed,
+            placement: TowPlacement {
+                body_depth: -top.position.z,
+                body_trail: at_ship.trail,
+                body_cross_trail: at_ship.cross_trail,
+                body_roll: a.roll,
+                body_pitch: a.pitch,
+                body_yaw: a.yaw,
+                body_speed: c.ship_speed,
+                towpoint_tension: top.tension,
+                towpoint_force: at_ship.towpoint_force,
+                array,
+            },
             body_turn_radius: None,
             ship_turn_radius: None,
-            towpoint_tension: top.tension,
-            towpoint_force: at_ship.towpoint_force,
             body_tension: eq.cable_pull.norm(),
             junctions,
-            array,
             iterations: 0,
         };
         Ok(Straight {

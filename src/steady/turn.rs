@@ -8,6 +8,7 @@ use crate::body::{self, Attitude};
 use crate::error::SolveError;
 use crate::line::{Frame, LinePoint};
 use crate::numerics::roots::{self, RootError};
+use crate::placement::TowPlacement;
 use crate::ship;
 use nalgebra::{Rotation3, Vector3};
 
@@ -387,20 +388,22 @@ impl Model<'_> {
             drift_angle: geometry.drift_angle,
             towpoint_lag: geometry.towpoint_lag,
             body_lag,
-            body_yaw: a.yaw,
-            body_roll: a.roll,
-            body_pitch: a.pitch,
-            body_depth: -p.z,
-            body_trail: at_ship.trail,
-            body_cross_trail: at_ship.cross_trail,
-            body_speed: c.turn_rate.abs() * trial.body_radius,
+            placement: TowPlacement {
+                body_depth: -p.z,
+                body_trail: at_ship.trail,
+                body_cross_trail: at_ship.cross_trail,
+                body_roll: a.roll,
+                body_pitch: a.pitch,
+                body_yaw: a.yaw,
+                body_speed: c.turn_rate.abs() * trial.body_radius,
+                towpoint_tension: trial.top.tension,
+                towpoint_force: at_ship.towpoint_force,
+                array,
+            },
             body_turn_radius: Some(trial.body_radius),
             ship_turn_radius: Some(geometry.ship_radius),
-            towpoint_tension: trial.top.tension,
-            towpoint_force: at_ship.towpoint_force,
             body_tension: trial.bottom_tension,
             junctions: trial.junctions,
-            array,
             iterations,
         };
         let warm = WarmStart {

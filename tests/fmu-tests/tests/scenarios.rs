@@ -79,21 +79,37 @@ fn assert_matches_steady(context: &str, outputs: &Outputs, solution: &SteadySolu
         outputs.heading_difference,
         solution.heading_difference + rad(DEFAULT_STATIC_OFFSET_DEG),
     );
-    angle("body.roll", outputs.body_roll, solution.body_roll);
-    angle("body.pitch", outputs.body_pitch, solution.body_pitch);
-    angle("body.yaw", outputs.body_yaw, solution.body_yaw);
-    length("body.depth", outputs.body_depth, solution.body_depth);
-    length("body.trail", outputs.body_trail, solution.body_trail);
+    angle("body.roll", outputs.body_roll, solution.placement.body_roll);
+    angle(
+        "body.pitch",
+        outputs.body_pitch,
+        solution.placement.body_pitch,
+    );
+    angle("body.yaw", outputs.body_yaw, solution.placement.body_yaw);
+    length(
+        "body.depth",
+        outputs.body_depth,
+        solution.placement.body_depth,
+    );
+    length(
+        "body.trail",
+        outputs.body_trail,
+        solution.placement.body_trail,
+    );
     length(
         "body.crossTrail",
         outputs.body_cross_trail,
-        solution.body_cross_trail,
+        solution.placement.body_cross_trail,
     );
-    relative("body.speed", outputs.body_speed, solution.body_speed);
+    relative(
+        "body.speed",
+        outputs.body_speed,
+        solution.placement.body_speed,
+    );
     relative(
         "cable.towpointTension",
         outputs.towpoint_tension,
-        solution.towpoint_tension,
+        solution.placement.towpoint_tension,
     );
     assert_eq!(outputs.status, 0, "{context}: status");
 }
@@ -131,7 +147,7 @@ fn straight_tow_matches_the_steady_solver() {
         0.0,
         ANGLE_TOLERANCE,
     );
-    assert!(solution.body_depth > 0.0 && solution.body_trail > 0.0);
+    assert!(solution.placement.body_depth > 0.0 && solution.placement.body_trail > 0.0);
 }
 
 #[test]
@@ -271,7 +287,7 @@ fn turn_entry_and_exit_through_the_filter_settle_on_the_steady_values() {
     assert_close(
         "depth after the turn",
         settled_straight.body_depth,
-        straight.body_depth,
+        straight.placement.body_depth,
         1e-2,
     );
     for output in &outputs {
