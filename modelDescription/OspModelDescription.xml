@@ -71,6 +71,20 @@
         <Variable ref="array.headingDifference" unit="rad"/>
       </AngularDisplacement>
     </Generic>
+    <Generic name="winch">
+      <Force name="winch.tensionDemand">
+        <Variable ref="winch.tensionDemand" unit="N"/>
+      </Force>
+      <LinearVelocity name="winch.rate">
+        <Variable ref="winch.rate" unit="m/s"/>
+      </LinearVelocity>
+      <LinearVelocity name="winch.speed">
+        <Variable ref="winch.speed" unit="m/s"/>
+      </LinearVelocity>
+      <LinearDisplacement name="winch.depthDemand">
+        <Variable ref="winch.depthDemand" unit="m"/>
+      </LinearDisplacement>
+    </Generic>
     <Force name="towpoint.force">
       <Variable ref="towpoint.force.surge" unit="N"/>
       <Variable ref="towpoint.force.sway" unit="N"/>

@@ -1,10 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TowedSystem" instantiationToken="{3c637909-b2b8-7e98-801e-b7c3ba219593}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/fmi3/model_description.rs)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TowedSystem" instantiationToken="{229ac047-6caa-46bd-7bfc-e7ba1b3874d9}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/fmi3/model_description.rs)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
       <DisplayUnit name="kn" factor="1.9438444924406046"/>
+      <DisplayUnit name="ft/min" factor="196.85039370078738"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -108,6 +109,12 @@
     <Float64 name="array.tail.crossTrail" valueReference="228" description="the array&apos;s tail: distance to starboard of the ship&apos;s centreline, ship axes" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
     <Int32 name="fastOutsideEnvelope" valueReference="12" description="what fast mode does at a step with ship.speed, turnRate or cablePayedOut outside its metamodel&apos;s envelope: 1 = accurate (solve that step with the accurate solver (status 0; a warning once per excursion)); 2 = clamp (clamp the inputs into the envelope (status 1; a warning once per excursion)); 3 = error (refuse the step with an error)" causality="parameter" variability="fixed" initial="exact" min="1" max="3" start="1"/>
     <Float64 name="cable.payedOut" valueReference="229" description="cable out from the drum now: cablePayedOut as soon as it is set in fast and accurate mode; in dynamic mode the winch&apos;s progress towards it, at the winch&apos;s speed" causality="output" variability="continuous" initial="calculated" declaredType="Length"/>
+    <Int32 name="winch.mode" valueReference="13" description="what the winch is run by (every mode; within the system file&apos;s [winch] limits): 1 = length (cablePayedOut is the cable to have out (fast and accurate mode take it at once, dynamic mode&apos;s winch runs to it at its speed)); 2 = rate (pay out (positive) or haul in at winch.rate, from cablePayedOut at the start); 3 = tension (hold cable.towpointTension at winch.tensionDemand (rendering above the rated tension)); 4 = depth (hold body.depth at winch.depthDemand)" causality="parameter" variability="fixed" initial="exact" min="1" max="4" start="1"/>
+    <Float64 name="winch.rate" valueReference="107" description="winch.mode = rate: payout rate, positive paying out (the winch runs at most at its speed and stops at the drum&apos;s limits)" causality="input" variability="continuous" declaredType="Velocity" displayUnit="ft/min" start="0"/>
+    <Float64 name="winch.tensionDemand" valueReference="108" description="winch.mode = tension: the tow-point tension to hold (at most the rated tension); &gt; 0" causality="input" variability="continuous" declaredType="Force" min="0" start="32000"/>
+    <Float64 name="winch.depthDemand" valueReference="109" description="winch.mode = depth: the body depth to hold; &gt; 0" causality="input" variability="continuous" declaredType="Length" min="0" start="85"/>
+    <Float64 name="winch.speed" valueReference="230" description="the winch&apos;s speed over the last step, positive paying out" causality="output" variability="continuous" initial="calculated" declaredType="Velocity" displayUnit="ft/min"/>
+    <Boolean name="winch.overTension" valueReference="231" description="cable.towpointTension is above the winch&apos;s rated tension (the system file&apos;s winch.rated_tension)" causality="output" variability="discrete" initial="calculated"/>
     <UInt64 name="cable.shapePoints" valueReference="300" description="number of points of cable.shape: its two ends and equally spaced points between" causality="structuralParameter" variability="fixed" initial="exact" min="2" max="10000" start="21"/>
     <Float64 name="cable.shape" valueReference="310" description="the faired cable&apos;s shape: points from the ship&apos;s tow point on the water surface (first) to the body&apos;s tow point (last), equally spaced along the cable, each (x aft, y to starboard, z down) in the axes of body.trail, body.crossTrail, body.depth; fast mode gives the straight chord (an approximation: the metamodel solves no line)" causality="output" variability="continuous" initial="calculated" declaredType="Length">
       <Dimension valueReference="300"/>
@@ -150,39 +157,43 @@
     <Output valueReference="227" dependencies=""/>
     <Output valueReference="228" dependencies=""/>
     <Output valueReference="229" dependencies=""/>
+    <Output valueReference="230" dependencies=""/>
+    <Output valueReference="231" dependencies=""/>
     <Output valueReference="310" dependencies=""/>
     <Output valueReference="311" dependencies=""/>
-    <InitialUnknown valueReference="200" dependencies="1 2 3 4 5 6 8 9 10 11 12 100 101 102 103 104 105 106"/>
-    <InitialUnknown valueReference="201" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="202" dependencies="1 2 3 4 5 6 8 9 10 11 12 100 101 102 103 104 105 106"/>
-    <InitialUnknown valueReference="203" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="204" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="205" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="206" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="207" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="208" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="209" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="210" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="211" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="212" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="213" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="214" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="215" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="216" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
+    <InitialUnknown valueReference="200" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 100 101 102 103 104 105 106 108 109"/>
+    <InitialUnknown valueReference="201" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="202" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 100 101 102 103 104 105 106 108 109"/>
+    <InitialUnknown valueReference="203" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="204" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="205" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="206" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="207" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="208" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="209" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="210" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="211" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="212" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="213" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="214" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="215" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="216" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
     <InitialUnknown valueReference="217" dependencies="3 8"/>
     <InitialUnknown valueReference="218" dependencies="3 8"/>
     <InitialUnknown valueReference="219" dependencies="3 8"/>
-    <InitialUnknown valueReference="220" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="221" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="222" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="223" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="224" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="225" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="226" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="227" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="228" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="229" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106"/>
-    <InitialUnknown valueReference="310" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106 300"/>
-    <InitialUnknown valueReference="311" dependencies="1 2 3 4 8 9 10 11 12 100 101 102 103 106 301"/>
+    <InitialUnknown valueReference="220" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="221" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="222" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="223" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="224" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="225" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="226" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="227" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="228" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="229" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="230" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="231" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109"/>
+    <InitialUnknown valueReference="310" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109 300"/>
+    <InitialUnknown valueReference="311" dependencies="1 2 3 4 8 9 10 11 12 13 100 101 102 103 106 108 109 301"/>
   </ModelStructure>
 </fmiModelDescription>

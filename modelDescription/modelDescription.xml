@@ -1,10 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{980b4710-0fc6-00f1-1760-004a99c8c1db}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TowedSystem" guid="{0c8ee1f0-e472-3e5b-07ed-fd69dd0143b8}" description="Ship-towed sonar system simulation (Calkins 1999) shipped as FMI 2.0 and FMI 3.0 Co-Simulation FMUs" version="0.1.0" license="MIT" generationTool="towsim 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TowedSystem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
       <DisplayUnit name="kn" factor="1.9438444924406046"/>
+      <DisplayUnit name="ft/min" factor="196.85039370078738"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -188,6 +189,24 @@
     <ScalarVariable name="cable.payedOut" valueReference="229" description="cable out from the drum now: cablePayedOut as soon as it is set in fast and accurate mode; in dynamic mode the winch&apos;s progress towards it, at the winch&apos;s speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="ft"/>
     </ScalarVariable>
+    <ScalarVariable name="winch.mode" valueReference="13" description="what the winch is run by (every mode; within the system file&apos;s [winch] limits): 1 = length (cablePayedOut is the cable to have out (fast and accurate mode take it at once, dynamic mode&apos;s winch runs to it at its speed)); 2 = rate (pay out (positive) or haul in at winch.rate, from cablePayedOut at the start); 3 = tension (hold cable.towpointTension at winch.tensionDemand (rendering above the rated tension)); 4 = depth (hold body.depth at winch.depthDemand)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch.rate" valueReference="107" description="winch.mode = rate: payout rate, positive paying out (the winch runs at most at its speed and stops at the drum&apos;s limits)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="ft/min" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch.tensionDemand" valueReference="108" description="winch.mode = tension: the tow-point tension to hold (at most the rated tension); &gt; 0" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="lbf" start="32000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch.depthDemand" valueReference="109" description="winch.mode = depth: the body depth to hold; &gt; 0" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="ft" start="85" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch.speed" valueReference="230" description="the winch&apos;s speed over the last step, positive paying out" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="ft/min"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch.overTension" valueReference="231" description="cable.towpointTension is above the winch&apos;s rated tension (the system file&apos;s winch.rated_tension)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -221,38 +240,42 @@
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="49" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16 17 18 48"/>
-      <Unknown index="20" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16 17 18 48"/>
-      <Unknown index="22" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="23" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="24" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="25" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="26" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="27" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="28" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="29" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="30" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="31" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="32" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="33" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="34" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="35" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16 17 18 48 50 52 53"/>
+      <Unknown index="20" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 8 9 10 11 12 13 14 15 16 17 18 48 50 52 53"/>
+      <Unknown index="22" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="23" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="24" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="25" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="26" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="27" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="28" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="29" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="30" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="31" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="32" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="33" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="34" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="35" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
       <Unknown index="36" dependencies="3 8"/>
       <Unknown index="37" dependencies="3 8"/>
       <Unknown index="38" dependencies="3 8"/>
-      <Unknown index="39" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="40" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="41" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="42" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="43" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="44" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="45" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="46" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="47" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
-      <Unknown index="49" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48"/>
+      <Unknown index="39" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="40" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="41" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="42" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="43" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="44" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="45" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="46" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="47" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="49" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="54" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
+      <Unknown index="55" dependencies="1 2 3 4 8 9 10 11 12 13 14 15 18 48 50 52 53"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -64,6 +64,7 @@ fn tractrix_system(length: f64) -> TowedSystem {
             added_mass_coefficient: 0.0,
         }),
         trailing: vec![],
+        winch: None,
     }
 }
 

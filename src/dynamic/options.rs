@@ -57,8 +57,6 @@ pub struct DynamicOptions {
     /// Radii of gyration of the winged body about its centre of gravity, roll, pitch and yaw
     /// [m]. Representative: 0.4 m in roll, L/sqrt(12) = 1.15 m in pitch and yaw for a 4 m body.
     pub body_radii_of_gyration: [f64; 3],
-    /// Fastest winch, paying out or hauling in [m/s]. Representative: 1 m/s (about 200 ft/min).
-    pub winch_speed: f64,
     /// Time the model runs with the start's inputs before time 0 to settle the lumped lines on
     /// their own equilibrium, as a multiple of the system's transit time (cable scope plus
     /// trailing length, over the speed) [-].
@@ -76,7 +74,6 @@ impl Default for DynamicOptions {
             scheme: TimeScheme::Sdirk2,
             implicit_step: 0.1,
             body_radii_of_gyration: [0.4, 1.15, 1.15],
-            winch_speed: 1.0,
             relaxation_transits: 2.0,
         }
     }
@@ -152,7 +149,6 @@ pub(super) fn check_options(o: &DynamicOptions) -> Result<(), DynamicError> {
         ("default axial wave speed [m/s]", o.default_wave_speed),
         ("step safety factor [-]", o.step_safety),
         ("implicit step [s]", o.implicit_step),
-        ("winch speed [m/s]", o.winch_speed),
         (
             "body roll radius of gyration [m]",
             o.body_radii_of_gyration[0],

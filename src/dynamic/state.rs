@@ -259,7 +259,7 @@ impl DynamicModel {
     /// positions within [`MAX_STATE_POSITION`]; else what is not, in words.
     fn check_ship(&self, ship: &ShipState, payout_rate: f64) -> Result<(), String> {
         let max_rate = crate::steady::MAX_TURN_RATE;
-        let winch = self.dynamics.options.winch_speed;
+        let winch = self.dynamics.system.winch_limits().max_speed;
         for (what, value, range) in [
             ("ship speed [m/s]", ship.speed, (0.0, MAX_STATE_SPEED)),
             (

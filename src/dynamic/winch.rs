@@ -43,7 +43,7 @@ impl DynamicModel {
     pub(super) fn winch_run(&self, payed_out: f64, start: f64, dt: f64) -> WinchRun {
         let from = self.cable_payed_out();
         let gap = payed_out - from;
-        let winch = self.dynamics.options.winch_speed;
+        let winch = self.dynamics.system.winch_limits().max_speed;
         let rate = if gap.abs() < WINCH_TOLERANCE {
             0.0
         } else {

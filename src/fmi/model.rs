@@ -149,11 +149,11 @@ fn outcome(result: Result<simulation::Report, simulation::Failure>) -> Outcome {
 }
 
 impl Model for TowedModel {
-    /// Version 11: the layer's frame (its part, then the parameters' and inputs' values, then
+    /// Version 12: the winch (its state, `winch.speed`, `winch.overTension`); 11: the layer's frame (its part, then the parameters' and inputs' values, then
     /// the model's); 10: `fastOutsideEnvelope` and fast mode's accurate solver.
     const STATE_FORMAT: Format = Format {
         magic: b"TOWSIMFS",
-        version: 11,
+        version: 12,
         product: "towsim",
     };
 

@@ -115,6 +115,22 @@ pub const GROUPS: &[Group] = &[
             ),
         ],
     },
+    // The winch as it is run (winch.mode): its demands and its speed.
+    Group {
+        kind: "Generic",
+        name: "winch",
+        variables: &[],
+        groups: &[
+            group("Force", "winch.tensionDemand", &[VarId::WinchTensionDemand]),
+            group("LinearVelocity", "winch.rate", &[VarId::WinchRate]),
+            group("LinearVelocity", "winch.speed", &[VarId::WinchSpeed]),
+            group(
+                "LinearDisplacement",
+                "winch.depthDemand",
+                &[VarId::WinchDepthDemand],
+            ),
+        ],
+    },
     // The tow's load on the ship, in ship axes: x (surge), y (sway), z (heave), the order of
     // an OSP ship model's body-frame force; its point of attack below.
     group(

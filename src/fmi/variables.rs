@@ -10,10 +10,11 @@ use crate::seawater::{MAXIMUM_TEMPERATURE, MINIMUM_TEMPERATURE};
 use crate::simulation::inputs::MAXIMUM_CURRENT_SPEED_DIFFERENCE;
 use crate::simulation::parameters::HeadingDifferenceModel;
 use crate::simulation::parameters::defaults;
-use crate::simulation::{DriftAngleSource, Mode, OutputStatus, OutsideEnvelope, inputs};
+use crate::simulation::{DriftAngleSource, Mode, OutputStatus, OutsideEnvelope, WinchMode, inputs};
 use crate::turn_rate::TurnRateSource;
 use crate::units::FOOT;
-use fmi_layer::units::{METRES, METRES_PER_SECOND, RADIANS, RADIANS_PER_SECOND};
+use crate::units::KNOT;
+use fmi_layer::units::{METRES, RADIANS, RADIANS_PER_SECOND};
 use fmi_layer::units::{newton_metres, newtons, scaled};
 
 // The table's mechanics (the row type, kinds, units, choices) are the generic layer's.
@@ -24,7 +25,27 @@ pub use fmi_layer::variables::{
 
 /// Every unit the variables use.
 pub const UNITS: &[Unit] = &[
-    METRES_PER_SECOND,
+    // Ship speeds in knots, winch speeds in feet per minute (as winches are rated).
+    Unit {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        kelvin: 0,
+        rad: 0,
+        display: &[
+            DisplayUnit {
+                name: "kn",
+                factor: 1.0 / KNOT,
+                offset: 0.0,
+            },
+            DisplayUnit {
+                name: "ft/min",
+                factor: 60.0 / FOOT,
+                offset: 0.0,
+            },
+        ],
+    },
     METRES,
     RADIANS,
     RADIANS_PER_SECOND,
@@ -118,6 +139,31 @@ pub const FAST_OUTSIDE_ENVELOPE: Choice = Choice {
     ],
 };
 
+/// `winch.mode`.
+pub const WINCH_MODE: Choice = Choice {
+    summary: "what the winch is run by (every mode; within the system file's [winch] limits)",
+    items: &[
+        (
+            WINCH_LENGTH,
+            "length",
+            "cablePayedOut is the cable to have out (fast and accurate mode take it at once, \
+             dynamic mode's winch runs to it at its speed)",
+        ),
+        (
+            WINCH_RATE,
+            "rate",
+            "pay out (positive) or haul in at winch.rate, from cablePayedOut at the start",
+        ),
+        (
+            WINCH_TENSION,
+            "tension",
+            "hold cable.towpointTension at winch.tensionDemand (rendering above the rated \
+             tension)",
+        ),
+        (WINCH_DEPTH, "depth", "hold body.depth at winch.depthDemand"),
+    ],
+};
+
 /// `driftAngleSource`.
 pub const DRIFT_ANGLE_SOURCE: Choice = Choice {
     summary: "where the ship's drift angle (its bow's angle to starboard of its track) comes \
@@ -155,6 +201,11 @@ pub const FAST_DH_TABLE: i32 = HeadingDifferenceModel::Table.code();
 pub const OUTSIDE_ACCURATE: i32 = OutsideEnvelope::Accurate.code();
 pub const OUTSIDE_CLAMP: i32 = OutsideEnvelope::Clamp.code();
 pub const OUTSIDE_ERROR: i32 = OutsideEnvelope::Error.code();
+/// `winch.mode` values.
+pub const WINCH_LENGTH: i32 = WinchMode::Length.code();
+pub const WINCH_RATE: i32 = WinchMode::Rate.code();
+pub const WINCH_TENSION: i32 = WinchMode::Tension.code();
+pub const WINCH_DEPTH: i32 = WinchMode::Depth.code();
 /// `driftAngleSource` values.
 pub const DRIFT_FORMULA: i32 = DriftAngleSource::Formula.code();
 pub const DRIFT_SWAY_VELOCITY: i32 = DriftAngleSource::SwayVelocity.code();
@@ -186,11 +237,14 @@ const SOLVE_KNOWNS: &[VarId] = &[
     VarId::FastHeadingDifference,
     VarId::DriftAngleSource,
     VarId::FastOutsideEnvelope,
+    VarId::WinchMode,
     VarId::ShipSpeed,
     VarId::ShipHeading,
     VarId::ShipYawRate,
     VarId::CablePayedOut,
     VarId::ShipSwayVelocity,
+    VarId::WinchTensionDemand,
+    VarId::WinchDepthDemand,
 ];
 
 /// Knowns of the tow point's position in initialization mode: the system's geometry.
@@ -209,6 +263,7 @@ const CORRECTED_KNOWNS: &[VarId] = &[
     VarId::FastHeadingDifference,
     VarId::DriftAngleSource,
     VarId::FastOutsideEnvelope,
+    VarId::WinchMode,
     VarId::ShipSpeed,
     VarId::ShipHeading,
     VarId::ShipYawRate,
@@ -216,6 +271,8 @@ const CORRECTED_KNOWNS: &[VarId] = &[
     VarId::CurrentDirection,
     VarId::CurrentSpeedDifference,
     VarId::ShipSwayVelocity,
+    VarId::WinchTensionDemand,
+    VarId::WinchDepthDemand,
 ];
 
 fmi_layer::declare_variables! {
@@ -353,7 +410,7 @@ fmi_layer::declare_variables! {
     CableTowpointTension: f64 = Row::output("cable.towpointTension", 211, "N", "lbf", SOLVE_KNOWNS,
         "tension at the ship's tow point")
         => get |m| m.outputs().placement.towpoint_tension;
-    Status: i32 = discrete_output("status", 212, SOLVE_KNOWNS,
+    Status: i32 = discrete_output("status", 212, ValueType::Integer, SOLVE_KNOWNS,
         "0 ok; 1 an input is outside the model's valid range and was clamped; \
          2 the steady solve did not converge and the last good values are held")
         => get |m| m.outputs().status.code();
@@ -425,6 +482,34 @@ fmi_layer::declare_variables! {
         "cable out from the drum now: cablePayedOut as soon as it is set in fast and accurate \
          mode; in dynamic mode the winch's progress towards it, at the winch's speed")
         => get |m| m.outputs().cable_payed_out;
+    WinchMode: i32 = Row::parameter("winch.mode", 13, ValueType::Integer, Variability::Fixed,
+        Start::Integer(WinchMode::Length.code()), WINCH_MODE.summary).coded(&WINCH_MODE)
+        => get |m| m.parameters().winch_mode.code(),
+        set |m, x| m.parameters_mut().winch_mode = coded(WinchMode::from_code(x))?;
+    WinchRate: f64 = Row::input("winch.rate", 107, "m/s", "ft/min", 0.0,
+        "winch.mode = rate: payout rate, positive paying out (the winch runs at most at its \
+         speed and stops at the drum's limits)")
+        => get |m| m.inputs().winch_rate,
+        set |m, x| m.inputs_mut().winch_rate = x;
+    WinchTensionDemand: f64 = Row::input("winch.tensionDemand", 108, "N", "lbf",
+        inputs::defaults::WINCH_TENSION_DEMAND,
+        "winch.mode = tension: the tow-point tension to hold (at most the rated tension); > 0")
+        .bounded(Some(0.0), None)
+        => get |m| m.inputs().winch_tension_demand,
+        set |m, x| m.inputs_mut().winch_tension_demand = x;
+    WinchDepthDemand: f64 = Row::input("winch.depthDemand", 109, "m", "ft",
+        inputs::defaults::WINCH_DEPTH_DEMAND,
+        "winch.mode = depth: the body depth to hold; > 0")
+        .bounded(Some(0.0), None)
+        => get |m| m.inputs().winch_depth_demand,
+        set |m, x| m.inputs_mut().winch_depth_demand = x;
+    WinchSpeed: f64 = Row::output("winch.speed", 230, "m/s", "ft/min", SOLVE_KNOWNS,
+        "the winch's speed over the last step, positive paying out")
+        => get |m| m.outputs().winch_speed;
+    WinchOverTension: bool = discrete_output("winch.overTension", 231, ValueType::Boolean,
+        SOLVE_KNOWNS, "cable.towpointTension is above the winch's rated tension (the system \
+         file's winch.rated_tension)")
+        => get |m| m.outputs().winch_over_tension;
 }
 
 /// One scalar variable of the towed system.
@@ -435,11 +520,12 @@ fn coded<T>(choice: Option<T>) -> Result<T, String> {
     choice.ok_or_else(|| "internal: a code the variable's choices do not hold".to_string())
 }
 
-/// An Integer output that changes only at steps, without a unit or a start.
+/// An Integer or Boolean output that changes only at steps, without a unit or a start.
 const fn discrete_output(
     id: VarId,
     name: &'static str,
     value_reference: u32,
+    value_type: ValueType,
     initial_depends_on: &'static [VarId],
     description: &'static str,
 ) -> Variable {
@@ -447,7 +533,7 @@ const fn discrete_output(
         id,
         name,
         value_reference,
-        value_type: ValueType::Integer,
+        value_type,
         choice: None,
         causality: Causality::Output,
         variability: Variability::Discrete,
@@ -580,6 +666,13 @@ mod tests {
             ("array.tail.trail", 227),
             ("array.tail.crossTrail", 228),
             ("fastOutsideEnvelope", 12),
+            ("cable.payedOut", 229),
+            ("winch.mode", 13),
+            ("winch.rate", 107),
+            ("winch.tensionDemand", 108),
+            ("winch.depthDemand", 109),
+            ("winch.speed", 230),
+            ("winch.overTension", 231),
         ];
         for (name, vr) in expected {
             assert_eq!(by_name(name).map(|v| v.value_reference), Some(vr), "{name}");

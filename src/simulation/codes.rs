@@ -5,6 +5,7 @@
 
 use super::outputs::OutputStatus;
 use super::parameters::{DriftAngleSource, Mode, OutsideEnvelope};
+use super::winch::WinchMode;
 use crate::metamodel::HeadingDifferenceModel;
 use crate::turn_rate::TurnRateSource;
 
@@ -24,6 +25,31 @@ impl Mode {
     /// The mode with `code`, if any.
     pub fn from_code(code: i32) -> Option<Mode> {
         Mode::ALL.into_iter().find(|m| m.code() == code)
+    }
+}
+
+impl WinchMode {
+    /// Every winch mode, in code order.
+    pub const ALL: [WinchMode; 4] = [
+        WinchMode::Length,
+        WinchMode::Rate,
+        WinchMode::Tension,
+        WinchMode::Depth,
+    ];
+
+    /// The `winch.mode` code.
+    pub const fn code(self) -> i32 {
+        match self {
+            WinchMode::Length => 1,
+            WinchMode::Rate => 2,
+            WinchMode::Tension => 3,
+            WinchMode::Depth => 4,
+        }
+    }
+
+    /// The winch mode with `code`, if any.
+    pub fn from_code(code: i32) -> Option<WinchMode> {
+        WinchMode::ALL.into_iter().find(|m| m.code() == code)
     }
 }
 

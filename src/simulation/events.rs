@@ -156,6 +156,36 @@ pub enum Event {
     /// Every input is back inside the envelope after [`Event::SolvedOutsideEnvelope`]: the
     /// metamodel gives the outputs again.
     BackInsideEnvelope,
+    /// The tow-point tension rose above the winch's rated tension (given once per excursion).
+    WinchOverTension {
+        /// [N].
+        tension: f64,
+        /// [N].
+        rated: f64,
+    },
+    /// A winch demand asks for cable beyond the drum's limits: the winch stops at the limit
+    /// (given once per excursion).
+    WinchLimited {
+        /// The input's interface name.
+        input: &'static str,
+        /// Its SI unit.
+        unit: &'static str,
+        /// Its value [SI].
+        value: f64,
+        /// What the drum's limits reach (the input's quantity at the least and the most
+        /// cable; for `cablePayedOut` and `winch.rate` the cable itself) [SI].
+        reachable: (f64, f64),
+        /// The cable the winch runs to instead [m].
+        cable: f64,
+    },
+    /// The winch's steady feed-forward could not be solved: the winch holds its last.
+    WinchFeedForwardFailed {
+        /// Ship speed [m/s] and cable payed out [m] of the solve.
+        ship_speed: f64,
+        cable_payed_out: f64,
+        /// The solver's error.
+        error: SolveError,
+    },
     /// The time-domain model started.
     DynamicStarted {
         /// The condition: ship speed [m/s], turn rate [rad/s], cable payed out [m].
@@ -176,7 +206,10 @@ impl Event {
             Event::SpeedBelowMinimum { .. }
             | Event::NotConverged { .. }
             | Event::InputClamped { .. }
-            | Event::SolvedOutsideEnvelope { .. } => EventKind::Warning,
+            | Event::SolvedOutsideEnvelope { .. }
+            | Event::WinchOverTension { .. }
+            | Event::WinchLimited { .. }
+            | Event::WinchFeedForwardFailed { .. } => EventKind::Warning,
             Event::Solved { .. } => EventKind::Solver,
             Event::SystemBuilt { .. }
             | Event::MetamodelRead { .. }
@@ -277,6 +310,34 @@ impl fmt::Display for Event {
                 f,
                 "fast mode: every input is back inside the metamodel's envelope; the metamodel \
                  gives the outputs again"
+            ),
+            Event::WinchOverTension { tension, rated } => write!(
+                f,
+                "cable.towpointTension = {tension} N is above the winch's rated tension \
+                 {rated} N (winch.rated_tension; winch.overTension = true)"
+            ),
+            Event::WinchLimited {
+                input,
+                unit,
+                value,
+                reachable,
+                cable,
+            } => write!(
+                f,
+                "{input} = {value} {unit} cannot be had within the winch's limits: the \
+                 reachable range is [{}, {}] {unit}; the winch runs to {cable} m of cable \
+                 payed out instead until it can",
+                reachable.0.min(reachable.1),
+                reachable.0.max(reachable.1)
+            ),
+            Event::WinchFeedForwardFailed {
+                ship_speed,
+                cable_payed_out,
+                error,
+            } => write!(
+                f,
+                "winch: no steady solve for the demand's cable at ship.speed = {ship_speed} \
+                 m/s, {cable_payed_out} m payed out: {error}; the winch holds its last length"
             ),
             Event::DynamicStarted {
                 ship_speed,

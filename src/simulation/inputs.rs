@@ -12,6 +12,12 @@ pub mod defaults {
     pub const SHIP_SPEED: f64 = 15.0 * KNOT;
     /// Cable payed out [m] (520 ft, the trials').
     pub const CABLE_PAYED_OUT: f64 = 520.0 * FOOT;
+    /// Tension demand [N]: about the steady tow-point tension of the trials' tow (15 kn, 520 ft
+    /// of the default system: 32.4 kN).
+    pub const WINCH_TENSION_DEMAND: f64 = 32_000.0;
+    /// Depth demand [m]: about the steady depth of the trials' tow (15 kn, 520 ft of the
+    /// default system: 84.5 m).
+    pub const WINCH_DEPTH_DEMAND: f64 = 85.0;
 }
 
 /// The largest `current.speedDifference` taken, either sign [m/s] (4.9 kn): the surface speed
@@ -39,6 +45,12 @@ pub struct Inputs {
     /// `ship.swayVelocity`: the centre of gravity's velocity to starboard, used with
     /// [`DriftAngleSource::SwayVelocity`] [m/s].
     pub ship_sway_velocity: f64,
+    /// `winch.rate`: payout rate in rate mode, positive paying out [m/s].
+    pub winch_rate: f64,
+    /// `winch.tensionDemand`: tow-point tension to hold in tension mode [N].
+    pub winch_tension_demand: f64,
+    /// `winch.depthDemand`: body depth to hold in depth mode [m].
+    pub winch_depth_demand: f64,
 }
 
 /// How the ship moves through the water, as the model takes it from the inputs.
@@ -83,6 +95,9 @@ impl Default for Inputs {
             current_direction: 0.0,
             current_speed_difference: 0.0,
             ship_sway_velocity: 0.0,
+            winch_rate: 0.0,
+            winch_tension_demand: defaults::WINCH_TENSION_DEMAND,
+            winch_depth_demand: defaults::WINCH_DEPTH_DEMAND,
         }
     }
 }

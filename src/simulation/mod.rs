@@ -27,12 +27,14 @@ pub mod inputs;
 pub mod models;
 pub mod outputs;
 pub mod parameters;
+pub mod winch;
 
 pub use events::{Event, EventKind, RangeError, SimulationError};
 pub use inputs::Inputs;
 pub use models::{SHIPPED_METAMODEL, system_with_parameters};
 pub use outputs::{OutputStatus, Outputs};
 pub use parameters::{DriftAngleSource, Mode, OutsideEnvelope, Parameters};
+pub use winch::WinchMode;
 
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::system::TowedSystem;
@@ -44,6 +46,7 @@ use epilogue::Epilogue;
 use fast::FastEngine;
 use models::Models;
 use std::path::PathBuf;
+use winch::{WinchControl, WinchSetting};
 
 /// Every variable of a simulation.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -142,6 +145,8 @@ pub struct Snapshot {
     /// The speed has been below the solver's minimum since it was last warned about.
     speed_excursion: bool,
     engine: ModeEngine,
+    /// The winch's state.
+    winch: WinchControl,
 }
 
 impl Snapshot {
@@ -157,6 +162,7 @@ impl Snapshot {
             },
             time: 0.0,
             speed_excursion: false,
+            winch: WinchControl::default(),
         }
     }
 
@@ -183,13 +189,15 @@ impl Snapshot {
     /// envelope warnings given 3 x u8, the metamodel digest u64, whether the last step was
     /// solved by the accurate solver u8 and that solver's warm start; accurate: the warm start
     /// ([`crate::steady::WarmStart::write_snapshot`]); dynamic: the model's state, an option
-    /// of its flat state (u32 count + f64s) and internal step f64).
+    /// of its flat state (u32 count + f64s) and internal step f64), then the winch
+    /// ([`WinchControl::write_snapshot`]).
     pub fn write_state(&self, w: &mut Writer) {
         self.variables.outputs.write_state(w);
         w.f64(self.time);
         self.front_end.write_snapshot(w);
         w.bool(self.speed_excursion);
         self.engine.write(w);
+        self.winch.write_snapshot(w);
     }
 
     /// Reads what [`Snapshot::write_state`] wrote, for the parameters and inputs of
@@ -208,6 +216,7 @@ impl Snapshot {
             front_end,
             speed_excursion,
             engine: ModeEngine::read(r)?,
+            winch: WinchControl::read_snapshot(r)?,
         })
     }
 }
@@ -361,8 +370,11 @@ impl Simulation {
         if speed < 0.0 {
             return Err(RangeError::new("ship.speed", speed, Some("m/s"), "[0, inf) m/s").into());
         }
-        self.models
-            .check_cable_payed_out(&variables.parameters, variables.inputs.cable_payed_out)?;
+        // In the other winch modes the winch keeps the cable within its limits.
+        if variables.parameters.winch_mode == WinchMode::Length {
+            self.models
+                .check_cable_payed_out(&variables.parameters, variables.inputs.cable_payed_out)?;
+        }
         let mut context = Context {
             parameters: &variables.parameters,
             inputs: &variables.inputs,
@@ -429,6 +441,7 @@ impl Simulation {
             front_end,
             speed_excursion,
             engine,
+            winch,
             ..
         } = &mut self.state;
         let engine = engine.get();
@@ -439,9 +452,10 @@ impl Simulation {
                 mode,
             });
         }
+        let (inputs, limits) = Self::run_winch(winch, variables, phase, &self.models, events)?;
         let mut context = Context {
             parameters: &variables.parameters,
-            inputs: &variables.inputs,
+            inputs: &inputs,
             models: &mut self.models,
             time,
             events,
@@ -457,18 +471,75 @@ impl Simulation {
         let towpoint_position = nalgebra::Vector3::new(-aft, 0.0, 0.0);
         Self::conclude(
             engine,
-            variables,
+            (variables, &inputs),
             speed_excursion,
             (time, towpoint_position),
             evaluation,
             events,
-        )
+        )?;
+        let h = match phase {
+            Phase::Initialization(_) => None,
+            Phase::Step(h) => Some(h),
+        };
+        winch.conclude(&mut variables.outputs, h, &limits, events);
+        Ok(())
+    }
+
+    /// The inputs the engine runs on over `phase`, the cable payed out the winch's (in length
+    /// mode `cablePayedOut` itself), and the winch's limits.
+    fn run_winch(
+        winch: &mut WinchControl,
+        variables: &Variables,
+        phase: Phase,
+        models: &Models,
+        events: &mut Vec<Event>,
+    ) -> Result<(Inputs, crate::system::WinchLimits), SimulationError> {
+        let solver = models.solver()?;
+        let system = solver.system();
+        let limits = system.winch_limits();
+        // A line without EA is as stiff as the time-domain model makes it.
+        let cable = system.cable_properties();
+        let wave_speed = crate::dynamic::DynamicOptions::default().default_wave_speed;
+        let ea = cable
+            .axial_stiffness
+            .unwrap_or(cable.mass_per_length * wave_speed * wave_speed);
+        let scope = (winch.length() - system.ship.drum_to_water).max(1.0);
+        let (i, p) = (&variables.inputs, &variables.parameters);
+        let ship = i.through_water(p.drift_angle_source);
+        let turn_rate = match phase {
+            Phase::Initialization(estimate) => estimate.raw_rate,
+            Phase::Step(_) => variables.outputs.turn_rate,
+        };
+        let setting = WinchSetting {
+            mode: p.winch_mode,
+            cable_payed_out: i.cable_payed_out,
+            rate: i.winch_rate,
+            tension_demand: i.winch_tension_demand,
+            depth_demand: i.winch_depth_demand,
+            limits,
+            ship_speed: ship.speed,
+            turn_rate,
+            drift_angle: ship.drift_angle,
+            cable_stiffness: ea / scope,
+            steady_outputs: p.mode != Mode::Dynamic,
+        };
+        let cable_payed_out = match phase {
+            Phase::Initialization(_) => winch.start(&setting, solver, events)?,
+            Phase::Step(h) => winch.step(&setting, &variables.outputs, h, solver, events)?,
+        };
+        Ok((
+            Inputs {
+                cable_payed_out,
+                ..*i
+            },
+            limits,
+        ))
     }
 
     /// The one epilogue of every mode; tells the engine whether its outputs were taken.
     fn conclude(
         engine: &mut dyn Engine,
-        variables: &mut Variables,
+        (variables, inputs): (&mut Variables, &Inputs),
         speed_excursion: &mut bool,
         (time, towpoint_position): (f64, nalgebra::Vector3<f64>),
         evaluation: Evaluation,
@@ -476,7 +547,7 @@ impl Simulation {
     ) -> Result<(), SimulationError> {
         let result = Epilogue {
             parameters: &variables.parameters,
-            inputs: &variables.inputs,
+            inputs,
             outputs: &mut variables.outputs,
             speed_excursion,
             time,
@@ -527,9 +598,13 @@ impl Simulation {
                 mode,
             });
         }
-        engine
-            .get()
-            .restored(&snapshot.variables.parameters, &mut self.models)?;
+        let parameters = &snapshot.variables.parameters;
+        if self.models.ensure_system(parameters, &mut Vec::new())? {
+            self.state.engine.get().system_rebuilt();
+        }
+        let limits = self.models.solver()?.system().winch_limits();
+        snapshot.winch.check(parameters.winch_mode, &limits)?;
+        engine.get().restored(parameters, &mut self.models)?;
         self.state = Snapshot {
             engine,
             ..snapshot.clone()
@@ -568,3 +643,6 @@ mod tests;
 
 #[cfg(test)]
 mod array_tests;
+
+#[cfg(test)]
+mod winch_tests;

@@ -53,6 +53,10 @@ pub struct Outputs {
     /// `cable.payedOut`: the cable out from the drum, the winch's progress towards
     /// `cablePayedOut` [m].
     pub cable_payed_out: f64,
+    /// `winch.speed`: the winch's speed over the last step, positive paying out [m/s].
+    pub winch_speed: f64,
+    /// `winch.overTension`: the tow-point tension is above the winch's rated tension.
+    pub winch_over_tension: bool,
     /// `status`.
     pub status: OutputStatus,
 }
@@ -60,7 +64,7 @@ pub struct Outputs {
 impl Outputs {
     /// The Real outputs in their serialized order (the table's, then the array's centre
     /// heading difference, which is no variable).
-    fn values(&self) -> [f64; 30] {
+    fn values(&self) -> [f64; 31] {
         let m = &self.placement;
         let (f, p, a) = (&m.towpoint_force, &self.towpoint_position, &m.array);
         [
@@ -94,14 +98,17 @@ impl Outputs {
             a.tail.z,
             a.centre_heading_difference,
             self.cable_payed_out,
+            self.winch_speed,
         ]
     }
 
-    /// Writes the outputs: 30 f64s (by their bits, so a restored state continues
-    /// bit-identically) behind their count, then the status code i32.
+    /// Writes the outputs: 31 f64s (by their bits, so a restored state continues
+    /// bit-identically) behind their count, then the status code i32 and the over-tension
+    /// flag u8.
     pub fn write_state(&self, w: &mut Writer) {
         w.f64s(&self.values());
         w.i32(self.status.code());
+        w.bool(self.winch_over_tension);
     }
 
     /// Reads what [`Outputs::write_state`] wrote; every value must be finite and the status
@@ -139,10 +146,11 @@ impl Outputs {
             tz,
             centre,
             cable_payed_out,
+            winch_speed,
         ] = values[..]
         else {
             return Err(SnapshotError::Invalid(format!(
-                "the state has {} outputs, this FMU 30",
+                "the state has {} outputs, this FMU 31",
                 values.len()
             )));
         };
@@ -153,6 +161,7 @@ impl Outputs {
         let status = OutputStatus::from_code(code).ok_or_else(|| {
             SnapshotError::Invalid(format!("output status code {code} is unknown"))
         })?;
+        let winch_over_tension = r.bool()?;
         Ok(Outputs {
             heading_difference,
             heading_difference_symmetric,
@@ -180,6 +189,8 @@ impl Outputs {
             array_heading,
             array_centre_heading,
             cable_payed_out,
+            winch_speed,
+            winch_over_tension,
             status,
         })
     }

@@ -87,6 +87,8 @@ pub struct Parameters {
     pub drift_angle_source: DriftAngleSource,
     /// `fastOutsideEnvelope`: what fast mode does outside its metamodel's envelope.
     pub fast_outside_envelope: OutsideEnvelope,
+    /// `winch.mode`: what the winch is run by.
+    pub winch_mode: super::winch::WinchMode,
 }
 
 impl Default for Parameters {
@@ -104,6 +106,7 @@ impl Default for Parameters {
             fast_heading_difference: defaults::FAST_HEADING_DIFFERENCE,
             drift_angle_source: defaults::DRIFT_ANGLE_SOURCE,
             fast_outside_envelope: defaults::FAST_OUTSIDE_ENVELOPE,
+            winch_mode: super::winch::WinchMode::Length,
         }
     }
 }

@@ -129,7 +129,9 @@ impl SteadySolver {
         Ok((solution, shape))
     }
 
-    fn solve_from(
+    /// Solves from `warm` (none: cold), leaving the solver's own warm start alone; gives the
+    /// solution and the warm start it ends at (for a caller that keeps its own).
+    pub fn solve_from(
         &self,
         condition: &Condition,
         warm: Option<WarmStart>,

@@ -166,6 +166,7 @@ impl TowedSystem {
                     axial_stiffness: Some(DROGUE_AXIAL_STIFFNESS),
                 },
             ],
+            winch: None,
         }
     }
 }

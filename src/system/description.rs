@@ -317,6 +317,9 @@ pub struct TowedSystem {
     /// The lines trailing behind the body, in order from the body aft (tether, array, drogue).
     #[serde(default)]
     pub trailing: Vec<LineSpec>,
+    /// The winch's limits; absent: the defaults of [`super::winch::WinchLimits`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub winch: Option<super::winch::WinchSpec>,
 }
 
 /// The trailing line taken for the hydrophone array when the system file names none: the

@@ -12,6 +12,7 @@ mod defaults;
 mod description;
 mod file;
 mod validation;
+mod winch;
 
 pub use defaults::{
     ARRAY_AXIAL_STIFFNESS, CABLE_AXIAL_STIFFNESS, CALIBRATED_DRIFT_INTERCEPT,
@@ -23,3 +24,4 @@ pub use description::{
 };
 pub use file::SystemError;
 pub use validation::{Range, bounds};
+pub use winch::{WinchLimits, WinchSpec};

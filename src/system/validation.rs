@@ -45,6 +45,12 @@ impl Range {
 pub mod bounds {
     use super::Range;
 
+    /// Fastest winch: a handling winch's line speed is some 0.5 to 2 m/s.
+    pub const WINCH_SPEED: Range = Range::new(0.01, 10.0, "m/s");
+    /// Largest change of winch speed.
+    pub const WINCH_ACCELERATION: Range = Range::new(0.01, 10.0, "m/s^2");
+    /// Rated tension of a towing winch and its cable.
+    pub const RATED_TENSION: Range = Range::new(100.0, 1e8, "N");
     /// Sea water density.
     pub const WATER_DENSITY: Range = Range::new(900.0, 1100.0, "kg/m^3");
     /// Gravitational acceleration anywhere at sea level.
@@ -364,6 +370,49 @@ impl TowedSystem {
         for (i, line) in self.trailing.iter().enumerate().take(16) {
             line_checks(&format!("trailing[{i}]"), line, TRAILING_LENGTH, &mut out);
         }
+        if let Some(winch) = &self.winch {
+            self.winch_checks(winch, &mut out);
+        }
         out
+    }
+
+    /// The `[winch]` table's checks: the lengths between the shortest scope the time-domain
+    /// model meshes and the cable on the drum, the rest positive and bounded.
+    fn winch_checks(&self, winch: &super::winch::WinchSpec, out: &mut Vec<Check>) {
+        use bounds::*;
+        let least = self.ship.drum_to_water + super::winch::LEAST_SCOPE;
+        let most = self.max_cable_payed_out();
+        if let Some(x) = winch.max_length {
+            out.push(check(
+                "winch.max_length",
+                x,
+                Range::new(least, most, "m (drum_to_water + 8 m to the cable's length)"),
+            ));
+        }
+        if let Some(x) = winch.min_length {
+            let max = winch.max_length.filter(|m| (least..=most).contains(m));
+            out.push(check(
+                "winch.min_length",
+                x,
+                Range::new(
+                    least,
+                    max.unwrap_or(most),
+                    "m (drum_to_water + 8 m to max_length)",
+                ),
+            ));
+        }
+        for (key, value, range) in [
+            ("winch.max_speed", winch.max_speed, WINCH_SPEED),
+            (
+                "winch.max_acceleration",
+                winch.max_acceleration,
+                WINCH_ACCELERATION,
+            ),
+            ("winch.rated_tension", winch.rated_tension, RATED_TENSION),
+        ] {
+            if let Some(x) = value {
+                out.push(check(key, x, range));
+            }
+        }
     }
 }

@@ -70,7 +70,7 @@ fn write_xml<Id: Copy + PartialEq>(d: &Description3<Id>, token: &str) -> io::Res
             write_type_definitions(w, &units)?;
             write_log_categories(w, b.log_categories)?;
             write_default_experiment(w, b.default_experiment)?;
-            write_variables(w, b.variables, d.arrays)?;
+            write_variables(w, b.variables, d.arrays, &units)?;
             write_structure(w, b.variables, d.arrays)
         })?;
     finish(w)
@@ -137,6 +137,7 @@ fn write_variables<Id>(
     w: &mut Writer<Vec<u8>>,
     variables: &[Variable<Id>],
     arrays: &[ArrayOutput<Id>],
+    units: &[Unit],
 ) -> io::Result<()> {
     w.create_element("ModelVariables")
         .write_inner_content(|w| {
@@ -155,7 +156,7 @@ fn write_variables<Id>(
                 ])
                 .write_empty()?;
             for v in variables {
-                write_variable(w, v)?;
+                write_variable(w, v, units)?;
             }
             for array in arrays {
                 write_array(w, array)?;
@@ -165,11 +166,20 @@ fn write_variables<Id>(
     Ok(())
 }
 
-fn write_variable<Id>(w: &mut Writer<Vec<u8>>, v: &Variable<Id>) -> io::Result<()> {
+fn write_variable<Id>(w: &mut Writer<Vec<u8>>, v: &Variable<Id>, units: &[Unit]) -> io::Result<()> {
     let mut attributes = variable_attributes(v);
-    // The unit and display unit come with the declared type (one per unit).
+    // The unit and display unit come with the declared type (one per unit, with the unit's
+    // first display unit); a variable shown in another of its unit's says so itself.
     if let Some(unit) = v.unit {
         attributes.push(("declaredType", type_of_unit(unit).to_string()));
+        let first = units
+            .iter()
+            .find(|u| u.name == unit)
+            .and_then(|u| u.display.first())
+            .map(|d| d.name);
+        if let Some(display) = v.display_unit.filter(|d| Some(*d) != first) {
+            attributes.push(("displayUnit", display.to_string()));
+        }
     }
     attributes.extend(bound_attributes(v));
     // A String's start is a child element (FMI 3.0 Sec. 2.4.7.5), every other one an attribute.

@@ -122,22 +122,21 @@ mod tests {
     }
 
     #[test]
-    fn every_unit_has_a_type_whose_display_unit_is_the_variables() {
+    fn every_unit_has_a_type_and_a_variable_shown_otherwise_names_its_display_unit() {
         for v in VARIABLES {
             if let Some(unit) = v.unit {
                 let u = UNITS.iter().find(|u| u.name == unit).expect(unit);
-                // The type carries the unit's first display unit: it must be the variable's.
-                assert_eq!(
-                    u.display.first().map(|d| d.name),
-                    v.display_unit,
-                    "{}",
-                    v.name
-                );
                 let declared = format!("declaredType=\"{}\"", type_of_unit(unit));
                 let element = model_description()
                     .split(&format!("name=\"{}\"", v.name))
                     .nth(1)
                     .expect(v.name);
+                // The type carries the unit's first display unit; a variable shown in
+                // another names its own.
+                let own = format!("displayUnit=\"{}\"", v.display_unit.expect(v.name));
+                let first = u.display.first().map(|d| d.name);
+                let head = element.split('>').next().unwrap();
+                assert_eq!(head.contains(&own), v.display_unit != first, "{}", v.name);
                 assert!(element[..element.find('>').expect("closed")].contains(&declared));
             }
         }

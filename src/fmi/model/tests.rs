@@ -297,6 +297,7 @@ fn output_bits(inst: &mut Instance) -> Vec<u64> {
         .filter(|v| v.causality == Causality::Output)
         .map(|v| match v.value_type {
             ValueType::Real => inst.get_real(v.value_reference).unwrap().to_bits(),
+            ValueType::Boolean => inst.get_boolean(v.value_reference).unwrap() as u64,
             _ => inst.get_integer(v.value_reference).unwrap() as u64,
         })
         .collect()
@@ -339,12 +340,19 @@ fn resealed_state_with_an_impossible_value_is_refused_naming_it() {
     let (mut inst, _) = instance_of(Standard::Fmi2, Some(resources()));
     let mut refused = |bytes: Vec<u8>| inst.deserialize_state(&bytes).err().expect("refused");
     // A changed last byte once made the time-domain model's internal step 2.9e-297 s: the
-    // internal step is the body's last f64.
-    let message = refused(forged(&bytes, bytes.len() - CHECKSUM_LEN - 8, 2.9e-297));
+    // internal step is the engine's last f64, before the winch's part (in length mode its
+    // cable, speed and trim f64, no feed-forward, no warm start and its two flags).
+    let winch = 3 * 8 + 4;
+    let message = refused(forged(
+        &bytes,
+        bytes.len() - CHECKSUM_LEN - winch - 8,
+        2.9e-297,
+    ));
     assert!(message.contains("internal step 2.9e-297 s"), "{message}");
-    // After the system digest, the 30 outputs with their count and the status, the time, the
-    // front end's source and filter flag, its stage 1 and attack constants: the release.
-    let release = model_part(&bytes) + 8 + 4 + 30 * 8 + 4 + 8 + 4 + 1 + 8 + 8;
+    // After the system digest, the 31 outputs with their count, the status and the
+    // over-tension flag, the time, the front end's source and filter flag, its stage 1 and
+    // attack constants: the release.
+    let release = model_part(&bytes) + 8 + 4 + 31 * 8 + 4 + 1 + 8 + 4 + 1 + 8 + 8;
     let message = refused(forged(&bytes, release, 1e308));
     assert!(message.contains("release = 1e308"), "{message}");
     let time = HEADER_LEN + 1 + 4 + 38 + 8;
