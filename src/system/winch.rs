@@ -68,15 +68,22 @@ pub struct WinchLimits {
 impl TowedSystem {
     /// The winch's limits: the `[winch]` table's, defaults for what it leaves out.
     pub fn winch_limits(&self) -> WinchLimits {
-        let spec = self.winch.clone().unwrap_or_default();
+        let defaults = WinchLimits {
+            max_length: self.max_cable_payed_out(),
+            min_length: self.ship.drum_to_water + DEFAULT_SHORTEST_SCOPE,
+            max_speed: DEFAULT_MAX_SPEED,
+            max_acceleration: DEFAULT_MAX_ACCELERATION,
+            rated_tension: DEFAULT_RATED_TENSION,
+        };
+        let Some(spec) = &self.winch else {
+            return defaults;
+        };
         WinchLimits {
-            max_length: spec.max_length.unwrap_or(self.max_cable_payed_out()),
-            min_length: spec
-                .min_length
-                .unwrap_or(self.ship.drum_to_water + DEFAULT_SHORTEST_SCOPE),
-            max_speed: spec.max_speed.unwrap_or(DEFAULT_MAX_SPEED),
-            max_acceleration: spec.max_acceleration.unwrap_or(DEFAULT_MAX_ACCELERATION),
-            rated_tension: spec.rated_tension.unwrap_or(DEFAULT_RATED_TENSION),
+            max_length: spec.max_length.unwrap_or(defaults.max_length),
+            min_length: spec.min_length.unwrap_or(defaults.min_length),
+            max_speed: spec.max_speed.unwrap_or(defaults.max_speed),
+            max_acceleration: spec.max_acceleration.unwrap_or(defaults.max_acceleration),
+            rated_tension: spec.rated_tension.unwrap_or(defaults.rated_tension),
         }
     }
 }

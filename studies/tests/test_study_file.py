@@ -126,6 +126,17 @@ def test_the_valid_study_loads(interface, tmp_path):
     assert len(study.conditions) == 2 and study.steps == 300
 
 
+def test_a_study_can_vary_the_depth_the_winch_holds(interface, tmp_path):
+    study = edit(**{"uncertain/winch.depthDemand": {"uniform": ["40m", "60m"]},
+                    "parameters/winch.mode": 4, "mode": "dynamic"})
+    path = tmp_path / "study.toml"
+    path.write_text(tomli_w.dumps(study))
+    loaded = load(path, interface)
+    depth = next(u for u in loaded.uncertain if u.name == "winch.depthDemand")
+    assert depth.target == "fmu" and depth.unit == "m"
+    assert loaded.parameters["winch.mode"] == 4
+
+
 @pytest.mark.parametrize("estimate, message", [
     ({"value": 6.0, "unit": "deg", "interval95": [4.1, 5.4]}, "estimates.staticOffset: value 6.0 deg is outside its interval95 [4.1, 5.4]"),
     ({"value": 4.75, "unit": "kn", "interval95": [4.1, 5.4]}, "unknown unit 'kn'"),

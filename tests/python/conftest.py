@@ -102,12 +102,12 @@ def steady(turn_rate: float, cable_payed_out: float = TRIAL_CABLE_PAYED_OUT, spe
     return json.loads(output)
 
 
-def fmpy_turn(fmu_path, mode, turn_start, stop, rate, names, step=STEP):
+def fmpy_turn(fmu_path, mode, turn_start, stop, rate, names, step=STEP, integers=None, reals=None):
     """The reference run the other importers are compared with: fmpy's FMU2Slave with the time
     kept as fmpy's simulate_fmu keeps it (t = k h; each step the difference of two such times,
-    so not always exactly h), straight at the trials' point with the yaw-rate source, then
-    ship.yawRate = `rate` [rad/s] from `turn_start` [s] on; the values of `names` (Reals) at
-    `stop` [s]."""
+    so not always exactly h), straight at the trials' point with the yaw-rate source (and the
+    start values `integers` and `reals` by name), then ship.yawRate = `rate` [rad/s] from
+    `turn_start` [s] on; the values of `names` (Reals) at `stop` [s]."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
@@ -128,6 +128,10 @@ def fmpy_turn(fmu_path, mode, turn_start, stop, rate, names, step=STEP):
             [references["ship.speed"], references["cablePayedOut"], references["ship.yawRate"]],
             [TRIAL_SPEED, TRIAL_CABLE_PAYED_OUT, 0.0],
         )
+        for name, value in (integers or {}).items():
+            slave.setInteger([references[name]], [value])
+        for name, value in (reals or {}).items():
+            slave.setReal([references[name]], [value])
         slave.enterInitializationMode()
         slave.exitInitializationMode()
         steps = round(stop / step)

@@ -91,19 +91,52 @@ pub fn type_of_unit(unit: &str) -> &'static str {
     }
 }
 
-/// One `Float64Type` per unit, with the unit's display unit (each unit has one).
+/// The `Float64Type` of the variables in `unit` shown in `display`: the quantity's name
+/// ([`type_of_unit`]) for the unit's first display unit (or none), else the quantity "In" the
+/// display unit (`VelocityInFtPerMin`). Some importers (rust-fmi) read no display unit on a
+/// variable itself, so each pair has its type.
+pub fn type_of(unit: &Unit, display: Option<&str>) -> String {
+    let base = type_of_unit(unit.name);
+    match (display, unit.display.first()) {
+        (Some(d), Some(first)) if d != first.name => {
+            let capitalised = d.split('/').map(|part| {
+                let mut chars = part.chars();
+                chars.next().map_or(String::new(), |c| {
+                    c.to_ascii_uppercase().to_string() + chars.as_str()
+                })
+            });
+            format!("{base}In{}", capitalised.collect::<Vec<_>>().join("Per"))
+        }
+        _ => base.to_string(),
+    }
+}
+
+/// One `Float64Type` per unit with the unit's first display unit, and one for each of its other
+/// display units ([`type_of`]).
 fn write_type_definitions(w: &mut Writer<Vec<u8>>, units: &[Unit]) -> io::Result<()> {
     w.create_element("TypeDefinitions")
         .write_inner_content(|w| {
             for unit in units {
-                let name = type_of_unit(unit.name);
-                let mut attributes = vec![("name", name), ("quantity", name), ("unit", unit.name)];
-                if let Some(display) = unit.display.first() {
-                    attributes.push(("displayUnit", display.name));
+                let quantity = type_of_unit(unit.name);
+                let displays: Vec<Option<&str>> = if unit.display.is_empty() {
+                    vec![None]
+                } else {
+                    unit.display.iter().map(|d| Some(d.name)).collect()
+                };
+                for display in displays {
+                    let name = type_of(unit, display);
+                    let mut attributes = vec![
+                        ("name", name.as_str()),
+                        ("quantity", quantity),
+                        ("unit", unit.name),
+                    ];
+                    if let Some(display) = display {
+                        attributes.push(("displayUnit", display));
+                    }
+                    w.create_element("Float64Type")
+                        .with_attributes(attributes)
+                        .write_empty()?;
                 }
-                w.create_element("Float64Type")
-                    .with_attributes(attributes)
-                    .write_empty()?;
             }
             Ok(())
         })?;
@@ -168,18 +201,13 @@ fn write_variables<Id>(
 
 fn write_variable<Id>(w: &mut Writer<Vec<u8>>, v: &Variable<Id>, units: &[Unit]) -> io::Result<()> {
     let mut attributes = variable_attributes(v);
-    // The unit and display unit come with the declared type (one per unit, with the unit's
-    // first display unit); a variable shown in another of its unit's says so itself.
+    // The unit and display unit come with the declared type (one per unit and display unit).
     if let Some(unit) = v.unit {
-        attributes.push(("declaredType", type_of_unit(unit).to_string()));
-        let first = units
-            .iter()
-            .find(|u| u.name == unit)
-            .and_then(|u| u.display.first())
-            .map(|d| d.name);
-        if let Some(display) = v.display_unit.filter(|d| Some(*d) != first) {
-            attributes.push(("displayUnit", display.to_string()));
-        }
+        let declared = match units.iter().find(|u| u.name == unit) {
+            Some(u) => type_of(u, v.display_unit),
+            None => type_of_unit(unit).to_string(),
+        };
+        attributes.push(("declaredType", declared));
     }
     attributes.extend(bound_attributes(v));
     // A String's start is a child element (FMI 3.0 Sec. 2.4.7.5), every other one an attribute.

@@ -9,7 +9,7 @@ mod tests {
     use crate::fmi::model_description::GENERATED;
     use crate::fmi::variables::{Causality, SHAPES, TIME_VALUE_REFERENCE, UNITS, VARIABLES, VarId};
     use fmi_layer::Standard;
-    use fmi_layer::fmi3::model_description::{type_name, type_of_unit};
+    use fmi_layer::fmi3::model_description::{type_name, type_of, type_of_unit};
     use quick_xml::events::Event;
     use std::collections::HashMap;
 
@@ -122,22 +122,25 @@ mod tests {
     }
 
     #[test]
-    fn every_unit_has_a_type_and_a_variable_shown_otherwise_names_its_display_unit() {
+    fn every_variable_declares_the_type_of_its_unit_and_display_unit() {
         for v in VARIABLES {
             if let Some(unit) = v.unit {
                 let u = UNITS.iter().find(|u| u.name == unit).expect(unit);
-                let declared = format!("declaredType=\"{}\"", type_of_unit(unit));
+                let name = type_of(u, v.display_unit);
+                let declared = format!("declaredType=\"{name}\"");
                 let element = model_description()
                     .split(&format!("name=\"{}\"", v.name))
                     .nth(1)
                     .expect(v.name);
-                // The type carries the unit's first display unit; a variable shown in
-                // another names its own.
-                let own = format!("displayUnit=\"{}\"", v.display_unit.expect(v.name));
-                let first = u.display.first().map(|d| d.name);
-                let head = element.split('>').next().unwrap();
-                assert_eq!(head.contains(&own), v.display_unit != first, "{}", v.name);
                 assert!(element[..element.find('>').expect("closed")].contains(&declared));
+                // The type carries the variable's unit and display unit.
+                let definition = format!(
+                    "<Float64Type name=\"{name}\" quantity=\"{}\" unit=\"{unit}\" \
+                     displayUnit=\"{}\"/>",
+                    type_of_unit(unit),
+                    v.display_unit.expect(v.name)
+                );
+                assert!(model_description().contains(&definition), "{definition}");
             }
         }
         // Only the types carry units.

@@ -38,8 +38,10 @@ KIND_KEYS = {
 }
 CONDITION_KEYS = {"speed": "speed", "cable_payed_out": "length", "turn_rate": "angular rate"}
 MAX_CONDITION_VALUES = 1000
-# FMU variables a study may sample or fix besides Real parameters: inputs held for the whole run.
-HELD_INPUTS = ("current.direction", "current.speedDifference")
+# FMU variables a study may sample or fix besides Real parameters: inputs held for the whole run
+# (the winch's demands with `winch.mode` fixed in [parameters]: a study of the depth held).
+HELD_INPUTS = ("current.direction", "current.speedDifference", "winch.depthDemand", "winch.tensionDemand",
+               "winch.rate")
 # Set by the study itself, not by [uncertain] or [parameters].
 OWNED = {"mode": "the study's top-level `mode`", "systemFile": "the study's top-level `system`",
          "turnRateSource": "the maneuver", "ship.speed": "the maneuver / [conditions]",

@@ -2,12 +2,15 @@
 //! flown through the packaged `TowedSystem.fmu` over the FMI 2.0 C ABI in fast mode without
 //! and with its turn-rate filter, in accurate mode and in dynamic mode. The dynamic mode (the
 //! time-domain model) is the reference: the picture shows the heading difference of every run
-//! and the error of each against it, which is what the modes are for.
+//! and the error of each against it, which is what the modes are for. Its winch part
+//! ([`winch`]) flies dynamic mode through a harder turn and a slowing with the cable fixed and
+//! with the depth held.
 
 pub mod fmu;
 pub mod maneuver;
 pub mod plot;
 pub mod runs;
+pub mod winch;
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -19,6 +22,8 @@ use runs::{CONFIGURATIONS, Run};
 /// The demo's results: every run, the reference last.
 pub struct Demo {
     pub runs: Vec<Run>,
+    /// The winch's runs.
+    pub winch: winch::WinchDemo,
 }
 
 /// Flies every configuration through the FMU `fmu_path`, unpacked under `out_dir/fmu`.
@@ -29,7 +34,8 @@ pub fn fly(fmu_path: &Path, out_dir: &Path) -> Result<Demo> {
         .into_iter()
         .map(|configuration| runs::fly(&fmu, &binary, configuration))
         .collect::<Result<Vec<_>>>()?;
-    Ok(Demo { runs })
+    let winch = winch::fly(&fmu, &binary)?;
+    Ok(Demo { runs, winch })
 }
 
 impl Demo {
@@ -89,7 +95,8 @@ impl Demo {
     }
 }
 
-/// Flies the demo and writes `demo.csv` and `demo.png` into `out_dir`.
+/// Flies the demo and writes `demo.csv`, `demo.png`, `winch-demo.csv` and `winch-demo.png` into
+/// `out_dir`.
 pub fn run(fmu_path: &Path, out_dir: &Path) -> Result<Demo> {
     std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     let demo = fly(fmu_path, out_dir)?;
@@ -97,5 +104,9 @@ pub fn run(fmu_path: &Path, out_dir: &Path) -> Result<Demo> {
     std::fs::write(&csv_path, demo.csv())
         .with_context(|| format!("writing {}", csv_path.display()))?;
     plot::draw(&demo.runs, &out_dir.join("demo.png"))?;
+    let winch_csv = out_dir.join("winch-demo.csv");
+    std::fs::write(&winch_csv, demo.winch.csv())
+        .with_context(|| format!("writing {}", winch_csv.display()))?;
+    demo.winch.draw(&out_dir.join("winch-demo.png"))?;
     Ok(demo)
 }

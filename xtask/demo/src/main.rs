@@ -27,10 +27,18 @@ fn main() -> Result<()> {
     for (label, worst, rms) in demo.summary() {
         println!("demo:   {label:<52} worst error {worst:5.1} deg, RMS {rms:4.1} deg");
     }
+    let (fixed, held) = demo.winch.worst_depth_errors();
     println!(
-        "demo: wrote {} and {}",
+        "demo: winch, dynamic mode through a 2 deg/s turn and 15 -> 10 kn, body depth {:.1} m: \
+         {fixed:.1} m off at worst with the cable fixed, {held:.2} m holding the depth",
+        demo.winch.demand
+    );
+    println!(
+        "demo: wrote {}, {}, {} and {}",
         out_dir.join("demo.csv").display(),
-        out_dir.join("demo.png").display()
+        out_dir.join("demo.png").display(),
+        out_dir.join("winch-demo.csv").display(),
+        out_dir.join("winch-demo.png").display()
     );
     Ok(())
 }

@@ -21,13 +21,24 @@ const COLOURS: [RGBColor; 4] = [
     BLACK,
 ];
 
-/// Draws `runs` (the reference last) into the PNG `path`.
-pub fn draw(runs: &[Run], path: &Path) -> Result<()> {
+/// Registers [`FONT`] as the pictures' "sans-serif" (once).
+pub(crate) fn register_font() -> Result<()> {
+    static REGISTERED: std::sync::OnceLock<()> = std::sync::OnceLock::new();
+    if REGISTERED.get().is_some() {
+        return Ok(());
+    }
     let bytes = std::fs::read(FONT)
         .with_context(|| format!("reading {FONT} (Debian package fonts-dejavu-core)"))?;
     let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
     plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
         .map_err(|_| anyhow::anyhow!("{FONT} is not a valid TrueType font"))?;
+    let _ = REGISTERED.set(());
+    Ok(())
+}
+
+/// Draws `runs` (the reference last) into the PNG `path`.
+pub fn draw(runs: &[Run], path: &Path) -> Result<()> {
+    register_font()?;
 
     let root = BitMapBackend::new(path, (1400, 1100)).into_drawing_area();
     root.fill(&WHITE)?;
@@ -120,7 +131,7 @@ pub fn draw(runs: &[Run], path: &Path) -> Result<()> {
 }
 
 /// Smallest and largest of `values`.
-fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
+pub(crate) fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     values.fold((f64::INFINITY, f64::NEG_INFINITY), |(low, high), v| {
         (low.min(v), high.max(v))
     })
