@@ -521,6 +521,7 @@ impl Simulation {
             turn_rate,
             drift_angle: ship.drift_angle,
             cable_stiffness: ea / scope,
+            scope,
             steady_outputs: p.mode != Mode::Dynamic,
         };
         let cable_payed_out = match phase {

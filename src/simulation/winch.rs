@@ -55,6 +55,8 @@ pub struct WinchSetting {
     pub drift_angle: Option<f64>,
     /// The faired cable's axial stiffness over its scope now, EA / scope [N/m].
     pub cable_stiffness: f64,
+    /// The cable's immersed scope now [m].
+    pub scope: f64,
     /// The mode's outputs are steady (fast, accurate): the trim may act as fast as the steps
     /// come; a time-domain model's body lags, and its trim acts slowly.
     pub steady_outputs: bool,
@@ -120,6 +122,16 @@ const START_TOLERANCE: f64 = 1e-6;
 const TRIM_TIME_STEADY: f64 = 5.0;
 const TRIM_TIME_DYNAMIC: f64 = 60.0;
 
+/// The time a towed body takes to answer a change of the ship's speed or turn rate, in
+/// transits of its scope at the ship's speed: the feed-forward solves at the ship's condition
+/// lagged by it, so that it moves the winch as the body moves, not before.
+const RESPONSE_TRANSITS: f64 = 1.0;
+/// The least speed the response time is taken at [m/s] (the solver's minimum is some 0.5 m/s).
+const MIN_LAG_SPEED: f64 = 0.5;
+/// The proportional gain on a time-domain body's depth error, over the feed-forward's slope
+/// [-]: the cable the steady map says the error is worth, paid out or hauled in at once.
+const PROPORTIONAL_GAIN: f64 = 1.0;
+
 /// Most the trim adds to the feed-forward, either way [m]: it takes out a model's error
 /// against the steady solver, some decimetres to metres.
 const MAX_TRIM: f64 = 10.0;
@@ -148,6 +160,9 @@ pub struct WinchControl {
     feed_forward: Option<(f64, f64)>,
     /// The integral trim added to the feed-forward [m].
     trim: f64,
+    /// The ship's speed [m/s] and turn rate [rad/s] the feed-forward solves at: with a
+    /// time-domain model's outputs, lagged by the body's response (see [`RESPONSE_TRANSITS`]).
+    condition: Option<(f64, f64)>,
     /// The feed-forward's own warm start of the steady solver.
     warm: Option<WarmStart>,
     /// An over-tension has been warned about and not ended since.
@@ -184,6 +199,7 @@ impl WinchControl {
             None if setting.mode == WinchMode::Length => {}
             None => self.length = self.within_drum(setting.cable_payed_out, setting, events),
             Some(target) => {
+                self.condition = Some((setting.ship_speed, setting.turn_rate));
                 self.length = setting.cable_payed_out.clamp(min_length, max_length);
                 for _ in 0..START_NEWTON_STEPS {
                     let before = self.feed_forward.map(|(l, _)| l);
@@ -230,6 +246,7 @@ impl WinchControl {
                 (end, rate.abs().min(limits.max_speed))
             }
             Some(target) => {
+                let setting = &self.lagged(setting, h);
                 let (feed_forward, slope) = self
                     .newton(setting, target, solver, events)
                     .unwrap_or((self.length, 0.0));
@@ -252,8 +269,19 @@ impl WinchControl {
                         self.trim = self.trim.clamp(-MAX_TRIM, MAX_TRIM);
                     }
                 }
-                let command =
-                    (feed_forward + self.trim).clamp(limits.min_length, limits.max_length);
+                // A time-domain body's depth error, fed back at once (tension mode renders
+                // instead).
+                let proportional = match target {
+                    Held::Depth(goal)
+                        if !setting.steady_outputs && slope > 0.0 && !self.limited =>
+                    {
+                        (PROPORTIONAL_GAIN * (goal - measured.placement.body_depth) / slope)
+                            .clamp(-MAX_TRIM, MAX_TRIM)
+                    }
+                    _ => 0.0,
+                };
+                let command = (feed_forward + self.trim + proportional)
+                    .clamp(limits.min_length, limits.max_length);
                 if let Held::Tension(goal) = target {
                     // Towards the steady length slowly, and rendering: paying out while the
                     // tension is above the demand, hauling in while below.
@@ -357,6 +385,26 @@ impl WinchControl {
             });
         }
         self.limited = at_end;
+    }
+
+    /// `setting` with the ship's condition the feed-forward solves at over a step of `h` [s]:
+    /// as it is with steady outputs; else lagged, first order, by the body's response time.
+    fn lagged(&mut self, setting: &WinchSetting, h: f64) -> WinchSetting {
+        let now = (setting.ship_speed, setting.turn_rate);
+        let (speed, rate) = match self.condition {
+            Some((speed, rate)) if !setting.steady_outputs => {
+                let response = RESPONSE_TRANSITS * setting.scope / speed.max(MIN_LAG_SPEED);
+                let a = (h / response).min(1.0);
+                (speed + a * (now.0 - speed), rate + a * (now.1 - rate))
+            }
+            _ => now,
+        };
+        self.condition = Some((speed, rate));
+        WinchSetting {
+            ship_speed: speed,
+            turn_rate: rate,
+            ..*setting
+        }
     }
 
     /// One Newton step of the steady inverse for `target` from the last feed-forward (or the
@@ -475,8 +523,8 @@ impl WinchControl {
     }
 
     /// Writes the state: cable payed out, speed, trim f64; the feed-forward as a flag u8 and
-    /// its cable and slope f64; the warm start ([`WarmStart::write_snapshot`]); the
-    /// over-tension and limited flags u8.
+    /// its cable and slope f64; the warm start ([`WarmStart::write_snapshot`]); the condition
+    /// as a flag u8 and its speed and turn rate f64; the over-tension and limited flags u8.
     pub fn write_snapshot(&self, w: &mut Writer) {
         w.f64(self.length);
         w.f64(self.speed);
@@ -487,6 +535,11 @@ impl WinchControl {
             w.f64(slope);
         }
         WarmStart::write_snapshot(self.warm.as_ref(), w);
+        w.bool(self.condition.is_some());
+        if let Some((speed, rate)) = self.condition {
+            w.f64(speed);
+            w.f64(rate);
+        }
         w.bool(self.over_tension);
         w.bool(self.limited);
     }
@@ -509,12 +562,21 @@ impl WinchControl {
         } else {
             None
         };
+        let warm = WarmStart::read_snapshot(r)?;
+        let condition = if r.bool()? {
+            let speed = finite("winch feed-forward speed", r.f64()?)?;
+            let rate = finite("winch feed-forward turn rate", r.f64()?)?;
+            Some((speed, rate))
+        } else {
+            None
+        };
         Ok(WinchControl {
             length,
             speed,
             feed_forward,
             trim,
-            warm: WarmStart::read_snapshot(r)?,
+            condition,
+            warm,
             over_tension: r.bool()?,
             limited: r.bool()?,
         })

@@ -157,34 +157,34 @@ fn a_20_m_change_of_depth_demand_settles_without_more_than_1_m_of_overshoot() {
 
 #[test]
 fn depth_mode_holds_the_depth_within_1_m_from_a_minute_into_a_2_deg_per_s_turn() {
-    // At a fixed length the body sinks some 3 m in this turn (15 kn, 50 m).
-    let mut sim = started(Mode::Dynamic, WinchMode::Depth, 15.0 * KNOT, |i| {
-        i.winch_depth_demand = 50.0
-    });
+    // The trials' tow, 15 kn and 520 ft (85 m deep): at a fixed length the body sinks some 3 m
+    // in this turn.
+    let mut sim = started(Mode::Dynamic, WinchMode::Depth, 15.0 * KNOT, |_| {});
+    let demand = Inputs::default().winch_depth_demand;
     let rate = 2f64.to_radians();
     let trace = run(&mut sim, 240.0, |t, i| {
         i.ship_yaw_rate = if t >= 20.0 { rate } else { 0.0 }
     });
-    let worst = worst_from(&trace, 80.0, |s| s.depth - 50.0);
-    let worst_all = worst_from(&trace, 0.0, |s| s.depth - 50.0);
+    let worst = worst_from(&trace, 80.0, |s| s.depth - demand);
+    let worst_all = worst_from(&trace, 0.0, |s| s.depth - demand);
     println!("turn: {worst:.3} m at worst from a minute in, {worst_all:.3} m overall");
     assert!(worst < 1.0, "{worst} m");
 }
 
 #[test]
 fn depth_mode_through_a_speed_change_from_15_to_10_kn_stays_within_5_m() {
-    // Over a minute from 20 s; at a fixed length the body would sink some 30 m.
-    let mut sim = started(Mode::Dynamic, WinchMode::Depth, 15.0 * KNOT, |i| {
-        i.winch_depth_demand = 50.0
-    });
+    // Over a minute from 20 s, the trials' tow (520 ft, 85 m): at a fixed length the body
+    // would sink some 30 m.
+    let mut sim = started(Mode::Dynamic, WinchMode::Depth, 15.0 * KNOT, |_| {});
+    let demand = Inputs::default().winch_depth_demand;
     let trace = run(&mut sim, 300.0, |t, i| {
         let f = ((t - 20.0) / 60.0).clamp(0.0, 1.0);
         i.ship_speed = (15.0 - 5.0 * f) * KNOT;
     });
-    let worst = worst_from(&trace, 0.0, |s| s.depth - 50.0);
+    let worst = worst_from(&trace, 0.0, |s| s.depth - demand);
     let back = trace
         .iter()
-        .rposition(|s| (s.depth - 50.0).abs() > 1.0)
+        .rposition(|s| (s.depth - demand).abs() > 1.0)
         .map_or(0.0, |i| trace[i].time);
     println!("speed change: {worst:.3} m at worst, within 1 m from {back:.1} s");
     assert!(worst < 5.0, "{worst} m");
@@ -360,10 +360,10 @@ fn a_state_whose_winch_is_beyond_the_drum_is_refused_when_restored() {
         for x in [0.0, 0.0] {
             w.f64(x);
         }
-        w.bool(false);
-        w.bool(false);
-        w.bool(false);
-        w.bool(false);
+        // No feed-forward, warm start or condition; neither flag.
+        for _ in 0..5 {
+            w.bool(false);
+        }
         w.into_bytes()
     }))
     .unwrap();

@@ -107,9 +107,10 @@ fn restore_and_run(bytes: Vec<u8>, what: String) -> Result<(), String> {
 fn a_changed_last_byte_of_a_dynamic_state_is_refused_and_never_run() {
     // Once accepted: the internal step became 2.9e-297 s and the next step never returned.
     // The internal step is the engine's last f64, before the checksum and the winch's part (in
-    // length mode its cable, speed and trim f64, no feed-forward, no warm start, two flags).
+    // length mode its cable, speed and trim f64, no feed-forward, warm start or condition, two
+    // flags).
     let mut bytes = saved_states()[2].clone();
-    let winch = 3 * 8 + 4;
+    let winch = 3 * 8 + 5;
     let last = bytes.len() - 8 - winch - 1;
     bytes[last] ^= 0x01;
     let message = restore_and_run(bytes.clone(), "last byte".into()).unwrap_err();

@@ -1,4 +1,4 @@
-"""The README's "Using the FMU" and "Towing with a ship model" snippets run as written: each Python
+"""The README's "Using the FMU", "The winch" and "Towing with a ship model" snippets run as written: each Python
 block of those sections is run from a scratch directory laid out as the repository's root (its
 `target/` is the repository's, where `cargo xtask fmu` put the FMUs), with this test's
 interpreter (the venv with fmpy and libcosimpy). The Rust snippet of "Using the FMU" is a
@@ -14,6 +14,7 @@ from conftest import ROOT
 
 SECTION = "## Using the FMU"
 COUPLING_SECTION = "## Towing with a ship model"
+WINCH_SECTION = "## The winch"
 
 
 def python_snippets(section=SECTION):
@@ -75,3 +76,15 @@ def test_readme_coupling_snippet_runs_the_pair_in_libcosim_and_the_tow_slows_the
     assert rate == pytest.approx(0.92, abs=0.01)
     assert moment == pytest.approx(-570.0, abs=10.0)
     assert 30.0 < dh < 45.0
+
+
+def test_readme_winch_snippet_holds_the_depth_while_the_ship_slows(tmp_path):
+    (snippet,) = python_snippets(WINCH_SECTION)
+    result = run_snippet(snippet, tmp_path)
+    assert result.returncode == 0, result.stderr
+    found = re.search(r"depth within ([\d.]+) m of 60 m; cable ([\d.]+) m -> ([\d.]+) m", result.stdout)
+    assert found, result.stdout
+    # Slower, the body would sink some 30 m: the winch hauls in and holds it within 2 m
+    # (docs/dynamic-model.md, "The winch": 1.59 m at worst from 15 to 10 kn at 50 m).
+    assert float(found.group(1)) < 2.0
+    assert float(found.group(3)) < float(found.group(2)) - 10.0

@@ -341,8 +341,8 @@ fn resealed_state_with_an_impossible_value_is_refused_naming_it() {
     let mut refused = |bytes: Vec<u8>| inst.deserialize_state(&bytes).err().expect("refused");
     // A changed last byte once made the time-domain model's internal step 2.9e-297 s: the
     // internal step is the engine's last f64, before the winch's part (in length mode its
-    // cable, speed and trim f64, no feed-forward, no warm start and its two flags).
-    let winch = 3 * 8 + 4;
+    // cable, speed and trim f64, no feed-forward, warm start or condition, and its two flags).
+    let winch = 3 * 8 + 5;
     let message = refused(forged(
         &bytes,
         bytes.len() - CHECKSUM_LEN - winch - 8,
