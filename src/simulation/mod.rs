@@ -628,15 +628,6 @@ impl Simulation {
             .get()
             .shape(&self.models, variables, cable_points, trailing_points)
     }
-
-    /// The checks of [`Simulation::restore`], leaving this simulation as it is.
-    pub fn check_snapshot(&mut self, snapshot: &Snapshot) -> Result<(), SimulationError> {
-        snapshot
-            .engine
-            .clone()
-            .get()
-            .restored(&snapshot.variables.parameters, &mut self.models)
-    }
 }
 
 #[cfg(test)]

@@ -15,7 +15,7 @@ fn resources() -> PathBuf {
 }
 
 /// The warning events' messages.
-fn warnings(events: &[Event]) -> Vec<String> {
+pub(super) fn warnings(events: &[Event]) -> Vec<String> {
     events
         .iter()
         .filter(|e| e.kind() == EventKind::Warning)
@@ -348,7 +348,7 @@ fn a_refused_snapshot_leaves_the_simulation_as_it_was() {
     run_turn(&mut other, 1.0, 0.0);
     other.parameters_mut().system_file = "/nonexistent/system.toml".into();
     let unusable = other.snapshot();
-    assert!(sim.check_snapshot(&before).is_ok());
+    assert!(sim.clone().restore(&before).is_ok());
     let error = sim.restore(&unusable).unwrap_err();
     assert!(matches!(error, SimulationError::SystemFile(_)), "{error}");
     assert_eq!(sim.snapshot(), before);

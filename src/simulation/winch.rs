@@ -129,8 +129,10 @@ const RESPONSE_TRANSITS: f64 = 1.0;
 /// The least speed the response time is taken at [m/s] (the solver's minimum is some 0.5 m/s).
 const MIN_LAG_SPEED: f64 = 0.5;
 /// The proportional gain on a time-domain body's depth error, over the feed-forward's slope
-/// [-]: the cable the steady map says the error is worth, paid out or hauled in at once.
-const PROPORTIONAL_GAIN: f64 = 1.0;
+/// [-]: half the cable the steady map says the error is worth, paid out or hauled in at once
+/// (at 1 the winch hunts at 0.16 m/s in steady tow on the body's small oscillations; at 0.5 it
+/// stands still).
+const PROPORTIONAL_GAIN: f64 = 0.5;
 
 /// Most the trim adds to the feed-forward, either way [m]: it takes out a model's error
 /// against the steady solver, some decimetres to metres.

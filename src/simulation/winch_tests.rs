@@ -3,6 +3,7 @@
 //! docs/dynamic-model.md's, "The winch"), tension mode, rate mode at the drum's limits, the
 //! steady modes' inverse, refusals, and the state.
 
+use super::tests::warnings;
 use super::*;
 use crate::snapshot::{Reader, Writer};
 use crate::system::WinchLimits;
@@ -38,12 +39,7 @@ fn started(mode: Mode, winch: WinchMode, speed: f64, set: impl Fn(&mut Inputs)) 
 }
 
 fn assert_no_warnings(events: &[Event]) {
-    let warnings: Vec<String> = events
-        .iter()
-        .filter(|e| e.kind() == EventKind::Warning)
-        .map(|e| e.to_string())
-        .collect();
-    assert_eq!(warnings, Vec::<String>::new());
+    assert_eq!(warnings(events), Vec::<String>::new());
 }
 
 fn sample(sim: &Simulation) -> Sample {
@@ -74,15 +70,6 @@ fn run(sim: &mut Simulation, duration: f64, drive: impl Fn(f64, &mut Inputs)) ->
 
 fn limits(sim: &Simulation) -> WinchLimits {
     sim.system_for_checks().unwrap().winch_limits()
-}
-
-/// The warnings' messages of `events`.
-fn warnings(events: &[Event]) -> Vec<String> {
-    events
-        .iter()
-        .filter(|e| e.kind() == EventKind::Warning)
-        .map(|e| e.to_string())
-        .collect()
 }
 
 /// The largest `|f(sample)|` of the samples from `time` [s] on.
@@ -187,6 +174,10 @@ fn depth_mode_through_a_speed_change_from_15_to_10_kn_stays_within_5_m() {
         .rposition(|s| (s.depth - demand).abs() > 1.0)
         .map_or(0.0, |i| trace[i].time);
     println!("speed change: {worst:.3} m at worst, within 1 m from {back:.1} s");
+    // Settled at 10 kn, the winch stands still (it does not hunt on the body's oscillations).
+    let hunting = worst_from(&trace, 240.0, |s| s.speed);
+    println!("hunting: winch speed {hunting:.4} m/s at worst in the last minute");
+    assert!(hunting < 0.01, "{hunting} m/s");
     assert!(worst < 5.0, "{worst} m");
     assert!(back < 80.0 + 120.0, "within 1 m only from {back} s");
 }
