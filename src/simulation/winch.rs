@@ -233,6 +233,7 @@ impl WinchControl {
         if setting.mode == WinchMode::Length {
             return Ok(setting.cable_payed_out);
         }
+        let h = whole_nanoseconds(h);
         let limits = &setting.limits;
         let (target, cap) = match held(setting)? {
             None => {
@@ -310,7 +311,7 @@ impl WinchControl {
     ) {
         let reached = outputs.cable_payed_out;
         self.speed = match h {
-            Some(h) => (reached - self.length) / h,
+            Some(h) => (reached - self.length) / whole_nanoseconds(h),
             None => 0.0,
         };
         self.length = reached;
@@ -611,6 +612,20 @@ impl WinchControl {
             .into());
         }
         Ok(())
+    }
+}
+
+/// `h` [s] as the whole number of nanoseconds it is within a relative 1e-9 of (else as it is):
+/// importers add up time in their own ways (fmpy's steps are differences of `k h`, libcosim's of
+/// integer nanoseconds), and a rounding error in the winch's law would move the cable by as
+/// much and, through the time-domain model's remeshing, the outputs by millimetres.
+fn whole_nanoseconds(h: f64) -> f64 {
+    let nanoseconds = (h * 1e9).round();
+    let whole = nanoseconds / 1e9;
+    if ((whole - h) / h).abs() < 1e-9 {
+        whole
+    } else {
+        h
     }
 }
 

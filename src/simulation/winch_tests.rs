@@ -396,3 +396,27 @@ fn an_over_tension_is_flagged_and_warned_once_in_length_mode_too() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn steps_as_importers_add_up_time_give_the_same_winch_to_the_bit() {
+    // fmpy's steps are differences of k h, libcosim's of whole nanoseconds (docs/interface.md
+    // Sec. 10): the depth held in dynamic mode is the same bits either way.
+    let fly = |step: &dyn Fn(usize) -> f64| {
+        let mut sim = started(Mode::Dynamic, WinchMode::Depth, 15.0 * KNOT, |i| {
+            i.winch_depth_demand = 60.0
+        });
+        let mut time = 0.0;
+        for k in 0..300 {
+            let h = step(k);
+            sim.inputs_mut().ship_yaw_rate = if k >= 100 { 1f64.to_radians() } else { 0.0 };
+            sim.step(time, h).unwrap_or_else(|f| panic!("{}", f.error));
+            time += h;
+        }
+        sample(&sim)
+    };
+    let exact = fly(&|_| 0.2);
+    let accumulated = fly(&|k| (k + 1) as f64 * 0.2 - k as f64 * 0.2);
+    assert_eq!(exact.depth.to_bits(), accumulated.depth.to_bits());
+    assert_eq!(exact.cable.to_bits(), accumulated.cable.to_bits());
+    assert_eq!(exact.speed.to_bits(), accumulated.speed.to_bits());
+}

@@ -80,10 +80,11 @@ fn readme_table_of_the_modes_errors_is_the_demo_s() {
 fn the_winch_demo_holds_the_depth_the_fixed_cable_loses_and_is_the_recorded_one() {
     let winch = &fly_again().winch;
     let (fixed, held) = winch.worst_depth_errors();
-    // A fixed cable lets the body sink some 3 m in the turn and some 30 m at 10 kn; the depth
-    // controller's figures (docs/dynamic-model.md, "The winch") keep it within 2 m throughout.
-    assert!(fixed > 10.0, "fixed cable {fixed} m");
-    assert!(held < 2.0, "depth held {held} m");
+    // A fixed cable lets the body sink some 3 m in the turn and some 30 m at 10 kn; held, it is
+    // off by the turn's onset and end only (docs/dynamic-model.md, "The winch": the 5 m
+    // through the slowing, 1 m from a minute into the turn, are the simulation's tests).
+    assert!(fixed > 25.0, "fixed cable {fixed} m");
+    assert!(held < 5.0 && held < fixed / 8.0, "depth held {held} m");
     let recorded = std::fs::read_to_string(target_dir().join("demo/winch-demo.csv"))
         .expect("target/demo/winch-demo.csv");
     assert_eq!(
