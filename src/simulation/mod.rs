@@ -497,14 +497,20 @@ impl Simulation {
         let solver = models.solver()?;
         let system = solver.system();
         let limits = system.winch_limits();
-        // A line without EA is as stiff as the time-domain model makes it.
-        let cable = system.cable_properties();
-        let wave_speed = crate::dynamic::DynamicOptions::default().default_wave_speed;
-        let ea = cable
-            .axial_stiffness
-            .unwrap_or(cable.mass_per_length * wave_speed * wave_speed);
-        let scope = (winch.length() - system.ship.drum_to_water).max(1.0);
         let (i, p) = (&variables.inputs, &variables.parameters);
+        let scope = (winch.length() - system.ship.drum_to_water).max(1.0);
+        // Only tension mode renders on the cable's stretch (the line's properties are not on
+        // every step's path). A line without EA is as stiff as the time-domain model makes it.
+        let cable_stiffness = if p.winch_mode == WinchMode::Tension {
+            let cable = system.cable_properties();
+            let wave_speed = crate::dynamic::DynamicOptions::default().default_wave_speed;
+            let ea = cable
+                .axial_stiffness
+                .unwrap_or(cable.mass_per_length * wave_speed * wave_speed);
+            ea / scope
+        } else {
+            0.0
+        };
         let ship = i.through_water(p.drift_angle_source);
         let turn_rate = match phase {
             Phase::Initialization(estimate) => estimate.raw_rate,
@@ -520,7 +526,7 @@ impl Simulation {
             ship_speed: ship.speed,
             turn_rate,
             drift_angle: ship.drift_angle,
-            cable_stiffness: ea / scope,
+            cable_stiffness,
             scope,
             steady_outputs: p.mode != Mode::Dynamic,
         };

@@ -53,7 +53,8 @@ pub struct WinchSetting {
     pub turn_rate: f64,
     /// Drift angle [rad]; `None`: the system's formula.
     pub drift_angle: Option<f64>,
-    /// The faired cable's axial stiffness over its scope now, EA / scope [N/m].
+    /// The faired cable's axial stiffness over its scope now, EA / scope [N/m] (tension mode's;
+    /// 0 in the others).
     pub cable_stiffness: f64,
     /// The cable's immersed scope now [m].
     pub scope: f64,
