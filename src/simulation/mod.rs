@@ -452,10 +452,27 @@ impl Simulation {
                 mode,
             });
         }
-        let (inputs, limits) = Self::run_winch(winch, variables, phase, &self.models, events)?;
+        let winched = Self::run_winch(winch, variables, phase, &self.models, events)?;
+        let Variables {
+            parameters,
+            inputs,
+            outputs,
+        } = variables;
+        // The inputs with the winch's cable (in length mode the inputs as they are).
+        let with_cable;
+        let inputs: &Inputs = match winched {
+            None => inputs,
+            Some(cable_payed_out) => {
+                with_cable = Inputs {
+                    cable_payed_out,
+                    ..*inputs
+                };
+                &with_cable
+            }
+        };
         let mut context = Context {
-            parameters: &variables.parameters,
-            inputs: &inputs,
+            parameters,
+            inputs,
             models: &mut self.models,
             time,
             events,
@@ -466,12 +483,13 @@ impl Simulation {
             }
             Phase::Step(h) => engine.step(&mut context, front_end, h)?,
         };
+        let system = self.models.solver()?.system();
         // On the centreline, aft of the centre of gravity; the model has no heights (z = 0).
-        let aft = self.models.solver()?.system().ship.towpoint_offset();
-        let towpoint_position = nalgebra::Vector3::new(-aft, 0.0, 0.0);
+        let towpoint_position = nalgebra::Vector3::new(-system.ship.towpoint_offset(), 0.0, 0.0);
+        let limits = system.winch_limits();
         Self::conclude(
             engine,
-            (variables, &inputs),
+            (parameters, inputs, outputs),
             speed_excursion,
             (time, towpoint_position),
             evaluation,
@@ -481,23 +499,30 @@ impl Simulation {
             Phase::Initialization(_) => None,
             Phase::Step(h) => Some(h),
         };
-        winch.conclude(&mut variables.outputs, h, &limits, events);
+        winch.conclude(outputs, (parameters.winch_mode, h), &limits, events);
         Ok(())
     }
 
-    /// The inputs the engine runs on over `phase`, the cable payed out the winch's (in length
-    /// mode `cablePayedOut` itself), and the winch's limits.
+    /// The cable payed out the engine runs with over `phase`, the winch's; `None` in length
+    /// mode, where it is `cablePayedOut` itself.
     fn run_winch(
         winch: &mut WinchControl,
         variables: &Variables,
         phase: Phase,
         models: &Models,
         events: &mut Vec<Event>,
-    ) -> Result<(Inputs, crate::system::WinchLimits), SimulationError> {
+    ) -> Result<Option<f64>, SimulationError> {
+        let (i, p) = (&variables.inputs, &variables.parameters);
+        if p.winch_mode == WinchMode::Length {
+            // The engine takes `cablePayedOut` as it always has (every step's path: no law).
+            if let Phase::Initialization(_) = phase {
+                winch.start_at(i.cable_payed_out);
+            }
+            return Ok(None);
+        }
         let solver = models.solver()?;
         let system = solver.system();
         let limits = system.winch_limits();
-        let (i, p) = (&variables.inputs, &variables.parameters);
         let scope = (winch.length() - system.ship.drum_to_water).max(1.0);
         // Only tension mode renders on the cable's stretch (the line's properties are not on
         // every step's path). A line without EA is as stiff as the time-domain model makes it.
@@ -534,28 +559,22 @@ impl Simulation {
             Phase::Initialization(_) => winch.start(&setting, solver, events)?,
             Phase::Step(h) => winch.step(&setting, &variables.outputs, h, solver, events)?,
         };
-        Ok((
-            Inputs {
-                cable_payed_out,
-                ..*i
-            },
-            limits,
-        ))
+        Ok(Some(cable_payed_out))
     }
 
     /// The one epilogue of every mode; tells the engine whether its outputs were taken.
     fn conclude(
         engine: &mut dyn Engine,
-        (variables, inputs): (&mut Variables, &Inputs),
+        (parameters, inputs, outputs): (&Parameters, &Inputs, &mut Outputs),
         speed_excursion: &mut bool,
         (time, towpoint_position): (f64, nalgebra::Vector3<f64>),
         evaluation: Evaluation,
         events: &mut Vec<Event>,
     ) -> Result<(), SimulationError> {
         let result = Epilogue {
-            parameters: &variables.parameters,
+            parameters,
             inputs,
-            outputs: &mut variables.outputs,
+            outputs,
             speed_excursion,
             time,
             dynamic: engine.mode() == Mode::Dynamic,

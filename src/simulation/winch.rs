@@ -183,6 +183,14 @@ impl WinchControl {
         self.length
     }
 
+    /// A winch at rest with `cable` [m] out (length mode's start, without the law).
+    pub fn start_at(&mut self, cable: f64) {
+        *self = WinchControl {
+            length: cable,
+            ..WinchControl::default()
+        };
+    }
+
     /// The cable payed out the engine is to have at initialization [m]: the input in length
     /// and rate mode, the steady inverse of the demand in tension and depth mode.
     pub fn start(
@@ -302,16 +310,19 @@ impl WinchControl {
     }
 
     /// After the epilogue: the winch where the engine put it, its speed over the step of `h`
-    /// [s] (none: initialization), and the over-tension flag, warned once per excursion.
+    /// [s] (none: initialization) in `mode`, and the over-tension flag, warned once per
+    /// excursion.
     pub fn conclude(
         &mut self,
         outputs: &mut Outputs,
-        h: Option<f64>,
+        (mode, h): (WinchMode, Option<f64>),
         limits: &WinchLimits,
         events: &mut Vec<Event>,
     ) {
         let reached = outputs.cable_payed_out;
         self.speed = match h {
+            // In length mode the speed is only an output (the law does not run on it).
+            Some(h) if mode == WinchMode::Length => (reached - self.length) / h,
             Some(h) => (reached - self.length) / whole_nanoseconds(h),
             None => 0.0,
         };
