@@ -140,15 +140,16 @@ const PROPORTIONAL_GAIN: f64 = 0.5;
 const MAX_TRIM: f64 = 10.0;
 
 /// Tension mode: the time the winch takes to close on the steady length [s] (slowly: the
-/// tension answers the winch at once through the cable's stretch), and the time in which its
-/// rendering (paying out above the demand, hauling in below) takes out a tension error [s]:
-/// the winch's speed is the error over the cable's axial stiffness per length times this
-/// (or twice the step, if longer: a loop closed faster than the steps come would ring).
+/// tension answers the winch at once through the cable's stretch).
 const TENSION_APPROACH_TIME: f64 = 60.0;
 /// Tension mode: the fastest the winch closes on the steady length [m/s]. Hauling in raises
 /// the tension by the drag of the cable and body moving faster through the water (some 12 kN
 /// per m/s on the default tow at 15 kn, 40 % of its tension): at 0.05 m/s that is 2 %.
 const TENSION_APPROACH_SPEED: f64 = 0.05;
+/// Tension mode: the time in which its rendering (paying out above the demand, hauling in
+/// below) takes out a tension error [s]: the winch's speed is the error over the cable's axial
+/// stiffness per length times this (or twice the step, if longer: a loop closed faster than
+/// the steps come would ring).
 const RENDER_TIME: f64 = 1.0;
 
 /// The winch's state: where it is, how fast it runs, and its law's memory.
