@@ -10,7 +10,7 @@ use crate::turn_rate::TurnRateSource;
 use crate::units::{FOOT, KNOT};
 use std::f64::consts::TAU;
 
-fn resources() -> PathBuf {
+pub(super) fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu-build/resources")
 }
 

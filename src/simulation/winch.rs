@@ -11,6 +11,7 @@
 
 use super::events::{Event, RangeError, SimulationError};
 use super::outputs::Outputs;
+use crate::error::SolveError;
 use crate::snapshot::{Reader, SnapshotError, Writer, finite};
 use crate::steady::{Condition, SteadySolution, SteadySolver, WarmStart};
 use crate::system::WinchLimits;
@@ -192,8 +193,9 @@ impl WinchControl {
         };
     }
 
-    /// The cable payed out the engine is to have at initialization [m]: the input in length
-    /// and rate mode, the steady inverse of the demand in tension and depth mode.
+    /// The cable payed out the engine is to have at initialization [m] in the modes with a law
+    /// (length mode starts with [`WinchControl::start_at`]): the input in rate mode, the
+    /// steady inverse of the demand in tension and depth mode.
     pub fn start(
         &mut self,
         setting: &WinchSetting,
@@ -206,9 +208,7 @@ impl WinchControl {
             max_length,
             ..
         } = setting.limits;
-        self.length = setting.cable_payed_out;
         match held(setting)? {
-            None if setting.mode == WinchMode::Length => {}
             None => self.length = self.within_drum(setting.cable_payed_out, setting, events),
             Some(target) => {
                 self.condition = Some((setting.ship_speed, setting.turn_rate));
@@ -231,7 +231,8 @@ impl WinchControl {
     }
 
     /// The cable payed out the engine is to have at the end of a step of `h` [s], from the
-    /// outputs `measured` at its start.
+    /// outputs `measured` at its start, in the modes with a law (in length mode the engine
+    /// takes `cablePayedOut` itself).
     pub fn step(
         &mut self,
         setting: &WinchSetting,
@@ -240,9 +241,6 @@ impl WinchControl {
         solver: &SteadySolver,
         events: &mut Vec<Event>,
     ) -> Result<f64, SimulationError> {
-        if setting.mode == WinchMode::Length {
-            return Ok(setting.cable_payed_out);
-        }
         let h = whole_nanoseconds(h);
         let limits = &setting.limits;
         let (target, cap) = match held(setting)? {
@@ -447,19 +445,8 @@ impl WinchControl {
         } else {
             -SLOPE_STEP
         };
-        let solve = |cable: f64, warm: Option<WarmStart>| {
-            solver.solve_from(
-                &Condition {
-                    ship_speed: setting.ship_speed,
-                    turn_rate: setting.turn_rate,
-                    cable_payed_out: cable,
-                },
-                warm,
-                setting.drift_angle,
-            )
-        };
-        let solved = solve(from, self.warm).and_then(|(at, warm)| {
-            solve(from + step, Some(warm)).map(|(next, _)| (at, next, warm))
+        let solved = steady(setting, solver, from, self.warm).and_then(|(at, warm)| {
+            steady(setting, solver, from + step, Some(warm)).map(|(next, _)| (at, next, warm))
         });
         let (at, next, warm) = match solved {
             Ok(s) => s,
@@ -523,16 +510,7 @@ impl WinchControl {
     /// The held quantity at the drum's two limits (NaN where the solver has none).
     fn reachable(&self, setting: &WinchSetting, target: Held, solver: &SteadySolver) -> (f64, f64) {
         let at = |cable| {
-            solver
-                .solve_from(
-                    &Condition {
-                        ship_speed: setting.ship_speed,
-                        turn_rate: setting.turn_rate,
-                        cable_payed_out: cable,
-                    },
-                    self.warm,
-                    setting.drift_angle,
-                )
+            steady(setting, solver, cable, self.warm)
                 .map_or(f64::NAN, |(s, _)| target.of_solution(&s))
         };
         (at(setting.limits.min_length), at(setting.limits.max_length))
@@ -626,6 +604,21 @@ impl WinchControl {
         }
         Ok(())
     }
+}
+
+/// The steady solution at `cable` [m] for the ship's motion `setting` gives, from `warm`.
+fn steady(
+    setting: &WinchSetting,
+    solver: &SteadySolver,
+    cable: f64,
+    warm: Option<WarmStart>,
+) -> Result<(SteadySolution, WarmStart), SolveError> {
+    let condition = Condition {
+        ship_speed: setting.ship_speed,
+        turn_rate: setting.turn_rate,
+        cable_payed_out: cable,
+    };
+    solver.solve_from(&condition, warm, setting.drift_angle)
 }
 
 /// `h` [s] as the whole number of nanoseconds it is within a relative 1e-9 of (else as it is):

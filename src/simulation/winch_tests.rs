@@ -3,7 +3,7 @@
 //! docs/dynamic-model.md's, "The winch"), tension mode, rate mode at the drum's limits, the
 //! steady modes' inverse, refusals, and the state.
 
-use super::tests::warnings;
+use super::tests::{resources, warnings};
 use super::*;
 use crate::snapshot::{Reader, Writer};
 use crate::system::WinchLimits;
@@ -24,9 +24,7 @@ struct Sample {
 /// A simulation of `mode` steered by yaw rate, the winch in `winch`, at `speed` [m/s] and the
 /// demands set by `set`, initialized; no warning expected.
 fn started(mode: Mode, winch: WinchMode, speed: f64, set: impl Fn(&mut Inputs)) -> Simulation {
-    let mut sim = Simulation::new(Some(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu-build/resources"),
-    ));
+    let mut sim = Simulation::new(Some(resources()));
     let v = sim.variables_mut();
     v.parameters.mode = mode;
     v.parameters.turn_rate_source = TurnRateSource::YawRate;
@@ -328,9 +326,7 @@ fn a_saved_depth_mode_state_continues_bit_for_bit() {
     sim.write_state(&mut w);
     let bytes = w.into_bytes();
     let snapshot = Snapshot::read_state(&mut Reader::new(&bytes), sim.variables().clone()).unwrap();
-    let mut copy = Simulation::new(Some(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu-build/resources"),
-    ));
+    let mut copy = Simulation::new(Some(resources()));
     copy.restore(&snapshot).unwrap();
     let on = run(&mut sim, 10.0, |_, _| {});
     let restored = run(&mut copy, 10.0, |_, _| {});
